@@ -1,0 +1,89 @@
+// DS -> FMS TCP 1750 frames (frcture 1.3.2, WIRE-NOTES "FMS <-> DS": the team number goes first).
+import type { DsToFmsFrame, ErrorAndEventMessage, LogDataFrame } from '../types.js';
+import type { ByteReader } from '../wire/byte-reader.js';
+import { decodeFrame, encodeFrame } from '../wire/frames.js';
+import { defineTags } from '../wire/tags.js';
+import { decodeVolts, encodeVolts } from './fields.js';
+import { usageReportPayload, versionFrameSpecs } from './shared-frames.js';
+
+export const channel = 'ds-to-fms-tcp';
+
+// 0x17: u32 count, then per message i64 LabVIEW seconds, u64 fraction, u32 length + text
+// (frcture's "unknown 8 bytes" after the seconds is the fraction, as in .dsevents records).
+function decodeErrorAndEvents(r: ByteReader): { messages: ErrorAndEventMessage[] } {
+  const count = r.u32();
+  const messages: ErrorAndEventMessage[] = [];
+  for (let i = 0; i < count; i++) {
+    r.need(20); // each message takes at least 20 bytes, so `count` cannot drive allocation
+    const seconds = r.i64();
+    const fraction = r.u64().toString();
+    messages.push({ time: { seconds, fraction }, message: r.text(r.u32()) });
+  }
+  return { messages };
+}
+
+function decodeLogData(r: ByteReader): Omit<LogDataFrame, 'type'> {
+  return {
+    tripTime: r.u8(),
+    lostPackets: r.u8(),
+    battery: decodeVolts(r),
+    robotStatus: r.u8(),
+    can: r.u8(),
+    signalDb: r.u8(),
+    bandwidth: r.u16() / 256,
+  };
+}
+
+/** Ids: frcture 1.3.2 "Tags"; 0x1d is Cheesy Arena's DS keepalive (WIRE-NOTES). */
+export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive' }>>({
+  ...versionFrameSpecs,
+  0x15: { type: 'usageReport', ...usageReportPayload },
+  0x16: {
+    type: 'logData',
+    decode: decodeLogData,
+    encode: (w, t) => {
+      w.u8(t.tripTime, 'tripTime');
+      w.u8(t.lostPackets, 'lostPackets');
+      encodeVolts(w, t.battery, 'battery');
+      w.u8(t.robotStatus, 'robotStatus');
+      w.u8(t.can, 'can');
+      w.u8(t.signalDb, 'signalDb');
+      w.u16(t.bandwidth * 256, 'bandwidth');
+    },
+  },
+  0x17: {
+    type: 'errorAndEventData',
+    decode: decodeErrorAndEvents,
+    encode: (w, t) => {
+      w.u32(t.messages.length, 'messages.length');
+      for (const m of t.messages) {
+        w.i64(m.time.seconds, 'time.seconds');
+        w.u64(BigInt(m.time.fraction), 'time.fraction');
+        const at = w.length;
+        w.u32(0);
+        w.patchU32(at, w.text(m.message, 'message'), 'message length');
+      }
+    },
+  },
+  0x18: {
+    type: 'teamNumber',
+    decode: (r) => ({ teamNumber: r.u16() }),
+    encode: (w, t) => w.u16(t.teamNumber, 'teamNumber'),
+  },
+  0x1b: {
+    type: 'challengeResponse',
+    decode: (r) => ({ response: r.textRest() }),
+    encode: (w, t) => {
+      w.text(t.response, 'response');
+    },
+  },
+  0x1c: { type: 'dsPing', decode: () => ({}), encode: () => {} },
+  0x1d: { type: 'dsKeepalive', decode: () => ({}), encode: () => {} },
+});
+
+export function decodeDsToFmsFrame(frame: Uint8Array): DsToFmsFrame {
+  return decodeFrame(frame, dsToFmsFrames, channel);
+}
+export function encodeDsToFmsFrame(frame: DsToFmsFrame): Uint8Array {
+  return encodeFrame(dsToFmsFrames, frame);
+}

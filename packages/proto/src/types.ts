@@ -14,7 +14,10 @@ export interface TagExtras {
   extra?: string;
   /** Bytes the layout reserves (e.g. the disk tag's zero word), hex; absent when all zero. */
   reserved?: string;
-  /** The whole payload, hex, when a text field was not valid UTF-8; encoding writes it as is. */
+  /**
+   * The whole payload, hex, when a value could not be kept exactly (text that is not UTF-8, a
+   * NaN with payload bits); encoding writes it as is.
+   */
   raw?: string;
 }
 /** Any tag id without a table entry, kept and re-encoded unchanged. */

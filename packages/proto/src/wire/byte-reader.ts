@@ -10,7 +10,10 @@ export class ByteReader {
   offset: number;
   /** One past the last readable byte; the tag loop narrows it to the current tag. */
   end: number;
-  /** Set when a text field held invalid UTF-8; the tag loop then keeps the tag's raw bytes. */
+  /**
+   * Set when a value cannot be re-encoded exactly (text that is not UTF-8, a NaN with payload
+   * bits); the tag loop then keeps the tag's raw bytes.
+   */
   lossy = false;
   /** Hex of bytes a decoder read as reserved (not a named field); the tag loop stores it. */
   reservedHex: string | undefined = undefined;
@@ -82,6 +85,8 @@ export class ByteReader {
   f32(): number {
     this.need(4);
     const v = this.view.getFloat32(this.offset);
+    // JS keeps one NaN; any other NaN bit pattern could not be re-encoded, so keep the raw bytes.
+    if (v !== v && this.view.getUint32(this.offset) !== 0x7fc00000) this.lossy = true;
     this.offset += 4;
     return v;
   }

@@ -1,0 +1,61 @@
+// frc-proto as users run it: the built bin, with arguments and with stdin (run `npm run build` first;
+// `npm test` does).
+import { spawnSync } from 'node:child_process';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { repoRoot } from '../test-support/fixtures.js';
+
+const bin = join(repoRoot, 'packages/proto/dist/node/cli.js');
+function run(args: string[], input?: string) {
+  const r = spawnSync(process.execPath, [bin, ...args], { input, encoding: 'utf8', timeout: 20_000 });
+  return { code: r.status, out: r.stdout, err: r.stderr };
+}
+
+describe('frc-proto', () => {
+  it('decodes a hex argument to JSON', () => {
+    const r = run(['decode', 'ds-to-rio', '0c 8c 01 04 10 04']);
+    expect(r.code).toBe(0);
+    expect(JSON.parse(r.out)).toMatchObject({ sequence: 0x0c8c, control: { enabled: true }, alliance: { color: 'blue', position: 2 } });
+  });
+
+  it('reads one hex message per line from stdin, with an error line for bad input, and goes on', () => {
+    const r = run(['decode', 'rio-to-ds'], '0b 51 01 00 31 0c 38 00\nzz\n0b 51 01\n14 26 01 08 10 0c 38 00\n');
+    const lines = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    expect(lines).toHaveLength(4);
+    expect(lines[0].battery).toBe(12.21875);
+    expect(lines[1]).toHaveProperty('error');
+    expect(lines[2]).toMatchObject({ channel: 'rio-to-ds', offset: 3 });
+    expect(lines[3].status.codeInitializing).toBe(true);
+    expect(r.code).toBe(1);
+  });
+
+  it('splits a TCP byte stream given across stdin lines into one line per frame', () => {
+    const r = run(['decode', 'ds-to-rio-tcp'], '00 06 07 00 00\n00 00 00 00 01 0e 00\n00\n');
+    expect(r.out.trim().split('\n').map((l) => JSON.parse(l).type)).toEqual(['matchInfo', 'gameData', 'keepalive']);
+    expect(r.code).toBe(0);
+  });
+
+  it('encodes JSON to hex, and a usage report both ways', () => {
+    const r = run(['encode', 'fms-to-ds-tcp', '{"type":"eventCode","eventCode":"CC"}']);
+    expect(r.out.trim()).toBe('00041402' + '4343');
+    const u = run(['decode', 'usage-report', 'V1C3W1']);
+    expect(JSON.parse(u.out)).toEqual([
+      { code: 'C', resource: 'Language', instance: 3, label: 'Java' },
+      { code: 'W', resource: 'Framework', instance: 1, label: 'Iterative' },
+    ]);
+  });
+
+  it('prints help, and exits 2 with one line for a usage error', () => {
+    expect(run(['--help']).out).toContain('frc-proto decode <channel>');
+    const bad = run(['decode', 'nope', '00']);
+    expect(bad.code).toBe(2);
+    expect(bad.err.trim().split('\n')).toHaveLength(1);
+    expect(bad.err).toContain("unknown channel 'nope'");
+  });
+
+  it('exits 1 with one line naming channel and offset for a bad argument', () => {
+    const r = run(['decode', 'ds-to-rio', '00 01']);
+    expect(r.code).toBe(1);
+    expect(r.err.trim()).toBe('frc-proto: ds-to-rio at byte 2: need 1 bytes, 0 left');
+  });
+});

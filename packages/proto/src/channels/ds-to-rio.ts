@@ -62,10 +62,14 @@ function encodeJoystick(w: ByteWriter, t: JoystickTag): void {
   for (const a of t.axes) w.i8(a, 'axes');
   const count = t.buttons.length;
   w.u8(count, 'buttons.length');
+  // Byte j (from the first) holds buttons 8 x (byteCount - 1 - j) + 1 and up.
   const byteCount = (count + 7) >> 3;
-  const bytes = new Uint8Array(byteCount);
-  for (let b = 0; b < count; b++) if (t.buttons[b]) bytes[byteCount - 1 - (b >> 3)] |= 1 << (b & 7);
-  w.bytes(bytes);
+  for (let j = 0; j < byteCount; j++) {
+    const first = 8 * (byteCount - 1 - j);
+    let byte = 0;
+    for (let k = 0; k < 8 && first + k < count; k++) if (t.buttons[first + k]) byte |= 1 << k;
+    w.u8(byte);
+  }
   w.u8(t.povs.length, 'povs.length');
   for (const p of t.povs) w.i16(p, 'povs');
 }

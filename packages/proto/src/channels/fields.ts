@@ -7,11 +7,6 @@ import type { ByteWriter } from '../wire/byte-writer.js';
 const modes: readonly Mode[] = ['teleop', 'test', 'autonomous'];
 const modeBits: Record<Mode, number> = { teleop: 0, test: 1, autonomous: 2 };
 
-export function decodeMode(r: ByteReader, byte: number, at: number): Mode {
-  const mode = modes[byte & 0x03];
-  if (mode === undefined) r.fail('mode bits are 3 (only 0 teleop, 1 test, 2 autonomous exist)', at);
-  return mode;
-}
 export function encodeMode(mode: Mode): number {
   const bits = modeBits[mode];
   if (bits === undefined) throw new RangeError(`mode: '${mode}' is not teleop, test or autonomous`);
@@ -19,8 +14,8 @@ export function encodeMode(mode: Mode): number {
 }
 
 /**
- * A flag byte as named booleans plus `mode` in bits 0x03; set bits with no name are kept in
- * `reservedBits`. One table per byte layout, as DESIGN asks.
+ * A flag byte as named booleans; set bits with no name are kept in `reservedBits`. One table per
+ * byte layout, as DESIGN asks. Decoding copies one of 256 precomputed objects (fast, same shape).
  */
 export interface FlagLayout<K extends string> {
   decode(r: ByteReader): Record<K, boolean> & ReservedBits;
@@ -30,14 +25,14 @@ export function defineFlags<K extends string>(masks: Record<K, number>): FlagLay
   const names = Object.keys(masks) as K[];
   let named = 0;
   for (const k of names) named |= masks[k];
+  const byByte = Array.from({ length: 256 }, (_, byte) => {
+    const out = {} as Record<K, boolean> & ReservedBits;
+    for (const k of names) (out as Record<K, boolean>)[k] = (byte & masks[k]) !== 0;
+    if ((byte & ~named) !== 0) out.reservedBits = byte & ~named;
+    return out;
+  });
   return {
-    decode(r) {
-      const byte = r.u8();
-      const out = {} as Record<K, boolean> & ReservedBits;
-      for (const k of names) (out as Record<K, boolean>)[k] = (byte & masks[k]) !== 0;
-      if ((byte & ~named) !== 0) out.reservedBits = byte & ~named;
-      return out;
-    },
+    decode: (r) => ({ ...byByte[r.u8()] }),
     encode(w, value, field) {
       let byte = value.reservedBits ?? 0;
       if ((byte & named) !== 0) throw new RangeError(`${field}.reservedBits overlaps named bits`);
@@ -56,15 +51,22 @@ export function defineModeFlags<K extends string>(masks: Record<K, number>): Mod
   const names = Object.keys(masks) as K[];
   let named = 0x03;
   for (const k of names) named |= masks[k];
+  type Value = Record<K, boolean> & ReservedBits & { mode: Mode };
+  const byByte = Array.from({ length: 256 }, (_, byte): Value | undefined => {
+    const mode = modes[byte & 0x03];
+    if (mode === undefined) return undefined;
+    const out = {} as Value;
+    for (const k of names) (out as Record<K, boolean>)[k] = (byte & masks[k]) !== 0;
+    out.mode = mode;
+    if ((byte & ~named) !== 0) out.reservedBits = byte & ~named;
+    return out;
+  });
   return {
     decode(r) {
       const at = r.offset;
-      const byte = r.u8();
-      const out = {} as Record<K, boolean> & ReservedBits & { mode: Mode };
-      for (const k of names) (out as Record<K, boolean>)[k] = (byte & masks[k]) !== 0;
-      out.mode = decodeMode(r, byte, at);
-      if ((byte & ~named) !== 0) out.reservedBits = byte & ~named;
-      return out;
+      const value = byByte[r.u8()];
+      if (value !== undefined) return { ...value };
+      return r.fail('mode bits are 3 (only 0 teleop, 1 test, 2 autonomous exist)', at);
     },
     encode(w, value, field) {
       let byte = value.reservedBits ?? 0;

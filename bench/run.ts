@@ -1,0 +1,14 @@
+// npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
+import { runCodecBench } from './codec.js';
+
+const benches: Record<string, () => void | Promise<void>> = {
+  codec: runCodecBench,
+};
+
+const filter = process.argv[2] ?? '';
+console.log(`# frc-sim benchmarks (node ${process.version}, ${process.platform}/${process.arch})`);
+for (const [name, run] of Object.entries(benches)) {
+  if (!name.includes(filter)) continue;
+  console.log(`\n# ${name}`);
+  await run();
+}

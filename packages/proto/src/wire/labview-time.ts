@@ -12,9 +12,11 @@ export function labviewToUnixMs(time: LabviewTime): number {
 
 /** ISO 8601 UTC with microseconds, e.g. 2022-02-26T02:25:39.855001Z. */
 export function labviewToIso(time: LabviewTime): string {
-  const micros = Number((BigInt(time.fraction) * 1_000_000n) >> 64n);
-  const base = new Date((time.seconds - LABVIEW_EPOCH_OFFSET_SECONDS) * 1000).toISOString();
-  return `${base.slice(0, 19)}.${String(micros).padStart(6, '0')}Z`;
+  // Rounded to the nearest microsecond, carrying into the seconds.
+  const micros = Number((BigInt(time.fraction) * 1_000_000n + (1n << 63n)) >> 64n);
+  const seconds = time.seconds + Math.floor(micros / 1_000_000);
+  const base = new Date((seconds - LABVIEW_EPOCH_OFFSET_SECONDS) * 1000).toISOString();
+  return `${base.slice(0, 19)}.${String(micros % 1_000_000).padStart(6, '0')}Z`;
 }
 
 /** LabVIEW time of Unix milliseconds. */

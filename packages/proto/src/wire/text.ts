@@ -41,3 +41,20 @@ export function decodeLogText(bytes: Uint8Array): { text: string; utf8: boolean 
     return { text: windows1252.decode(bytes), utf8: false };
   }
 }
+
+/** Windows-1252 bytes of text (the inverse of the decoder above, built from it). */
+let to1252: Map<number, number> | null = null;
+export function encodeWindows1252(text: string): Uint8Array {
+  if (to1252 === null) {
+    to1252 = new Map();
+    const all = windows1252.decode(Uint8Array.from({ length: 256 }, (_, i) => i));
+    for (let i = 0; i < all.length; i++) to1252.set(all.charCodeAt(i), i);
+  }
+  const out = new Uint8Array(text.length);
+  for (let i = 0; i < text.length; i++) {
+    const byte = to1252.get(text.charCodeAt(i));
+    if (byte === undefined) throw new RangeError(`text: '${text[i]}' has no Windows-1252 byte`);
+    out[i] = byte;
+  }
+  return out;
+}

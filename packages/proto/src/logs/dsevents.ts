@@ -1,0 +1,275 @@
+// .dsevents reader and writer (WIRE-NOTES ".dslog / .dsevents"; frcture 1.6.2 is a TODO).
+// After the 20-byte header, records: i64 LabVIEW seconds, u64 fraction, i32 text length, text.
+// A record holds several messages, newest first: `<TagVersion>1 <time> T <message> M ` or, for
+// errors and warnings, `... <count> C <flags> F <Code> X <details> D <location> L <stack> S `;
+// DS lines (`Info ...`, `FMS Connected: ...`) come untagged before them.
+import { DecodeError } from '../decode-error.js';
+import type { LabviewTime } from '../types.js';
+import { ByteWriter } from '../wire/byte-writer.js';
+import { labviewToUnixMs } from '../wire/labview-time.js';
+import { decodeLogText, encodeWindows1252 } from '../wire/text.js';
+import { HEADER_BYTES, type LogHeader, readLogHeader, writeLogHeader } from './log-header.js';
+import type { LogProblem } from './dslog.js';
+
+export const DSEVENTS = 'dsevents';
+export const DSEVENTS_VERSIONS = [3, 4] as const;
+const RECORD_HEADER_BYTES = 20;
+/** A record longer than this is corruption (the longest real one is 21,721 bytes). */
+export const MAX_RECORD_BYTES = 1 << 20;
+
+export type DseventsKind = 'message' | 'warning' | 'error' | 'info';
+
+export interface DseventsMessage {
+  kind: DseventsKind;
+  /** The robot's display time string (`04.803`), not the record time; absent on DS lines. */
+  displayTime?: string;
+  /** The text: the message, an error's details, or the DS line. */
+  message: string;
+  count?: number;
+  flags?: number;
+  code?: number;
+  details?: string;
+  location?: string;
+  stack?: string;
+  /** Tag versions other than 1 are kept so the text formats back exactly. */
+  tagVersion?: string;
+}
+
+export interface DseventsRecord {
+  time: LabviewTime;
+  unixMs: number;
+  /** Seconds since the file's header time. */
+  offsetSeconds: number;
+  /** Messages oldest first (the file stores them newest first). */
+  messages: DseventsMessage[];
+  /** The record's text exactly as stored. */
+  text: string;
+  /** Set when the text was not UTF-8 and was read as Windows-1252. */
+  encoding?: 'windows-1252';
+}
+
+/** Match metadata from the FMS lines of a log recorded on a field. */
+export interface DseventsMatch {
+  matchType: string;
+  matchNumber: number;
+  replay: number;
+  fieldTime?: string;
+  eventName?: string;
+}
+
+export interface Dsevents extends LogHeader {
+  records: DseventsRecord[];
+  match?: DseventsMatch;
+  problems: LogProblem[];
+  trailingBytes: number;
+}
+
+const TAGS = /<(TagVersion|time|message|count|flags|Code|details|location|stack)>/g;
+const DS_LINE = /(?:^| )(?=(?:Info|FMS Connected:|FMS Event Name:|Warning|ERROR) )/g;
+
+/** Strips the one separating space on each side of a tagged value. */
+function value(raw: string, leading: boolean): string {
+  let v = raw;
+  if (leading && v.startsWith(' ')) v = v.slice(1);
+  if (v.endsWith(' ')) v = v.slice(0, -1);
+  return v;
+}
+
+function parseTagged(segment: string): DseventsMessage {
+  const fields: Record<string, string> = {};
+  const marks = [...segment.matchAll(TAGS)];
+  marks.forEach((m, i) => {
+    const from = (m.index as number) + m[0].length;
+    const to = i + 1 < marks.length ? (marks[i + 1].index as number) : segment.length;
+    // Every value but the stack is followed by one space; the stack runs to the next message.
+    const raw = segment.slice(from, to);
+    fields[m[1]] = m[1] === 'stack' ? (raw.startsWith(' ') ? raw.slice(1) : raw) : value(raw, m[1] !== 'TagVersion');
+  });
+  const hasError = fields.count !== undefined || fields.flags !== undefined || fields.Code !== undefined;
+  const flags = fields.flags !== undefined ? Number(fields.flags) : undefined;
+  const msg: DseventsMessage = {
+    kind: hasError ? ((flags ?? 0) & 1 ? 'error' : 'warning') : 'message',
+    message: fields.message ?? fields.details ?? '',
+  };
+  if (fields.TagVersion !== '1') msg.tagVersion = fields.TagVersion;
+  if (fields.time !== undefined) msg.displayTime = fields.time;
+  if (hasError) {
+    msg.count = Number(fields.count);
+    msg.flags = flags;
+    msg.code = Number(fields.Code);
+    msg.details = fields.details ?? '';
+    msg.location = fields.location ?? '';
+    msg.stack = fields.stack ?? '';
+  }
+  return msg;
+}
+
+/** Splits a record's text into messages, oldest first. */
+export function parseRecordText(text: string): DseventsMessage[] {
+  const first = text.indexOf('<TagVersion>');
+  const untagged = first < 0 ? text : text.slice(0, first);
+  const newestFirst: DseventsMessage[] = [];
+  if (untagged.length > 0) {
+    const starts = [...untagged.matchAll(DS_LINE)].map((m) => (m.index === 0 && !untagged.startsWith(' ') ? 0 : (m.index as number) + 1));
+    if (starts[0] !== 0) starts.unshift(0);
+    starts.forEach((s, i) => {
+      const end = i + 1 < starts.length ? starts[i + 1] : untagged.length;
+      newestFirst.push({ kind: 'info', message: value(untagged.slice(s, end), false) });
+    });
+  }
+  if (first >= 0) {
+    const segments = text.slice(first).split('<TagVersion>').slice(1);
+    for (const segment of segments) newestFirst.push(parseTagged(`<TagVersion>${segment}`));
+  }
+  return newestFirst.reverse();
+}
+
+/** A record's text from its messages (oldest first): the inverse of parseRecordText. */
+export function formatRecordText(messages: readonly DseventsMessage[]): string {
+  let out = '';
+  for (let i = messages.length - 1; i >= 0; i--) {
+    const m = messages[i];
+    if (m.kind === 'info') {
+      out += `${m.message} `;
+      continue;
+    }
+    out += `<TagVersion>${m.tagVersion ?? '1'} `;
+    if (m.displayTime !== undefined) out += `<time> ${m.displayTime} `;
+    if (m.kind === 'message') {
+      out += `<message> ${m.message} `;
+    } else {
+      out += `<count> ${m.count ?? 1} <flags> ${m.flags ?? (m.kind === 'error' ? 1 : 0)} <Code> ${m.code ?? 0} `;
+      out += `<details> ${m.details ?? m.message} <location> ${m.location ?? ''} <stack> ${m.stack ?? ''}`;
+    }
+  }
+  return out;
+}
+
+const FMS_CONNECTED = /FMS Connected:\s*(.+?)\s*-\s*(\d+):(\d+)(?:,\s*Field Time:\s*(.+?))?\s*$/;
+const FMS_EVENT = /FMS Event Name:\s*(.+?)\s*$/;
+
+/** Match metadata from FMS lines, if the log was recorded on a field. */
+export function findMatch(records: readonly DseventsRecord[]): DseventsMatch | undefined {
+  let match: DseventsMatch | undefined;
+  let eventName: string | undefined;
+  for (const r of records) {
+    for (const m of r.messages) {
+      const connected = FMS_CONNECTED.exec(m.message);
+      if (connected && !match) {
+        match = { matchType: connected[1], matchNumber: Number(connected[2]), replay: Number(connected[3]) };
+        if (connected[4]) match.fieldTime = connected[4];
+      }
+      const event = FMS_EVENT.exec(m.message);
+      if (event && !eventName) eventName = event[1];
+    }
+  }
+  if (match && eventName) match.eventName = eventName;
+  return match;
+}
+
+interface Scan {
+  records: DseventsRecord[];
+  end: number;
+  problem?: LogProblem;
+}
+
+function scanRecords(bytes: Uint8Array, at: number, start: LabviewTime, base: number): Scan {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const startMs = labviewToUnixMs(start);
+  const records: DseventsRecord[] = [];
+  while (bytes.length - at >= RECORD_HEADER_BYTES) {
+    const length = view.getInt32(at + 16);
+    if (length < 0 || length > MAX_RECORD_BYTES) {
+      return { records, end: at, problem: { offset: base + at + 16, reason: `record ${records.length}: text length ${length} is corrupt` } };
+    }
+    if (bytes.length - at - RECORD_HEADER_BYTES < length) break;
+    const seconds = Number(view.getBigInt64(at));
+    if (!Number.isSafeInteger(seconds)) {
+      return { records, end: at, problem: { offset: base + at, reason: `record ${records.length}: time is corrupt` } };
+    }
+    const time = { seconds, fraction: view.getBigUint64(at + 8).toString() };
+    const { text, utf8 } = decodeLogText(bytes.subarray(at + RECORD_HEADER_BYTES, at + RECORD_HEADER_BYTES + length));
+    const unixMs = labviewToUnixMs(time);
+    const record: DseventsRecord = { time, unixMs, offsetSeconds: (unixMs - startMs) / 1000, messages: parseRecordText(text), text };
+    if (!utf8) record.encoding = 'windows-1252';
+    records.push(record);
+    at += RECORD_HEADER_BYTES + length;
+  }
+  return { records, end: at };
+}
+
+/** Reads a whole .dsevents; damage after the header is reported with every whole record before it. */
+export function readDsevents(bytes: Uint8Array): Dsevents {
+  const header = readLogHeader(bytes, DSEVENTS, DSEVENTS_VERSIONS);
+  const scan = scanRecords(bytes, HEADER_BYTES, header.start, 0);
+  const problems = scan.problem ? [scan.problem] : [];
+  const trailingBytes = bytes.length - scan.end;
+  if (!scan.problem && trailingBytes > 0) problems.push({ offset: scan.end, reason: `last ${trailingBytes} bytes are a partial record` });
+  const log: Dsevents = { ...header, records: scan.records, problems, trailingBytes };
+  const match = findMatch(scan.records);
+  if (match) log.match = match;
+  return log;
+}
+
+/** Follows a .dsevents still being written: push bytes, get the new whole records. */
+export class DseventsFollower {
+  header: LogHeader | null = null;
+  count = 0;
+  problem: LogProblem | null = null;
+  private buffer = new Uint8Array(0);
+  private bufferOffset = 0;
+
+  push(chunk: Uint8Array): DseventsRecord[] {
+    if (this.problem) throw new DecodeError(DSEVENTS, this.problem.offset, this.problem.reason);
+    const joined = new Uint8Array(this.buffer.length + chunk.length);
+    joined.set(this.buffer);
+    joined.set(chunk, this.buffer.length);
+    this.buffer = joined;
+    let at = 0;
+    if (this.header === null) {
+      if (this.buffer.length < HEADER_BYTES) return [];
+      this.header = readLogHeader(this.buffer, DSEVENTS, DSEVENTS_VERSIONS);
+      at = HEADER_BYTES;
+    }
+    const scan = scanRecords(this.buffer, at, this.header.start, this.bufferOffset);
+    if (scan.problem) this.problem = scan.problem;
+    this.count += scan.records.length;
+    this.bufferOffset += scan.end;
+    this.buffer = this.buffer.slice(scan.end);
+    return scan.records;
+  }
+
+  get pendingBytes(): number {
+    return this.buffer.length;
+  }
+}
+
+/** One record's bytes: its time and text (`text` if given, else formatted from `messages`). */
+export function encodeDseventsRecord(record: Pick<DseventsRecord, 'time' | 'messages'> & Partial<Pick<DseventsRecord, 'text' | 'encoding'>>): Uint8Array {
+  const text = record.text ?? formatRecordText(record.messages);
+  const body = record.encoding === 'windows-1252' ? encodeWindows1252(text) : new TextEncoder().encode(text);
+  const w = new ByteWriter(RECORD_HEADER_BYTES + body.length);
+  w.i64(record.time.seconds, 'time.seconds');
+  w.u64(BigInt(record.time.fraction), 'time.fraction');
+  w.i32(body.length, 'text length');
+  w.bytes(body);
+  return w.finish();
+}
+
+export function encodeDseventsHeader(start: LabviewTime, version: 3 | 4 = 4): Uint8Array {
+  const w = new ByteWriter(HEADER_BYTES);
+  writeLogHeader(w, version, start);
+  return w.finish();
+}
+
+/** A whole .dsevents file. */
+export function writeDsevents(log: { start: LabviewTime; version?: number; records: readonly Parameters<typeof encodeDseventsRecord>[0][] }): Uint8Array {
+  const parts = [encodeDseventsHeader(log.start, (log.version ?? 4) as 3 | 4), ...log.records.map(encodeDseventsRecord)];
+  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
+  let o = 0;
+  for (const p of parts) {
+    out.set(p, o);
+    o += p.length;
+  }
+  return out;
+}

@@ -1,0 +1,271 @@
+// .dslog reader: a columnar result (one typed array per field), whole files or live chunks
+// (WIRE-NOTES ".dslog / .dsevents"; frcture 1.6.1 is wrong on trip time, status and the blocks).
+//
+// Entry: trip u8 x 0.5 ms, lost i8 x 4 %, battery u16 / 256 V (0xFFFF = no data), CPU u8 x 0.5 %,
+// status u8 (active-low), CAN u8 x 0.5 %, Wi-Fi u8 x 0.5 dB, bandwidth u16 / 256 Mb/s; then
+// v3: a 25-byte CTRE block; v4: i32 length L and L bytes (0 none, 25 CTRE PDP, 33 REV PDH).
+import { DecodeError } from '../decode-error.js';
+import { CTRE_CURRENT_BYTES, REV_CHANNELS, readCtreCurrents, readRevCurrents } from '../wire/pdp-packing.js';
+import { HEADER_BYTES, type LogHeader, readLogHeader } from './log-header.js';
+
+export const DSLOG = 'dslog';
+export const DSLOG_VERSIONS = [3, 4] as const;
+export const ENTRY_SECONDS = 0.02;
+const FIXED_BYTES = 10;
+export const CTRE_BLOCK_BYTES = 25;
+export const REV_BLOCK_BYTES = 33;
+/** A block length beyond this is corruption, not a new device (WIRE-NOTES: 0, 25 or 33). */
+export const MAX_BLOCK_BYTES = 4096;
+
+/** Power-distribution type per entry. */
+export const PdType = { none: 0, ctre: 1, rev: 2, unknown: 3 } as const;
+export type PdTypeName = keyof typeof PdType;
+export const pdTypeNames: readonly PdTypeName[] = ['none', 'ctre', 'rev', 'unknown'];
+
+/** Status bits; the byte is active-low: a 0 bit means true (WIRE-NOTES). */
+export const dslogStatusBits = {
+  brownout: 0x80,
+  watchdog: 0x40,
+  dsTeleop: 0x20,
+  dsAuto: 0x10,
+  dsDisabled: 0x08,
+  robotTeleop: 0x04,
+  robotAuto: 0x02,
+  robotDisabled: 0x01,
+} as const;
+export type DslogStatusFlag = keyof typeof dslogStatusBits;
+const statusFlags = Object.keys(dslogStatusBits) as DslogStatusFlag[];
+
+/** Something wrong in the file, with the byte offset where it starts. */
+export interface LogProblem {
+  offset: number;
+  reason: string;
+}
+
+/** Columns of n entries; entry i is at start + i x 20 ms. */
+export interface DslogColumns {
+  count: number;
+  /** Index of the first entry of these columns in the file (non-zero for live batches). */
+  firstIndex: number;
+  /** Seconds since the header time: (firstIndex + i) x 0.02, computed, not accumulated. */
+  time: Float64Array;
+  tripMs: Float32Array;
+  /** Lost packets as written: int8, x 4 = percent. */
+  lostRaw: Int8Array;
+  /** Lost packets, percent, clamped to 0-100. */
+  lostPercent: Float32Array;
+  /** Battery volts; NaN where the DS had no data (0xFFFF). */
+  battery: Float32Array;
+  cpuPercent: Float32Array;
+  canPercent: Float32Array;
+  wifiDb: Float32Array;
+  bandwidthMbps: Float32Array;
+  /** The status byte as written (active-low). */
+  status: Uint8Array;
+  /** One 0/1 array per status flag, already inverted (1 = true). */
+  flags: Record<DslogStatusFlag, Uint8Array>;
+  /** PdType per entry. */
+  pdType: Uint8Array;
+  pdCanId: Uint8Array;
+  /** 24 channels of amps; CTRE entries fill 0-15 (16-23 NaN); NaN where there is no block. */
+  currents: Float32Array[];
+  /** CTRE bus voltage, volts (NaN unless CTRE). */
+  pdVoltage: Float32Array;
+  /** CTRE temperature, degrees C (NaN unless CTRE). */
+  pdTemperature: Float32Array;
+  /** CTRE resistance byte (255 = not measured). */
+  pdResistance: Uint8Array;
+  /** REV: the stream's flag bits (bits 0-15) and the brownout flag byte (bits 16-23); CTRE: padding bits. */
+  pdFlags: Uint32Array;
+  /** Blocks of unknown length, kept whole so the file can be written back exactly. */
+  unknownBlocks: Map<number, Uint8Array>;
+}
+
+export interface Dslog extends LogHeader, DslogColumns {
+  /** Whole entries decoded; anything after the first damage is reported, not guessed. */
+  problems: LogProblem[];
+  /** Bytes after the last whole entry (a half-written entry of a live log, or damage). */
+  trailingBytes: number;
+}
+
+/** Walks entry boundaries from `at`: how many whole entries, where they end, and why it stopped. */
+export function scanDslogEntries(
+  bytes: Uint8Array,
+  at: number,
+  version: number,
+  base = 0,
+): { count: number; end: number; problem?: LogProblem; unknown: LogProblem[] } {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  let count = 0;
+  const unknown: LogProblem[] = [];
+  while (true) {
+    if (version === 3) {
+      if (bytes.length - at < FIXED_BYTES + CTRE_BLOCK_BYTES) break;
+      at += FIXED_BYTES + CTRE_BLOCK_BYTES;
+      count++;
+      continue;
+    }
+    if (bytes.length - at < FIXED_BYTES + 4) break;
+    const length = view.getInt32(at + FIXED_BYTES);
+    if (length < 0 || length > MAX_BLOCK_BYTES) {
+      return {
+        count,
+        end: at,
+        unknown,
+        problem: { offset: base + at + FIXED_BYTES, reason: `entry ${count}: power-distribution block length ${length} is corrupt` },
+      };
+    }
+    if (bytes.length - at < FIXED_BYTES + 4 + length) break;
+    if (length !== 0 && length !== CTRE_BLOCK_BYTES && length !== REV_BLOCK_BYTES) {
+      // Skipped, never misaligned (WIRE-NOTES), and kept whole for the writer.
+      unknown.push({ offset: base + at + FIXED_BYTES, reason: `entry ${count}: unknown power-distribution block length ${length}, skipped` });
+    }
+    at += FIXED_BYTES + 4 + length;
+    count++;
+  }
+  return { count, end: at, unknown };
+}
+
+function allocate(count: number, firstIndex: number): DslogColumns {
+  const f32 = () => new Float32Array(count);
+  const flags = {} as Record<DslogStatusFlag, Uint8Array>;
+  for (const k of statusFlags) flags[k] = new Uint8Array(count);
+  const time = new Float64Array(count);
+  for (let i = 0; i < count; i++) time[i] = (firstIndex + i) * ENTRY_SECONDS;
+  return {
+    count,
+    firstIndex,
+    time,
+    tripMs: f32(),
+    lostRaw: new Int8Array(count),
+    lostPercent: f32(),
+    battery: f32(),
+    cpuPercent: f32(),
+    canPercent: f32(),
+    wifiDb: f32(),
+    bandwidthMbps: f32(),
+    status: new Uint8Array(count),
+    flags,
+    pdType: new Uint8Array(count),
+    pdCanId: new Uint8Array(count),
+    currents: Array.from({ length: REV_CHANNELS }, () => new Float32Array(count).fill(Number.NaN)),
+    pdVoltage: f32().fill(Number.NaN),
+    pdTemperature: f32().fill(Number.NaN),
+    pdResistance: new Uint8Array(count),
+    pdFlags: new Uint32Array(count),
+    unknownBlocks: new Map(),
+  };
+}
+
+const scratch = new Float64Array(REV_CHANNELS);
+
+/** Decodes `count` entries starting at `at` (already scanned) into fresh columns. */
+export function decodeDslogEntries(bytes: Uint8Array, at: number, count: number, version: number, firstIndex: number): DslogColumns {
+  const c = allocate(count, firstIndex);
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const { tripMs, lostRaw, lostPercent, battery, cpuPercent, canPercent, wifiDb, bandwidthMbps, status, pdType, pdCanId, currents } = c;
+  const flagArrays = statusFlags.map((k) => c.flags[k]);
+  const flagMasks = statusFlags.map((k) => dslogStatusBits[k]);
+  for (let i = 0; i < count; i++) {
+    tripMs[i] = bytes[at] * 0.5;
+    const lost = view.getInt8(at + 1);
+    lostRaw[i] = lost;
+    lostPercent[i] = lost < 0 ? 0 : lost > 25 ? 100 : lost * 4;
+    const volts = view.getUint16(at + 2);
+    battery[i] = volts === 0xffff ? Number.NaN : volts / 256;
+    cpuPercent[i] = bytes[at + 4] * 0.5;
+    const s = bytes[at + 5];
+    status[i] = s;
+    for (let f = 0; f < 8; f++) flagArrays[f][i] = (s & flagMasks[f]) === 0 ? 1 : 0;
+    canPercent[i] = bytes[at + 6] * 0.5;
+    wifiDb[i] = bytes[at + 7] * 0.5;
+    bandwidthMbps[i] = view.getUint16(at + 8) / 256;
+    let block = at + FIXED_BYTES;
+    let length = CTRE_BLOCK_BYTES;
+    if (version !== 3) {
+      length = view.getInt32(block);
+      block += 4;
+    }
+    if (length === CTRE_BLOCK_BYTES) {
+      pdType[i] = PdType.ctre;
+      pdCanId[i] = bytes[block];
+      c.pdFlags[i] = readCtreCurrents(bytes, block + 1, scratch);
+      for (let ch = 0; ch < 16; ch++) currents[ch][i] = scratch[ch];
+      const tail = block + 1 + CTRE_CURRENT_BYTES;
+      c.pdResistance[i] = bytes[tail];
+      c.pdVoltage[i] = 0.05 * bytes[tail + 1] + 4;
+      c.pdTemperature[i] = 1.0325 * bytes[tail + 2] - 67.856;
+    } else if (length === REV_BLOCK_BYTES) {
+      pdType[i] = PdType.rev;
+      pdCanId[i] = bytes[block];
+      c.pdFlags[i] = readRevCurrents(bytes, block + 1, scratch) | (bytes[block + 32] << 16);
+      for (let ch = 0; ch < REV_CHANNELS; ch++) currents[ch][i] = scratch[ch];
+    } else if (length !== 0) {
+      pdType[i] = PdType.unknown;
+      c.unknownBlocks.set(firstIndex + i, bytes.slice(block, block + length));
+    }
+    at = block + length;
+  }
+  return c;
+}
+
+/** Reads a whole .dslog. Throws only for a file whose header cannot be read; damage later on is
+ * reported in `problems` with every whole entry before it. */
+export function readDslog(bytes: Uint8Array): Dslog {
+  const header = readLogHeader(bytes, DSLOG, DSLOG_VERSIONS);
+  const scan = scanDslogEntries(bytes, HEADER_BYTES, header.version);
+  const columns = decodeDslogEntries(bytes, HEADER_BYTES, scan.count, header.version, 0);
+  const problems: LogProblem[] = [...scan.unknown];
+  if (scan.problem) problems.push(scan.problem);
+  const trailingBytes = bytes.length - scan.end;
+  if (!scan.problem && trailingBytes > 0) {
+    problems.push({ offset: scan.end, reason: `last ${trailingBytes} bytes are a partial entry` });
+  }
+  return { ...header, ...columns, problems, trailingBytes };
+}
+
+/**
+ * Follows a .dslog that is still being written: push the bytes as they arrive and get the new
+ * whole entries; a half-written last entry waits for more bytes.
+ */
+export class DslogFollower {
+  header: LogHeader | null = null;
+  /** Entries returned so far. */
+  count = 0;
+  problem: LogProblem | null = null;
+  private buffer = new Uint8Array(0);
+  /** File offset of buffer[0]. */
+  private bufferOffset = 0;
+
+  /** Adds bytes; returns the new whole entries (count 0 when none are complete yet). */
+  push(chunk: Uint8Array): DslogColumns {
+    if (this.problem) throw new DecodeError(DSLOG, this.problem.offset, this.problem.reason);
+    const joined = new Uint8Array(this.buffer.length + chunk.length);
+    joined.set(this.buffer);
+    joined.set(chunk, this.buffer.length);
+    this.buffer = joined;
+    let at = 0;
+    if (this.header === null) {
+      if (this.buffer.length < HEADER_BYTES) return allocate(0, 0);
+      this.header = readLogHeader(this.buffer, DSLOG, DSLOG_VERSIONS);
+      at = HEADER_BYTES;
+    }
+    const scan = scanDslogEntries(this.buffer, at, this.header.version, this.bufferOffset);
+    const columns = decodeDslogEntries(this.buffer, at, scan.count, this.header.version, this.count);
+    this.count += scan.count;
+    if (scan.problem) this.problem = scan.problem;
+    this.bufferOffset += scan.end;
+    this.buffer = this.buffer.slice(scan.end);
+    return columns;
+  }
+
+  /** Bytes waiting for the rest of an entry. */
+  get pendingBytes(): number {
+    return this.buffer.length;
+  }
+}
+
+/** Is the status flag set (true) in a raw status byte? Active-low. */
+export function dslogFlag(status: number, flag: DslogStatusFlag): boolean {
+  return (status & dslogStatusBits[flag]) === 0;
+}

@@ -58,3 +58,46 @@ export {
   unixMsToLabview,
 } from './wire/labview-time.js';
 export { teamToRobotAddress } from './team-address.js';
+
+export {
+  readDslog,
+  scanDslogEntries,
+  decodeDslogEntries,
+  DslogFollower,
+  dslogFlag,
+  dslogStatusBits,
+  PdType,
+  pdTypeNames,
+  ENTRY_SECONDS,
+  type Dslog,
+  type DslogColumns,
+  type DslogStatusFlag,
+  type LogProblem,
+  type PdTypeName,
+} from './logs/dslog.js';
+export {
+  writeDslog,
+  writeDslogEntry,
+  encodeDslogEntry,
+  encodeDslogHeader,
+  dslogEntryAt,
+  dslogStatusByte,
+  type DslogEntry,
+  type DslogPd,
+} from './logs/dslog-writer.js';
+export {
+  readDsevents,
+  DseventsFollower,
+  parseRecordText,
+  formatRecordText,
+  findMatch,
+  encodeDseventsRecord,
+  encodeDseventsHeader,
+  writeDsevents,
+  type Dsevents,
+  type DseventsRecord,
+  type DseventsMessage,
+  type DseventsKind,
+  type DseventsMatch,
+} from './logs/dsevents.js';
+export type { LogHeader } from './logs/log-header.js';

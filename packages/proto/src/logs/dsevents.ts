@@ -124,15 +124,16 @@ export function parseRecordText(text: string): DseventsMessage[] {
   return newestFirst.reverse();
 }
 
-/** A record's text from its messages (oldest first): the inverse of parseRecordText. */
+/**
+ * A record's text from its messages (oldest first): the inverse of parseRecordText. DS lines go
+ * first, untagged, as the DS writes them; then the tagged messages, newest first.
+ */
 export function formatRecordText(messages: readonly DseventsMessage[]): string {
   let out = '';
+  for (let i = messages.length - 1; i >= 0; i--) if (messages[i].kind === 'info') out += `${messages[i].message} `;
   for (let i = messages.length - 1; i >= 0; i--) {
     const m = messages[i];
-    if (m.kind === 'info') {
-      out += `${m.message} `;
-      continue;
-    }
+    if (m.kind === 'info') continue;
     out += `<TagVersion>${m.tagVersion ?? '1'} `;
     if (m.displayTime !== undefined) out += `<time> ${m.displayTime} `;
     if (m.kind === 'message') {

@@ -7,7 +7,7 @@ import { repoRoot } from '../test-support/fixtures.js';
 
 const bin = join(repoRoot, 'packages/proto/dist/node/cli.js');
 function run(args: string[], input?: string) {
-  const r = spawnSync(process.execPath, [bin, ...args], { input, encoding: 'utf8', timeout: 20_000 });
+  const r = spawnSync(process.execPath, [bin, ...args], { input, encoding: 'utf8', timeout: 20_000, maxBuffer: 64 * 2 ** 20 });
   return { code: r.status, out: r.stdout, err: r.stderr };
 }
 
@@ -57,5 +57,41 @@ describe('frc-proto', () => {
     const r = run(['decode', 'ds-to-rio', '00 01']);
     expect(r.code).toBe(1);
     expect(r.err.trim()).toBe('frc-proto: ds-to-rio at byte 2: need 1 bytes, 0 left');
+  });
+});
+
+describe('frc-proto log commands', () => {
+  const logs = join(repoRoot, '..', 'shared', 'fixtures', 'real-logs');
+  it('lists a folder of logs with start, duration and whether a robot was connected', () => {
+    const r = run(['logs', logs, '--json']);
+    expect(r.code).toBe(0);
+    const rows = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    expect(rows.map((x) => [x.name, x.start, x.seconds, x.robot])).toEqual([
+      ['2022_02_25 21_25_39 Fri', '2022-02-26T02:25:39.855001Z', 254.76, true],
+      ['2022_02_27 15_17_59 Sun', '2022-02-27T21:17:59.100167Z', 99.96, true],
+      ['2022_02_28 21_49_43 Mon', '2022-03-01T03:49:43.640378Z', 4.4, false],
+      ['2022_03_19 12_55_56 Sat', '2022-03-19T16:55:56.783346Z', 268.6, true],
+    ]);
+  });
+
+  it('prints a .dslog as CSV and JSON lines with exact values', () => {
+    const file = join(logs, '2022_02_25 21_25_39 Fri.dslog');
+    const csv = run(['dslog', file, '--csv']).out.trim().split('\n');
+    expect(csv).toHaveLength(12738 + 1);
+    const header = csv[0].split(',');
+    const first = Object.fromEntries(csv[1].split(',').map((v, i) => [header[i], v]));
+    expect(first).toMatchObject({ tripMs: '17.5', battery: '12.0859375', cpuPercent: '62.5', dsDisabled: '1', pdType: 'ctre', current0: '1.5', pdVoltage: '12.2' });
+    const json = run(['dslog', file]).out.trim().split('\n');
+    expect(JSON.parse(json[0])).toEqual({ version: 4, start: '2022-02-26T02:25:39.855001Z', entries: 12738, problems: [] });
+  });
+
+  it('prints a .dsevents one message per line, and a missing file is one line and exit 1', () => {
+    const r = run(['dsevents', join(logs, '2022_02_25 21_25_39 Fri.dsevents')]);
+    const lines = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    expect(lines[0]).toMatchObject({ records: 552, match: null });
+    expect(lines[1]).toMatchObject({ record: 0, kind: 'message', displayTime: '04.803', message: '********** Robot program starting **********' });
+    const missing = run(['dslog', 'no-such.dslog']);
+    expect(missing.code).toBe(1);
+    expect(missing.err.trim()).toBe('frc-proto: no such file: no-such.dslog');
   });
 });

@@ -8,6 +8,7 @@ import { formatUsageReport, parseUsageReport } from '../usage-report.js';
 import { FrameSplitter } from '../wire/frame-splitter.js';
 import { fromHex, toHex } from '../wire/hex.js';
 import { runDemo } from './demo.js';
+import { logCommands, runLogCommand } from './log-commands.js';
 
 const help = `frc-proto: the FRC Driver Station protocol codec on the command line
 
@@ -121,6 +122,10 @@ export async function main(argv: string[], out: Out = (l) => process.stdout.writ
     if (command === 'demo') {
       runDemo(out);
       return 0;
+    }
+    if ((logCommands as readonly string[]).includes(command)) {
+      if (rest.length === 0) throw new UsageError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+      return await runLogCommand(command, rest, out);
     }
     throw new UsageError(`unknown command '${command}'`);
   } catch (error) {

@@ -30,29 +30,41 @@ export function encodeTextInto(text: string, out: Uint8Array, offset: number): n
   return utf8Encoder.encodeInto(text, out.subarray(offset)).written;
 }
 
-/** Windows-1252 decoding for `.dsevents` text, which the DS writes in the laptop's code page. */
-const windows1252 = new TextDecoder('windows-1252');
+/**
+ * Windows-1252 bytes 0x80-0x9f (the rest equals Latin-1). Written out because Node's
+ * TextDecoder('windows-1252') decodes these as Latin-1 C1 controls; the five bytes 1252 leaves
+ * undefined stay C1 controls, as WHATWG maps them, so every byte round-trips.
+ */
+const cp1252High = [
+  0x20ac, 0x81, 0x201a, 0x0192, 0x201e, 0x2026, 0x2020, 0x2021, 0x02c6, 0x2030, 0x0160, 0x2039, 0x0152, 0x8d, 0x017d, 0x8f,
+  0x90, 0x2018, 0x2019, 0x201c, 0x201d, 0x2022, 0x2013, 0x2014, 0x02dc, 0x2122, 0x0161, 0x203a, 0x0153, 0x9d, 0x017e, 0x0178,
+];
+const cp1252Reverse = new Map(cp1252High.map((code, i) => [code, 0x80 + i]));
+
+function decodeWindows1252(bytes: Uint8Array): string {
+  let out = '';
+  for (let i = 0; i < bytes.length; i++) {
+    const b = bytes[i];
+    out += String.fromCharCode(b >= 0x80 && b <= 0x9f ? cp1252High[b - 0x80] : b);
+  }
+  return out;
+}
 
 /** Text that is UTF-8 if valid, else Windows-1252 (WIRE-NOTES ".dslog / .dsevents"). */
 export function decodeLogText(bytes: Uint8Array): { text: string; utf8: boolean } {
   try {
     return { text: strictUtf8.decode(bytes), utf8: true };
   } catch {
-    return { text: windows1252.decode(bytes), utf8: false };
+    return { text: decodeWindows1252(bytes), utf8: false };
   }
 }
 
-/** Windows-1252 bytes of text (the inverse of the decoder above, built from it). */
-let to1252: Map<number, number> | null = null;
+/** Windows-1252 bytes of text; a character outside the code page is a RangeError. */
 export function encodeWindows1252(text: string): Uint8Array {
-  if (to1252 === null) {
-    to1252 = new Map();
-    const all = windows1252.decode(Uint8Array.from({ length: 256 }, (_, i) => i));
-    for (let i = 0; i < all.length; i++) to1252.set(all.charCodeAt(i), i);
-  }
   const out = new Uint8Array(text.length);
   for (let i = 0; i < text.length; i++) {
-    const byte = to1252.get(text.charCodeAt(i));
+    const code = text.charCodeAt(i);
+    const byte = code < 0x80 || (code >= 0xa0 && code <= 0xff) ? code : cp1252Reverse.get(code);
     if (byte === undefined) throw new RangeError(`text: '${text[i]}' has no Windows-1252 byte`);
     out[i] = byte;
   }

@@ -1,0 +1,128 @@
+/// <reference types="node" />
+// `frc-proto dslog|dsevents|logs`: the log readers on the command line (issue: DS logs).
+import { readdirSync, readFileSync, statSync } from 'node:fs';
+import { basename, join } from 'node:path';
+import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
+import { readDsevents } from '../logs/dsevents.js';
+
+export const logCommands = ['dslog', 'dsevents', 'logs'] as const;
+
+type Out = (line: string) => void;
+const statusFlags = Object.keys(dslogStatusBits) as (keyof typeof dslogStatusBits)[];
+
+function readFile(path: string): Uint8Array {
+  try {
+    return new Uint8Array(readFileSync(path));
+  } catch (error) {
+    const code = (error as NodeJS.ErrnoException).code;
+    throw new Error(code === 'ENOENT' ? `no such file: ${path}` : `cannot read ${path}: ${(error as Error).message}`);
+  }
+}
+
+/** The shortest decimal that reads back as the same float32 (12.2, not 12.199999809). */
+function num(v: number): number | null {
+  if (Number.isNaN(v)) return null;
+  for (let digits = 1; digits <= 9; digits++) {
+    const short = Number(v.toPrecision(digits));
+    if (Math.fround(short) === v) return short;
+  }
+  return v;
+}
+
+/** One entry as a flat row: the same columns for JSON lines and CSV. */
+function row(log: Dslog, i: number): Record<string, number | string | null> {
+  const r: Record<string, number | string | null> = {
+    index: i,
+    time: +log.time[i].toFixed(2),
+    tripMs: num(log.tripMs[i]),
+    lostPercent: num(log.lostPercent[i]),
+    battery: num(log.battery[i]),
+    cpuPercent: num(log.cpuPercent[i]),
+    canPercent: num(log.canPercent[i]),
+    wifiDb: num(log.wifiDb[i]),
+    bandwidthMbps: num(log.bandwidthMbps[i]),
+  };
+  for (const f of statusFlags) r[f] = log.flags[f][i];
+  r.pdType = pdTypeNames[log.pdType[i]];
+  r.pdCanId = log.pdCanId[i];
+  for (let ch = 0; ch < log.currents.length; ch++) r[`current${ch}`] = num(log.currents[ch][i]);
+  r.pdVoltage = num(log.pdVoltage[i]);
+  r.pdTemperature = num(log.pdTemperature[i]);
+  return r;
+}
+
+const csvCell = (v: unknown): string => (v === null ? '' : String(v));
+
+function printProblems(problems: { offset: number; reason: string }[]): void {
+  for (const p of problems) process.stderr.write(`frc-proto: byte ${p.offset}: ${p.reason}\n`);
+}
+
+export async function runLogCommand(command: string, args: string[], out: Out): Promise<number> {
+  const path = args.find((a) => !a.startsWith('--'));
+  if (path === undefined) throw new Error(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+  if (command === 'dslog') {
+    const log = readDslog(readFile(path));
+    if (args.includes('--csv')) {
+      const header = Object.keys(row(log, 0));
+      out(header.join(','));
+      for (let i = 0; i < log.count; i++) out(Object.values(row(log, i)).map(csvCell).join(','));
+    } else {
+      out(JSON.stringify({ version: log.version, start: log.startIso, entries: log.count, problems: log.problems }));
+      for (let i = 0; i < log.count; i++) out(JSON.stringify(row(log, i)));
+    }
+    printProblems(log.problems);
+    return log.problems.length > 0 ? 1 : 0;
+  }
+  if (command === 'dsevents') {
+    const log = readDsevents(readFile(path));
+    out(JSON.stringify({ version: log.version, start: log.startIso, records: log.records.length, match: log.match ?? null }));
+    log.records.forEach((r, record) => {
+      for (const m of r.messages) out(JSON.stringify({ record, offsetSeconds: +r.offsetSeconds.toFixed(6), ...m }));
+    });
+    printProblems(log.problems);
+    return log.problems.length > 0 ? 1 : 0;
+  }
+  return listLogs(path, args.includes('--json'), out);
+}
+
+/** One line per .dslog in a folder: start, duration, match (from its .dsevents), robot. */
+function listLogs(folder: string, json: boolean, out: Out): number {
+  let names: string[];
+  try {
+    names = readdirSync(folder).filter((n) => n.endsWith('.dslog')).sort();
+  } catch {
+    throw new Error(`no such folder: ${folder}`);
+  }
+  const rows = names.map((name, i) => {
+    if (process.stderr.isTTY && names.length > 20) process.stderr.write(`\rreading ${i + 1}/${names.length}`);
+    const base = basename(name, '.dslog');
+    const row: Record<string, string | number | boolean | null> = { name: base, start: null, seconds: null, match: null, robot: null, problems: 0 };
+    try {
+      const log = readDslog(readFile(join(folder, name)));
+      row.start = log.startIso;
+      row.seconds = +(log.count * 0.02).toFixed(2);
+      row.robot = log.battery.some((v) => !Number.isNaN(v));
+      row.problems = log.problems.length;
+      const events = join(folder, `${base}.dsevents`);
+      if (statSync(events, { throwIfNoEntry: false })) {
+        const match = readDsevents(readFile(events)).match;
+        if (match) row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;
+      }
+    } catch (error) {
+      row.problems = 1;
+      process.stderr.write(`frc-proto: ${name}: ${(error as Error).message}\n`);
+    }
+    return row;
+  });
+  if (process.stderr.isTTY && names.length > 20) process.stderr.write('\n');
+  if (json) {
+    for (const r of rows) out(JSON.stringify(r));
+    return 0;
+  }
+  out(['start (UTC)'.padEnd(27), 'duration'.padEnd(9), 'robot'.padEnd(6), 'match'.padEnd(28), 'file'].join(' '));
+  for (const r of rows) {
+    out([String(r.start ?? '?').padEnd(27), `${r.seconds ?? '?'} s`.padEnd(9), (r.robot ? 'yes' : 'no').padEnd(6), String(r.match ?? '-').padEnd(28), r.name].join(' '));
+  }
+  if (rows.length === 0) out(`(no .dslog files in ${folder})`);
+  return 0;
+}

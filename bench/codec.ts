@@ -1,39 +1,69 @@
 // bench/codec: decode and encode throughput per message kind, 1x/10x/100x, peak memory.
 import {
   type DsToRio,
-  FrameSplitter,
-  type RioToDs,
   decodeDsToRio,
   decodeRioToDs,
   decodeRioToDsFrame,
   encodeDsToRio,
   encodeRioToDs,
   encodeRioToDsFrame,
+  FrameSplitter,
+  type RioToDs,
 } from '@frc-sim/proto';
-import { peakMemory, printTable, type Row, scaled, time, fmt } from './harness.js';
+import { fmt, peakMemory, printTable, type Row, scaled, time } from './harness.js';
 
 export function runCodecBench(): void {
   // Inputs built before any timed loop.
   const smallDs = Uint8Array.from([0x0c, 0x8c, 0x01, 0x04, 0x10, 0x04]);
   const smallRio = Uint8Array.from([0x0b, 0x51, 0x01, 0x00, 0x31, 0x0c, 0x38, 0x00]);
-  const joystick = { type: 'joystick' as const, axes: [-9, 3, 0, 27, -9, 3], buttons: new Array(16).fill(false), povs: [-1] };
+  const joystick = {
+    type: 'joystick' as const,
+    axes: [-9, 3, 0, 27, -9, 3],
+    buttons: new Array(16).fill(false),
+    povs: [-1],
+  };
   const sixJoysticks: DsToRio = {
     sequence: 1,
     commVersion: 1,
     control: { estop: false, fmsConnected: false, enabled: true, mode: 'teleop' },
-    request: { dsPresent: true, rebootRoborio: false, restartCode: false, versionInfo: false, raw: 0x10 },
+    request: {
+      dsPresent: true,
+      rebootRoborio: false,
+      restartCode: false,
+      versionInfo: false,
+      raw: 0x10,
+    },
     alliance: { color: 'blue', position: 2 },
     tags: new Array(6).fill(joystick),
   };
   const cpuCan: RioToDs = {
     sequence: 1,
     commVersion: 1,
-    status: { estop: false, brownout: false, codeInitializing: false, enabled: true, mode: 'teleop' },
-    trace: { robotCode: true, isRoborio: true, test: false, autonomous: false, teleop: true, disabled: false },
+    status: {
+      estop: false,
+      brownout: false,
+      codeInitializing: false,
+      enabled: true,
+      mode: 'teleop',
+    },
+    trace: {
+      robotCode: true,
+      isRoborio: true,
+      test: false,
+      autonomous: false,
+      teleop: true,
+      disabled: false,
+    },
     battery: 12.5,
     requestDate: false,
     tags: [
-      { type: 'cpu', cpus: [{ timeCritical: 45.5, aboveNormal: 0, normal: 0, low: 8.8 }, { timeCritical: 28.7, aboveNormal: 0, normal: 0, low: 9.8 }] },
+      {
+        type: 'cpu',
+        cpus: [
+          { timeCritical: 45.5, aboveNormal: 0, normal: 0, low: 8.8 },
+          { timeCritical: 28.7, aboveNormal: 0, normal: 0, low: 9.8 },
+        ],
+      },
       { type: 'can', utilization: 0.4, busOff: 0, txFull: 1, rxErrors: 0, txErrors: 128 },
     ],
   };
@@ -41,12 +71,24 @@ export function runCodecBench(): void {
   const rioBytes = encodeRioToDs(cpuCan);
 
   const rows: Row[] = [
-    ...scaled('decode ds-to-rio header only (6 B)', 100_000, smallDs.length, () => decodeDsToRio(smallDs)),
-    ...scaled('decode rio-to-ds header only (8 B)', 100_000, smallRio.length, () => decodeRioToDs(smallRio)),
-    ...scaled(`decode ds-to-rio 6 joysticks (${dsBytes.length} B)`, 50_000, dsBytes.length, () => decodeDsToRio(dsBytes)),
-    ...scaled(`encode ds-to-rio 6 joysticks (${dsBytes.length} B)`, 50_000, dsBytes.length, () => encodeDsToRio(sixJoysticks)),
-    ...scaled(`decode rio-to-ds CPU+CAN (${rioBytes.length} B)`, 50_000, rioBytes.length, () => decodeRioToDs(rioBytes)),
-    ...scaled(`encode rio-to-ds CPU+CAN (${rioBytes.length} B)`, 50_000, rioBytes.length, () => encodeRioToDs(cpuCan)),
+    ...scaled('decode ds-to-rio header only (6 B)', 100_000, smallDs.length, () =>
+      decodeDsToRio(smallDs),
+    ),
+    ...scaled('decode rio-to-ds header only (8 B)', 100_000, smallRio.length, () =>
+      decodeRioToDs(smallRio),
+    ),
+    ...scaled(`decode ds-to-rio 6 joysticks (${dsBytes.length} B)`, 50_000, dsBytes.length, () =>
+      decodeDsToRio(dsBytes),
+    ),
+    ...scaled(`encode ds-to-rio 6 joysticks (${dsBytes.length} B)`, 50_000, dsBytes.length, () =>
+      encodeDsToRio(sixJoysticks),
+    ),
+    ...scaled(`decode rio-to-ds CPU+CAN (${rioBytes.length} B)`, 50_000, rioBytes.length, () =>
+      decodeRioToDs(rioBytes),
+    ),
+    ...scaled(`encode rio-to-ds CPU+CAN (${rioBytes.length} B)`, 50_000, rioBytes.length, () =>
+      encodeRioToDs(cpuCan),
+    ),
   ];
   printTable('codec: whole messages', rows);
 
@@ -56,8 +98,25 @@ export function runCodecBench(): void {
   for (let i = 0; size < 64 * 1024; i++) {
     const f =
       i % 4 === 3
-        ? encodeRioToDsFrame({ type: 'error', timestamp: i, sequence: i & 0xffff, occurrences: 1, code: -44007, isError: i % 8 === 7, isLVCode: false, details: 'Loop time of 0.02s overrun', location: 'edu.wpi.first.wpilibj.IterativeRobotBase.printLoopOverrunMessage(IterativeRobotBase.java:412)', callStack: '' })
-        : encodeRioToDsFrame({ type: 'stdout', timestamp: i / 50, sequence: i & 0xffff, message: `Shooter at ${i} rpm, intake ok\n` });
+        ? encodeRioToDsFrame({
+            type: 'error',
+            timestamp: i,
+            sequence: i & 0xffff,
+            occurrences: 1,
+            code: -44007,
+            isError: i % 8 === 7,
+            isLVCode: false,
+            details: 'Loop time of 0.02s overrun',
+            location:
+              'edu.wpi.first.wpilibj.IterativeRobotBase.printLoopOverrunMessage(IterativeRobotBase.java:412)',
+            callStack: '',
+          })
+        : encodeRioToDsFrame({
+            type: 'stdout',
+            timestamp: i / 50,
+            sequence: i & 0xffff,
+            message: `Shooter at ${i} rpm, intake ok\n`,
+          });
     frames.push(f);
     size += f.length;
   }
@@ -76,13 +135,10 @@ export function runCodecBench(): void {
     at += n;
   }
   const splitter = new FrameSplitter('rio-to-ds-tcp');
-  let decoded = 0;
   const onFrame = (f: Uint8Array) => {
     decodeRioToDsFrame(f);
-    decoded++;
   };
   const streamRows: Row[] = [1, 10, 100].map((scale) => {
-    decoded = 0;
     const seconds = time(() => {
       for (const c of chunks) splitter.push(c, onFrame);
     }, scale * 10);

@@ -32,7 +32,12 @@ export const fmt = (n: number): string =>
   n >= 1e6 ? `${(n / 1e6).toFixed(2)} M` : n >= 1e3 ? `${(n / 1e3).toFixed(1)} k` : n.toFixed(1);
 
 /** One row per scale: work = base x scale operations of `bytes` bytes each. */
-export function scaled(name: string, base: number, bytesPerOp: number, fn: (i: number) => void): Row[] {
+export function scaled(
+  name: string,
+  base: number,
+  bytesPerOp: number,
+  fn: (i: number) => void,
+): Row[] {
   return [1, 10, 100].map((scale) => {
     const count = base * scale;
     const seconds = time(fn, count);

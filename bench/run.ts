@@ -1,8 +1,10 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
 import { runCodecBench } from './codec.js';
+import { runDslogBench } from './dslog.js';
 
 const benches: Record<string, () => void | Promise<void>> = {
   codec: runCodecBench,
+  dslog: runDslogBench,
 };
 
 const filter = process.argv[2] ?? '';

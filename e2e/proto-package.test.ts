@@ -13,14 +13,18 @@ afterAll(() => rmSync(work, { recursive: true, force: true }));
 
 describe('@frc-sim/proto package', () => {
   it('packs, installs from the tarball and decodes a packet from a plain .mjs script', () => {
-    const npm = (args: string[], cwd: string) => execFileSync('npm', args, { cwd, encoding: 'utf8', timeout: 120_000 });
+    const npm = (args: string[], cwd: string) =>
+      execFileSync('npm', args, { cwd, encoding: 'utf8', timeout: 120_000 });
     npm(['pack', '--pack-destination', work, '--silent'], join(root, 'packages/proto'));
     const tarball = readdirSync(work).find((f) => f.endsWith('.tgz'));
     expect(tarball).toBeDefined();
     const app = join(work, 'app');
     execFileSync('mkdir', [app]);
     writeFileSync(join(app, 'package.json'), '{"name":"app","private":true,"type":"module"}');
-    npm(['install', '--prefer-offline', '--no-audit', '--no-fund', join(work, tarball as string)], app);
+    npm(
+      ['install', '--prefer-offline', '--no-audit', '--no-fund', join(work, tarball as string)],
+      app,
+    );
     writeFileSync(
       join(app, 'decode.mjs'),
       `import { decodeDsToRio, isDecodeError, decodeDsToRio as d } from '@frc-sim/proto';
@@ -31,9 +35,18 @@ console.log(JSON.stringify({ sequence: p.sequence, mode: p.control.mode, allianc
 `,
     );
     const out = execFileSync(process.execPath, ['decode.mjs'], { cwd: app, encoding: 'utf8' });
-    expect(JSON.parse(out)).toEqual({ sequence: 0x0c8c, mode: 'teleop', alliance: { color: 'blue', position: 2 }, bad: true });
+    expect(JSON.parse(out)).toEqual({
+      sequence: 0x0c8c,
+      mode: 'teleop',
+      alliance: { color: 'blue', position: 2 },
+      bad: true,
+    });
     // The bin works from the installed package too.
-    const bin = execFileSync(join(app, 'node_modules/.bin/frc-proto'), ['decode', 'rio-to-ds', '0b 51 01 00 31 0c 38 00'], { encoding: 'utf8' });
+    const bin = execFileSync(
+      join(app, 'node_modules/.bin/frc-proto'),
+      ['decode', 'rio-to-ds', '0b 51 01 00 31 0c 38 00'],
+      { encoding: 'utf8' },
+    );
     expect(JSON.parse(bin).battery).toBe(12.21875);
     // Types ship beside the JS.
     expect(readdirSync(join(app, 'node_modules/@frc-sim/proto/dist'))).toContain('index.d.ts');

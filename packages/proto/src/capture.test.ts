@@ -1,7 +1,7 @@
 // The real DS <-> roboRIO capture (shared/fixtures/captures): every UDP payload and every
 // reassembled TCP frame decodes with no error and re-encodes to the same bytes.
 import { describe, expect, it } from 'vitest';
-import { channels, type ChannelName } from './channels/index.js';
+import { type ChannelName, channels } from './channels/index.js';
 import { captureFile, readFixture } from './test-support/fixtures.js';
 import { readPcapng } from './test-support/pcapng.js';
 import { FrameSplitter } from './wire/frame-splitter.js';
@@ -10,7 +10,10 @@ import { toHex } from './wire/hex.js';
 const capture = readPcapng(readFixture(captureFile));
 
 /** Ids the notes call unknown: RIO->DS UDP 0x09, RIO->DS TCP 0x0d. */
-const knownUnknown: Partial<Record<ChannelName, number[]>> = { 'rio-to-ds': [0x09], 'rio-to-ds-tcp': [0x0d] };
+const knownUnknown: Partial<Record<ChannelName, number[]>> = {
+  'rio-to-ds': [0x09],
+  'rio-to-ds-tcp': [0x0d],
+};
 
 function udpChannel(d: { srcPort: number; dstPort: number }): ChannelName | undefined {
   if (d.dstPort === 1110) return 'ds-to-rio';
@@ -22,7 +25,9 @@ describe('real capture 2021-team6443-ds-rio.pcapng', () => {
   it('has the traffic the README describes', () => {
     expect(capture.packets).toBe(11088);
     expect(capture.udp.filter((d) => udpChannel(d)).length).toBeGreaterThan(5000);
-    expect(capture.tcp.filter((s) => s.srcPort === 1740 || s.dstPort === 1740).length).toBeGreaterThanOrEqual(2);
+    expect(
+      capture.tcp.filter((s) => s.srcPort === 1740 || s.dstPort === 1740).length,
+    ).toBeGreaterThanOrEqual(2);
   });
 
   it('decodes every UDP payload and re-encodes it byte for byte', () => {
@@ -38,7 +43,8 @@ describe('real capture 2021-team6443-ds-rio.pcapng', () => {
       counts[name] = (counts[name] ?? 0) + 1;
       for (const tag of value.tags) {
         counts[`${name} ${tag.type}`] = (counts[`${name} ${tag.type}`] ?? 0) + 1;
-        if (tag.type === 'unknown' && !knownUnknown[name]?.includes(tag.id as number)) unknown.push(`${name} 0x${tag.id?.toString(16)}`);
+        if (tag.type === 'unknown' && !knownUnknown[name]?.includes(tag.id as number))
+          unknown.push(`${name} 0x${tag.id?.toString(16)}`);
       }
       checked++;
     }
@@ -58,7 +64,11 @@ describe('real capture 2021-team6443-ds-rio.pcapng', () => {
     let leftover = 0;
     for (const stream of capture.tcp) {
       const name: ChannelName | undefined =
-        stream.dstPort === 1740 ? 'ds-to-rio-tcp' : stream.srcPort === 1740 ? 'rio-to-ds-tcp' : undefined;
+        stream.dstPort === 1740
+          ? 'ds-to-rio-tcp'
+          : stream.srcPort === 1740
+            ? 'rio-to-ds-tcp'
+            : undefined;
       if (!name) continue;
       expect(stream.gaps).toBe(0);
       const codec = channels[name];
@@ -67,7 +77,8 @@ describe('real capture 2021-team6443-ds-rio.pcapng', () => {
         const value = codec.decode(frame) as { type: string; id?: number };
         expect(toHex((codec.encode as (v: unknown) => Uint8Array)(value))).toBe(toHex(frame));
         counts[`${name} ${value.type}`] = (counts[`${name} ${value.type}`] ?? 0) + 1;
-        if (value.type === 'unknown' && !knownUnknown[name]?.includes(value.id as number)) unknown.push(`${name} 0x${value.id?.toString(16)}`);
+        if (value.type === 'unknown' && !knownUnknown[name]?.includes(value.id as number))
+          unknown.push(`${name} 0x${value.id?.toString(16)}`);
         frames++;
       });
       leftover += splitter.buffered;

@@ -1,103 +1,116 @@
 // @frc-sim/proto: the public API. Types come from here only. No Node built-ins (runs in browsers).
 
-export type * from './types.js';
-export { DecodeError, isDecodeError } from './decode-error.js';
-export { ports, type PortName } from './ports.js';
-
-export { channels, channelNames, isChannelName, type ChannelCodec, type ChannelName } from './channels/index.js';
-export { decodeDsToRio, encodeDsToRio, encodeRequest, dsToRioTags } from './channels/ds-to-rio.js';
-export { decodeRioToDs, encodeRioToDs, rioToDsTags } from './channels/rio-to-ds.js';
-export { decodeDsToRioFrame, encodeDsToRioFrame, dsToRioFrames } from './channels/ds-to-rio-tcp.js';
-export { decodeRioToDsFrame, encodeRioToDsFrame, rioToDsFrames } from './channels/rio-to-ds-tcp.js';
-export { decodeFmsToDs, encodeFmsToDs, tournamentLevels } from './channels/fms-to-ds.js';
-export { decodeDsToFms, encodeDsToFms, dsToFmsTags } from './channels/ds-to-fms.js';
-export { decodeDsToFmsFrame, encodeDsToFmsFrame, dsToFmsFrames } from './channels/ds-to-fms-tcp.js';
-export { decodeFmsToDsFrame, encodeFmsToDsFrame, fmsToDsFrames, stationStatuses } from './channels/fms-to-ds-tcp.js';
+export { type ChallengeResponseName, challengeResponse, challengeResponses } from './challenge.js';
 export {
   decodeDsToDashboardFrame,
-  encodeDsToDashboardFrame,
   dsToDashboardFrames,
+  encodeDsToDashboardFrame,
 } from './channels/ds-to-dashboard-tcp.js';
-export { matchTypes, versionFrameTypes } from './channels/shared-frames.js';
-export { parseDsStatus, formatDsStatus, dsStatusWireSchema, ipToU32, u32ToIp } from './ds-status.js';
-
+export { decodeDsToFms, dsToFmsTags, encodeDsToFms } from './channels/ds-to-fms.js';
+export { decodeDsToFmsFrame, dsToFmsFrames, encodeDsToFmsFrame } from './channels/ds-to-fms-tcp.js';
+export { decodeDsToRio, dsToRioTags, encodeDsToRio, encodeRequest } from './channels/ds-to-rio.js';
+export { decodeDsToRioFrame, dsToRioFrames, encodeDsToRioFrame } from './channels/ds-to-rio-tcp.js';
+export { decodeFmsToDs, encodeFmsToDs, tournamentLevels } from './channels/fms-to-ds.js';
 export {
-  parseUsageReport,
+  decodeFmsToDsFrame,
+  encodeFmsToDsFrame,
+  fmsToDsFrames,
+  stationStatuses,
+} from './channels/fms-to-ds-tcp.js';
+export {
+  type ChannelCodec,
+  type ChannelName,
+  channelNames,
+  channels,
+  isChannelName,
+} from './channels/index.js';
+export { decodeRioToDs, encodeRioToDs, rioToDsTags } from './channels/rio-to-ds.js';
+export { decodeRioToDsFrame, encodeRioToDsFrame, rioToDsFrames } from './channels/rio-to-ds-tcp.js';
+export { matchTypes, versionFrameTypes } from './channels/shared-frames.js';
+export { DecodeError, isDecodeError } from './decode-error.js';
+export {
+  dsStatusWireSchema,
+  formatDsStatus,
+  ipToU32,
+  parseDsStatus,
+  u32ToIp,
+} from './ds-status.js';
+export {
+  type Dsevents,
+  DseventsFollower,
+  type DseventsKind,
+  type DseventsMatch,
+  type DseventsMessage,
+  type DseventsRecord,
+  encodeDseventsHeader,
+  encodeDseventsRecord,
+  findMatch,
+  formatRecordText,
+  parseRecordText,
+  readDsevents,
+  writeDsevents,
+} from './logs/dsevents.js';
+export {
+  type Dslog,
+  type DslogColumns,
+  DslogFollower,
+  type DslogStatusFlag,
+  decodeDslogEntries,
+  dslogFlag,
+  dslogStatusBits,
+  ENTRY_SECONDS,
+  type LogProblem,
+  PdType,
+  type PdTypeName,
+  pdTypeNames,
+  readDslog,
+  scanDslogEntries,
+} from './logs/dslog.js';
+export {
+  type DslogEntry,
+  type DslogPd,
+  dslogEntryAt,
+  dslogStatusByte,
+  encodeDslogEntry,
+  encodeDslogHeader,
+  writeDslog,
+  writeDslogEntry,
+} from './logs/dslog-writer.js';
+export type { LogHeader } from './logs/log-header.js';
+export { type PortName, ports } from './ports.js';
+export { teamToRobotAddress } from './team-address.js';
+export type * from './types.js';
+export {
+  counterModes,
+  driveTypes,
+  encodingTypes,
   formatUsageReport,
+  frameworks,
+  languages,
+  parseUsageReport,
+  spiPorts,
+  triggerTypes,
+  type UsageResource,
   usageEntry,
   usageResources,
-  languages,
-  frameworks,
-  driveTypes,
-  counterModes,
-  triggerTypes,
-  spiPorts,
-  encodingTypes,
-  type UsageResource,
 } from './usage-report.js';
-export { challengeResponse, challengeResponses, type ChallengeResponseName } from './challenge.js';
-
 export { ByteReader } from './wire/byte-reader.js';
 export { ByteWriter } from './wire/byte-writer.js';
 export { FrameSplitter, MAX_FRAME_BYTES } from './wire/frame-splitter.js';
-export { toHex, fromHex } from './wire/hex.js';
-export {
-  readCtreCurrents,
-  writeCtreCurrents,
-  readRevCurrents,
-  writeRevCurrents,
-  pdpVoltage,
-  pdpTemperature,
-  CTRE_CHANNELS,
-  REV_CHANNELS,
-} from './wire/pdp-packing.js';
+export { fromHex, toHex } from './wire/hex.js';
 export {
   LABVIEW_EPOCH_OFFSET_SECONDS,
   labviewToIso,
   labviewToUnixMs,
   unixMsToLabview,
 } from './wire/labview-time.js';
-export { teamToRobotAddress } from './team-address.js';
-
 export {
-  readDslog,
-  scanDslogEntries,
-  decodeDslogEntries,
-  DslogFollower,
-  dslogFlag,
-  dslogStatusBits,
-  PdType,
-  pdTypeNames,
-  ENTRY_SECONDS,
-  type Dslog,
-  type DslogColumns,
-  type DslogStatusFlag,
-  type LogProblem,
-  type PdTypeName,
-} from './logs/dslog.js';
-export {
-  writeDslog,
-  writeDslogEntry,
-  encodeDslogEntry,
-  encodeDslogHeader,
-  dslogEntryAt,
-  dslogStatusByte,
-  type DslogEntry,
-  type DslogPd,
-} from './logs/dslog-writer.js';
-export {
-  readDsevents,
-  DseventsFollower,
-  parseRecordText,
-  formatRecordText,
-  findMatch,
-  encodeDseventsRecord,
-  encodeDseventsHeader,
-  writeDsevents,
-  type Dsevents,
-  type DseventsRecord,
-  type DseventsMessage,
-  type DseventsKind,
-  type DseventsMatch,
-} from './logs/dsevents.js';
-export type { LogHeader } from './logs/log-header.js';
+  CTRE_CHANNELS,
+  pdpTemperature,
+  pdpVoltage,
+  REV_CHANNELS,
+  readCtreCurrents,
+  readRevCurrents,
+  writeCtreCurrents,
+  writeRevCurrents,
+} from './wire/pdp-packing.js';

@@ -16,8 +16,13 @@ describe('library entry', () => {
   it('imports no Node built-ins and uses no Buffer outside src/node and tests', () => {
     const offenders = files(here)
       .filter((f) => f.endsWith('.ts') && !f.endsWith('.test.ts'))
-      .filter((f) => !relative(here, f).startsWith('node/') && !relative(here, f).startsWith('test-support/'))
-      .filter((f) => /from ['"]node:|require\(|\bBuffer\b|\bprocess\./.test(readFileSync(f, 'utf8')));
+      .filter(
+        (f) =>
+          !relative(here, f).startsWith('node/') && !relative(here, f).startsWith('test-support/'),
+      )
+      .filter((f) =>
+        /from ['"]node:|require\(|\bBuffer\b|\bprocess\./.test(readFileSync(f, 'utf8')),
+      );
     expect(offenders).toEqual([]);
   });
 

@@ -44,14 +44,27 @@ describe('usage report', () => {
   it('parses features in parentheses and formats them back', () => {
     const entries = parseUsageReport('V1L3:1(Encoder)>B4');
     expect(entries).toEqual([
-      { code: 'L', resource: 'Counter', instance: 3, context: 1, feature: 'Encoder', label: 'Semiperiod' },
+      {
+        code: 'L',
+        resource: 'Counter',
+        instance: 3,
+        context: 1,
+        feature: 'Encoder',
+        label: 'Semiperiod',
+      },
       { code: '>B', resource: 'ADXL362', instance: 4, label: 'MXP' },
     ]);
     expect(formatUsageReport(entries)).toBe('V1L3:1(Encoder)>B4');
   });
 
   it('rejects what it cannot format back exactly, with the offset', () => {
-    for (const [text, offset] of [['X1', 0], ['V1K', 3], ['V1K01', 3], ['V1K1(open', 4], ['V1#1', 2]] as const) {
+    for (const [text, offset] of [
+      ['X1', 0],
+      ['V1K', 3],
+      ['V1K01', 3],
+      ['V1K1(open', 4],
+      ['V1#1', 2],
+    ] as const) {
       try {
         parseUsageReport(text);
         expect.unreachable(text);
@@ -68,11 +81,16 @@ describe('usage report', () => {
         fc.constantFrom('A', 'C', 'W', 'f', 'S', 'L', '>A', '>B', 'z'),
         fc.nat({ max: 1e6 }),
         fc.option(fc.nat({ max: 99 }), { nil: undefined }),
-        fc.option(fc.string({ maxLength: 8 }).filter((s) => !s.includes(')')), { nil: undefined }),
+        fc.option(
+          fc.string({ maxLength: 8 }).filter((s) => !s.includes(')')),
+          { nil: undefined },
+        ),
       )
       .map(([c, i, x, f]) => usageEntry(c, i, x, f));
-    fc.assert(fc.property(fc.array(entry, { maxLength: 30 }), (entries) => {
-      expect(parseUsageReport(formatUsageReport(entries))).toEqual(entries);
-    }));
+    fc.assert(
+      fc.property(fc.array(entry, { maxLength: 30 }), (entries) => {
+        expect(parseUsageReport(formatUsageReport(entries))).toEqual(entries);
+      }),
+    );
   });
 });

@@ -2,7 +2,13 @@
 import { DecodeError } from './decode-error.js';
 import type { UsageEntry } from './types.js';
 
-export const languages = { 1: 'LabVIEW', 2: 'CPlusPlus', 3: 'Java', 4: 'Python', 5: 'DotNet' } as const;
+export const languages = {
+  1: 'LabVIEW',
+  2: 'CPlusPlus',
+  3: 'Java',
+  4: 'Python',
+  5: 'DotNet',
+} as const;
 export const frameworks = { 1: 'Iterative', 2: 'Simple', 3: 'CommandControl' } as const;
 export const driveTypes = {
   1: 'ArcadeStandard',
@@ -12,9 +18,25 @@ export const driveTypes = {
   5: 'MecanumPolar',
   6: 'MecanumCartesian',
 } as const;
-export const counterModes = { 0: 'TwoPulse', 1: 'Semiperiod', 2: 'PulseLength', 3: 'ExternalDirection' } as const;
-export const triggerTypes = { 0: 'InWindow', 1: 'State', 2: 'RisingPulse', 3: 'FallingPulse' } as const;
-export const spiPorts = { 0: 'OnboardCS0', 1: 'OnboardCS1', 2: 'OnboardCS2', 3: 'OnboardCS3', 4: 'MXP' } as const;
+export const counterModes = {
+  0: 'TwoPulse',
+  1: 'Semiperiod',
+  2: 'PulseLength',
+  3: 'ExternalDirection',
+} as const;
+export const triggerTypes = {
+  0: 'InWindow',
+  1: 'State',
+  2: 'RisingPulse',
+  3: 'FallingPulse',
+} as const;
+export const spiPorts = {
+  0: 'OnboardCS0',
+  1: 'OnboardCS1',
+  2: 'OnboardCS2',
+  3: 'OnboardCS3',
+  4: 'MXP',
+} as const;
 export const encodingTypes = { 0: '1X', 1: '2X', 2: '4X' } as const;
 export const adxl345Buses = { 1: 'SPI', 2: 'I2C' } as const;
 
@@ -39,7 +61,12 @@ export const usageResources: Readonly<Record<string, UsageResource>> = {
   F: { resource: 'ADXL345', instance: 'Bus', instanceEnum: adxl345Buses },
   G: { resource: 'AnalogChannel', instance: 'Channel' },
   H: { resource: 'AnalogTrigger', instance: 'Channel' },
-  I: { resource: 'AnalogTriggerOutput', instance: 'Trigger index', context: 'Trigger type', contextEnum: triggerTypes },
+  I: {
+    resource: 'AnalogTriggerOutput',
+    instance: 'Trigger index',
+    context: 'Trigger type',
+    contextEnum: triggerTypes,
+  },
   J: { resource: 'CANJaguar' },
   K: { resource: 'Compressor', instance: 'PCM ID' },
   L: { resource: 'Counter', instance: 'Index', context: 'Counter mode', contextEnum: counterModes },
@@ -49,7 +76,12 @@ export const usageResources: Readonly<Record<string, UsageResource>> = {
   P: { resource: 'DriverStationCIO' },
   Q: { resource: 'DriverStationEIO' },
   R: { resource: 'DriverStationLCD' },
-  S: { resource: 'Encoder', instance: 'FPGA index', context: 'Encoding', contextEnum: encodingTypes },
+  S: {
+    resource: 'Encoder',
+    instance: 'FPGA index',
+    context: 'Encoding',
+    contextEnum: encodingTypes,
+  },
   T: { resource: 'GearTooth', instance: 'Channel' },
   U: { resource: 'Gyro', instance: 'Channel' },
   V: { resource: 'I2C', instance: 'Device address' },
@@ -62,7 +94,12 @@ export const usageResources: Readonly<Record<string, UsageResource>> = {
   c: { resource: 'Preferences' },
   d: { resource: 'PWM', instance: 'Channel' },
   e: { resource: 'Relay', instance: 'Channel (+128 if reversible)' },
-  f: { resource: 'RobotDrive', instance: 'Motor count', context: 'Drive type', contextEnum: driveTypes },
+  f: {
+    resource: 'RobotDrive',
+    instance: 'Motor count',
+    context: 'Drive type',
+    contextEnum: driveTypes,
+  },
   g: { resource: 'SerialPort' },
   h: { resource: 'Servo', instance: 'Channel' },
   i: { resource: 'Solenoid', instance: 'Channel' },
@@ -105,12 +142,19 @@ export const usageResources: Readonly<Record<string, UsageResource>> = {
 };
 
 /** Builds an entry from its code and numbers, filling `resource` and `label` from the table. */
-export function usageEntry(code: string, instance: number, context?: number, feature?: string): UsageEntry {
+export function usageEntry(
+  code: string,
+  instance: number,
+  context?: number,
+  feature?: string,
+): UsageEntry {
   const row = usageResources[code];
   const entry: UsageEntry = { code, resource: row?.resource ?? 'Unknown', instance };
   if (context !== undefined) entry.context = context;
   if (feature !== undefined) entry.feature = feature;
-  const label = row?.instanceEnum?.[instance] ?? (context !== undefined ? row?.contextEnum?.[context] : undefined);
+  const label =
+    row?.instanceEnum?.[instance] ??
+    (context !== undefined ? row?.contextEnum?.[context] : undefined);
   if (label !== undefined) entry.label = label;
   return entry;
 }
@@ -168,9 +212,11 @@ export function parseUsageReport(text: string, channel = 'usage-report', base = 
 export function formatUsageReport(entries: readonly UsageEntry[]): string {
   let out = 'V1';
   for (const e of entries) {
-    if (!/^>?[A-Za-z]$/.test(e.code)) throw new RangeError(`code: '${e.code}' is not a letter or > + letter`);
+    if (!/^>?[A-Za-z]$/.test(e.code))
+      throw new RangeError(`code: '${e.code}' is not a letter or > + letter`);
     const digits = (v: number, field: string): string => {
-      if (!Number.isInteger(v) || v < 0 || v > 999_999_999) throw new RangeError(`${field}: ${v} is not 0-999999999`);
+      if (!Number.isInteger(v) || v < 0 || v > 999_999_999)
+        throw new RangeError(`${field}: ${v} is not 0-999999999`);
       return String(v);
     };
     out += e.code + digits(e.instance, 'instance');

@@ -12,17 +12,17 @@ const dbMode = defineFlags({ docked: 0x04, simulated: 0x01 });
 
 /** Ids: frcture 1.5.3. */
 export const dsToDashboardFrames = defineTags<Exclude<DsToDashboardFrame, { type: 'keepalive' }>>({
-  0x00: {
+  0: {
     type: 'errorMessage',
     decode: (r) => ({ message: r.textRest() }),
     encode: (w, t) => {
       w.text(t.message, 'message');
     },
   },
-  0x04: { type: 'disableCounts', ...disableFaultsPayload },
-  0x05: { type: 'railFaults', ...railFaultsPayload },
-  0x07: { type: 'matchInfo', ...matchInfoPayload },
-  0x08: {
+  4: { type: 'disableCounts', ...disableFaultsPayload },
+  5: { type: 'railFaults', ...railFaultsPayload },
+  7: { type: 'matchInfo', ...matchInfoPayload },
+  8: {
     type: 'robotIp',
     decode: (r) => ({ robotIp: `${r.u8()}.${r.u8()}.${r.u8()}.${r.u8()}` }),
     encode: (w, t) => {
@@ -31,7 +31,11 @@ export const dsToDashboardFrames = defineTags<Exclude<DsToDashboardFrame, { type
       for (const o of octets) w.u8(o, 'robotIp');
     },
   },
-  0x09: { type: 'dbMode', decode: (r) => dbMode.decode(r), encode: (w, t) => dbMode.encode(w, t, 'dbMode') },
+  9: {
+    type: 'dbMode',
+    decode: (r) => dbMode.decode(r),
+    encode: (w, t) => dbMode.encode(w, t, 'dbMode'),
+  },
 });
 
 export function decodeDsToDashboardFrame(frame: Uint8Array): DsToDashboardFrame {

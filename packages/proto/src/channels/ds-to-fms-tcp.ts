@@ -37,8 +37,8 @@ function decodeLogData(r: ByteReader): Omit<LogDataFrame, 'type'> {
 /** Ids: frcture 1.3.2 "Tags"; 0x1d is Cheesy Arena's DS keepalive (WIRE-NOTES). */
 export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive' }>>({
   ...versionFrameSpecs,
-  0x15: { type: 'usageReport', ...usageReportPayload },
-  0x16: {
+  21: { type: 'usageReport', ...usageReportPayload },
+  22: {
     type: 'logData',
     decode: decodeLogData,
     encode: (w, t) => {
@@ -51,7 +51,7 @@ export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive
       w.u16(t.bandwidth * 256, 'bandwidth');
     },
   },
-  0x17: {
+  23: {
     type: 'errorAndEventData',
     decode: decodeErrorAndEvents,
     encode: (w, t) => {
@@ -65,20 +65,20 @@ export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive
       }
     },
   },
-  0x18: {
+  24: {
     type: 'teamNumber',
     decode: (r) => ({ teamNumber: r.u16() }),
     encode: (w, t) => w.u16(t.teamNumber, 'teamNumber'),
   },
-  0x1b: {
+  27: {
     type: 'challengeResponse',
     decode: (r) => ({ response: r.textRest() }),
     encode: (w, t) => {
       w.text(t.response, 'response');
     },
   },
-  0x1c: { type: 'dsPing', decode: () => ({}), encode: () => {} },
-  0x1d: { type: 'dsKeepalive', decode: () => ({}), encode: () => {} },
+  28: { type: 'dsPing', decode: () => ({}), encode: () => {} },
+  29: { type: 'dsKeepalive', decode: () => ({}), encode: () => {} },
 });
 
 export function decodeDsToFmsFrame(frame: Uint8Array): DsToFmsFrame {

@@ -8,11 +8,17 @@ import { decodeVolts, defineModeFlags, encodeVolts } from './fields.js';
 export const channel = 'ds-to-fms';
 
 /** Status: 0x80 e-stop, 0x20 robot comms, 0x10 radio ping, 0x08 RIO ping, 0x04 enabled, mode. */
-const status = defineModeFlags({ estop: 0x80, robotComms: 0x20, radioPing: 0x10, rioPing: 0x08, enabled: 0x04 });
+const status = defineModeFlags({
+  estop: 0x80,
+  robotComms: 0x20,
+  radioPing: 0x10,
+  rioPing: 0x08,
+  enabled: 0x04,
+});
 
 /** Ids: frcture 1.3.1 "Tags". */
 export const dsToFmsTags = defineTags<DsToFmsTag>({
-  0x00: {
+  0: {
     type: 'fieldRadioMetrics',
     decode: (r) => ({ signalStrength: r.u8(), bandwidthUtilization: r.u16() }),
     encode: (w, t) => {
@@ -21,7 +27,7 @@ export const dsToFmsTags = defineTags<DsToFmsTag>({
     },
   },
   // Comms 0x01 is size 6: lost u16, sent u16, average trip u8 (WIRE-NOTES).
-  0x01: {
+  1: {
     type: 'commsMetrics',
     decode: (r) => ({ lostPackets: r.u16(), sentPackets: r.u16(), averageTripTime: r.u8() }),
     encode: (w, t) => {
@@ -30,7 +36,7 @@ export const dsToFmsTags = defineTags<DsToFmsTag>({
       w.u8(t.averageTripTime, 'averageTripTime');
     },
   },
-  0x02: {
+  2: {
     type: 'laptopMetrics',
     decode: (r) => ({ batteryPercent: r.u8(), cpuPercent: r.u8() }),
     encode: (w, t) => {
@@ -38,7 +44,7 @@ export const dsToFmsTags = defineTags<DsToFmsTag>({
       w.u8(t.cpuPercent, 'cpuPercent');
     },
   },
-  0x03: {
+  3: {
     type: 'robotRadioMetrics',
     decode: (r) => ({ signalStrength: r.u8(), bandwidthUtilization: r.u16() }),
     encode: (w, t) => {
@@ -47,7 +53,7 @@ export const dsToFmsTags = defineTags<DsToFmsTag>({
     },
   },
   // PD info: empty so far (frcture 1.3.1); any payload is kept as `extra`.
-  0x04: { type: 'pdInfo', decode: () => ({}), encode: () => {} },
+  4: { type: 'pdInfo', decode: () => ({}), encode: () => {} },
 });
 
 export function decodeDsToFms(bytes: Uint8Array): DsToFms {

@@ -8,7 +8,9 @@ const roundTrips = (b: Uint8Array) => expect(encodeDsToRioFrame(decodeDsToRioFra
 
 describe('ds-to-rio-tcp', () => {
   it('decodes the Xbox descriptor: slot 0, type 1, 6 axes, 16 buttons, 1 POV (capture)', () => {
-    const b = bytes('00 2f 02 00 01 01 21 "Controller (Xbox One For Windows)" 06 00 01 02 03 04 05 10 01');
+    const b = bytes(
+      '00 2f 02 00 01 01 21 "Controller (Xbox One For Windows)" 06 00 01 02 03 04 05 10 01',
+    );
     expect(decodeDsToRioFrame(b)).toEqual({
       type: 'joystickDescriptor',
       index: 0,
@@ -24,7 +26,13 @@ describe('ds-to-rio-tcp', () => {
 
   it('decodes an empty slot (type -1, capture)', () => {
     const b = bytes('00 08 02 03 00 ff 00 00 00 00');
-    expect(decodeDsToRioFrame(b)).toMatchObject({ index: 3, isXbox: false, joystickType: -1, name: '', axisTypes: [] });
+    expect(decodeDsToRioFrame(b)).toMatchObject({
+      index: 3,
+      isXbox: false,
+      joystickType: -1,
+      name: '',
+      axisTypes: [],
+    });
     roundTrips(b);
   });
 
@@ -41,7 +49,11 @@ describe('ds-to-rio-tcp', () => {
 
   it('decodes the short match-info form of frcture and re-encodes it short', () => {
     const b = bytes('00 07 07 04 "WEEK" 02');
-    expect(decodeDsToRioFrame(b)).toEqual({ type: 'matchInfo', competition: 'WEEK', matchType: 'qualification' });
+    expect(decodeDsToRioFrame(b)).toEqual({
+      type: 'matchInfo',
+      competition: 'WEEK',
+      matchType: 'qualification',
+    });
     roundTrips(b);
   });
 });

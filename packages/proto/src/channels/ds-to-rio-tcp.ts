@@ -21,7 +21,7 @@ function decodeDescriptor(r: ByteReader): Omit<JoystickDescriptorFrame, 'type'> 
 
 /** Ids: frcture 1.1.2 "Tags". */
 export const dsToRioFrames = defineTags<Exclude<DsToRioFrame, { type: 'keepalive' }>>({
-  0x02: {
+  2: {
     type: 'joystickDescriptor',
     decode: decodeDescriptor,
     encode: (w, t) => {
@@ -35,9 +35,9 @@ export const dsToRioFrames = defineTags<Exclude<DsToRioFrame, { type: 'keepalive
       w.u8(t.povCount, 'povCount');
     },
   },
-  0x07: { type: 'matchInfo', ...matchInfoPayload },
+  7: { type: 'matchInfo', ...matchInfoPayload },
   // Game data: raw text to the end of the frame (`00 01 0e` = empty; WIRE-NOTES).
-  0x0e: {
+  14: {
     type: 'gameData',
     decode: (r) => ({ gameData: r.textRest() }),
     encode: (w, t) => {

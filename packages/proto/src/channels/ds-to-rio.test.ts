@@ -1,10 +1,10 @@
 // Golden DS -> roboRIO packets from WIRE-NOTES "Golden vectors" (C = real capture, P = peer).
 import { describe, expect, it } from 'vitest';
+import { DecodeError } from '../decode-error.js';
 import { bytes } from '../test-support/fixtures.js';
-import { dsToRioTags, decodeDsToRio, encodeDsToRio } from './ds-to-rio.js';
 import { ByteReader } from '../wire/byte-reader.js';
 import { decodeUdpTags } from '../wire/tags.js';
-import { DecodeError } from '../decode-error.js';
+import { decodeDsToRio, dsToRioTags, encodeDsToRio } from './ds-to-rio.js';
 
 const roundTrips = (b: Uint8Array) => expect(encodeDsToRio(decodeDsToRio(b))).toEqual(b);
 
@@ -15,7 +15,13 @@ describe('ds-to-rio', () => {
       sequence: 0x0c8c,
       commVersion: 1,
       control: { estop: false, fmsConnected: false, enabled: true, mode: 'teleop' },
-      request: { dsPresent: true, rebootRoborio: false, restartCode: false, versionInfo: false, raw: 0x10 },
+      request: {
+        dsPresent: true,
+        rebootRoborio: false,
+        restartCode: false,
+        versionInfo: false,
+        raw: 0x10,
+      },
       alliance: { color: 'blue', position: 2 },
       tags: [],
     });
@@ -24,15 +30,32 @@ describe('ds-to-rio', () => {
 
   it('decodes the reboot request 0x18 (capture)', () => {
     const b = bytes('0e 0f 01 00 18 04');
-    expect(decodeDsToRio(b).request).toEqual({ dsPresent: true, rebootRoborio: true, restartCode: false, versionInfo: false, raw: 0x18 });
+    expect(decodeDsToRio(b).request).toEqual({
+      dsPresent: true,
+      rebootRoborio: true,
+      restartCode: false,
+      versionInfo: false,
+      raw: 0x18,
+    });
     expect(decodeDsToRio(b).control.enabled).toBe(false);
     roundTrips(b);
   });
 
   it('decodes date 2021-06-01 20:06:04.227271 UTC and timezone PST8PDT (capture)', () => {
-    const b = bytes('13 7a 01 00 10 04 0b 0f 00 03 77 c7 04 06 14 01 05 79 08 10 50 53 54 38 50 44 54');
+    const b = bytes(
+      '13 7a 01 00 10 04 0b 0f 00 03 77 c7 04 06 14 01 05 79 08 10 50 53 54 38 50 44 54',
+    );
     expect(decodeDsToRio(b).tags).toEqual([
-      { type: 'date', microseconds: 227271, second: 4, minute: 6, hour: 20, day: 1, month: 5, year: 2021 },
+      {
+        type: 'date',
+        microseconds: 227271,
+        second: 4,
+        minute: 6,
+        hour: 20,
+        day: 1,
+        month: 5,
+        year: 2021,
+      },
       { type: 'timezone', timezone: 'PST8PDT' },
     ]);
     roundTrips(b);
@@ -101,6 +124,11 @@ describe('ds-to-rio', () => {
   it('encoding an out-of-range field is a RangeError naming it', () => {
     const packet = decodeDsToRio(bytes('0c 8c 01 04 10 04'));
     expect(() => encodeDsToRio({ ...packet, sequence: 70000 })).toThrow(/sequence/);
-    expect(() => encodeDsToRio({ ...packet, tags: [{ type: 'joystick', axes: [200], buttons: [], povs: [] }] })).toThrow(/axes/);
+    expect(() =>
+      encodeDsToRio({
+        ...packet,
+        tags: [{ type: 'joystick', axes: [200], buttons: [], povs: [] }],
+      }),
+    ).toThrow(/axes/);
   });
 });

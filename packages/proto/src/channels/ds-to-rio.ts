@@ -3,7 +3,13 @@ import type { DsRequest, DsToRio, DsToRioTag, JoystickTag } from '../types.js';
 import { ByteReader } from '../wire/byte-reader.js';
 import { type ByteWriter, withWriter } from '../wire/byte-writer.js';
 import { decodeUdpTags, defineTags, encodeUdpTags } from '../wire/tags.js';
-import { decodeAlliance, decodeDate, defineModeFlags, encodeAlliance, encodeDate } from './fields.js';
+import {
+  decodeAlliance,
+  decodeDate,
+  defineModeFlags,
+  encodeAlliance,
+  encodeDate,
+} from './fields.js';
 
 export const channel = 'ds-to-rio';
 
@@ -45,7 +51,8 @@ function decodeJoystick(r: ByteReader): Omit<JoystickTag, 'type'> {
   r.need(byteCount);
   const last = r.offset + byteCount - 1;
   const buttons: boolean[] = new Array(buttonCount);
-  for (let b = 0; b < buttonCount; b++) buttons[b] = ((r.bytes[last - (b >> 3)] >> (b & 7)) & 1) === 1;
+  for (let b = 0; b < buttonCount; b++)
+    buttons[b] = ((r.bytes[last - (b >> 3)] >> (b & 7)) & 1) === 1;
   if (buttonCount & 7 && r.bytes[r.offset] >> (buttonCount & 7) !== 0) {
     r.fail(`button bits past button ${buttonCount} are set`);
   }
@@ -76,10 +83,18 @@ function encodeJoystick(w: ByteWriter, t: JoystickTag): void {
 
 /** DS -> roboRIO tags. Ids: frcture 1.1.1 "Tags"; bytes: WIRE-NOTES "DS -> roboRIO". */
 export const dsToRioTags = defineTags<DsToRioTag>({
-  0x07: { type: 'countdown', decode: (r) => ({ seconds: r.f32() }), encode: (w, t) => w.f32(t.seconds, 'seconds') },
-  0x0c: { type: 'joystick', decode: decodeJoystick, encode: encodeJoystick },
-  0x0f: { type: 'date', decode: decodeDate, encode: encodeDate },
-  0x10: { type: 'timezone', decode: (r) => ({ timezone: r.textRest() }), encode: (w, t) => w.text(t.timezone, 'timezone') },
+  7: {
+    type: 'countdown',
+    decode: (r) => ({ seconds: r.f32() }),
+    encode: (w, t) => w.f32(t.seconds, 'seconds'),
+  },
+  12: { type: 'joystick', decode: decodeJoystick, encode: encodeJoystick },
+  15: { type: 'date', decode: decodeDate, encode: encodeDate },
+  16: {
+    type: 'timezone',
+    decode: (r) => ({ timezone: r.textRest() }),
+    encode: (w, t) => w.text(t.timezone, 'timezone'),
+  },
 });
 
 export function decodeDsToRio(bytes: Uint8Array): DsToRio {

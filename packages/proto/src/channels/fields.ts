@@ -45,7 +45,11 @@ export function defineFlags<K extends string>(masks: Record<K, number>): FlagLay
 /** A flag byte whose low two bits are the mode (control and status bytes). */
 export interface ModeFlagLayout<K extends string> {
   decode(r: ByteReader): Record<K, boolean> & ReservedBits & { mode: Mode };
-  encode(w: ByteWriter, value: Record<K, boolean> & ReservedBits & { mode: Mode }, field: string): void;
+  encode(
+    w: ByteWriter,
+    value: Record<K, boolean> & ReservedBits & { mode: Mode },
+    field: string,
+  ): void;
 }
 export function defineModeFlags<K extends string>(masks: Record<K, number>): ModeFlagLayout<K> {
   const names = Object.keys(masks) as K[];
@@ -99,7 +103,8 @@ export function decodeVolts(r: ByteReader): number {
 }
 export function encodeVolts(w: ByteWriter, volts: number, field: string): void {
   const raw = volts * 256;
-  if (!Number.isInteger(raw)) throw new RangeError(`${field}: ${volts} V is not a multiple of 1/256`);
+  if (!Number.isInteger(raw))
+    throw new RangeError(`${field}: ${volts} V is not a multiple of 1/256`);
   w.u16(raw, field);
 }
 
@@ -133,7 +138,12 @@ export function decodeEnum<T extends string>(r: ByteReader, names: readonly T[],
   if (name === undefined) r.fail(`${what} ${v} is not one of 0-${names.length - 1}`, at);
   return name;
 }
-export function encodeEnum<T extends string>(w: ByteWriter, names: readonly T[], value: T, what: string): void {
+export function encodeEnum<T extends string>(
+  w: ByteWriter,
+  names: readonly T[],
+  value: T,
+  what: string,
+): void {
   const v = names.indexOf(value);
   if (v < 0) throw new RangeError(`${what}: '${value}' is not one of ${names.join(', ')}`);
   w.u8(v, what);

@@ -13,20 +13,23 @@ export const stationStatuses: readonly StationStatus[] = ['good', 'bad', 'waitin
 /** Ids: frcture 1.4.2 "Tags"; 0x1e/0x1f of newer FMSes stay unknown (WIRE-NOTES). */
 export const fmsToDsFrames = defineTags<Exclude<FmsToDsFrame, { type: 'keepalive' }>>({
   ...versionFrameSpecs,
-  0x14: {
+  20: {
     type: 'eventCode',
     decode: (r) => ({ eventCode: r.text8() }),
     encode: (w, t) => w.text8(t.eventCode, 'eventCode'),
   },
-  0x19: {
+  25: {
     type: 'stationInfo',
-    decode: (r) => ({ alliance: decodeAlliance(r), stationStatus: decodeEnum(r, stationStatuses, 'station status') }),
+    decode: (r) => ({
+      alliance: decodeAlliance(r),
+      stationStatus: decodeEnum(r, stationStatuses, 'station status'),
+    }),
     encode: (w, t) => {
       encodeAlliance(w, t.alliance);
       encodeEnum(w, stationStatuses, t.stationStatus, 'stationStatus');
     },
   },
-  0x1a: {
+  26: {
     type: 'challengeQuestion',
     decode: (r) => ({ question: r.text8(), randomValue: r.u16() }),
     encode: (w, t) => {
@@ -34,7 +37,7 @@ export const fmsToDsFrames = defineTags<Exclude<FmsToDsFrame, { type: 'keepalive
       w.u16(t.randomValue, 'randomValue');
     },
   },
-  0x1c: {
+  28: {
     type: 'gameData',
     decode: (r) => ({ gameData: r.text8() }),
     encode: (w, t) => w.text8(t.gameData, 'gameData'),

@@ -19,7 +19,12 @@ export const channel = 'fms-to-ds';
 const control = defineModeFlags({ estop: 0x80, astop: 0x40, enabled: 0x04 });
 
 /** Tournament level byte (frcture 1.4.1). */
-export const tournamentLevels: readonly TournamentLevel[] = ['test', 'practice', 'qualification', 'playoff'];
+export const tournamentLevels: readonly TournamentLevel[] = [
+  'test',
+  'practice',
+  'qualification',
+  'playoff',
+];
 
 /** No tags are defined; newer FMSes send 0x20 (game data), kept as unknown (WIRE-NOTES). */
 export const fmsToDsTags = defineTags<UnknownTag>({});

@@ -19,7 +19,15 @@ describe('fms-to-ds', () => {
       tournamentLevel: 'qualification',
       matchNumber: 42,
       playNumber: 1,
-      date: { microseconds: 123456, second: 5, minute: 30, hour: 14, day: 15, month: 3, year: 2026 },
+      date: {
+        microseconds: 123456,
+        second: 5,
+        minute: 30,
+        hour: 14,
+        day: 15,
+        month: 3,
+        year: 2026,
+      },
       remainingSeconds: 12,
       tags: [],
     });
@@ -27,7 +35,9 @@ describe('fms-to-ds', () => {
   });
 
   it('decodes A-stop 0x40 in auto (0x42) and keeps a newer FMS tag 0x20 as unknown', () => {
-    const b = bytes('00 01 00 42 00 00 02 00 01 01 00 00 00 00 00 00 00 01 00 7e 00 0f 03 20 41 42');
+    const b = bytes(
+      '00 01 00 42 00 00 02 00 01 01 00 00 00 00 00 00 00 01 00 7e 00 0f 03 20 41 42',
+    );
     const p = decodeFmsToDs(b);
     expect(p.control).toEqual({ estop: false, astop: true, enabled: false, mode: 'autonomous' });
     expect(p.tags).toEqual([{ type: 'unknown', id: 0x20, data: '4142' }]);
@@ -41,7 +51,14 @@ describe('ds-to-fms', () => {
     expect(decodeDsToFms(b)).toEqual({
       sequence: 16,
       commVersion: 0,
-      status: { estop: false, robotComms: true, radioPing: true, rioPing: true, enabled: true, mode: 'teleop' },
+      status: {
+        estop: false,
+        robotComms: true,
+        radioPing: true,
+        rioPing: true,
+        enabled: true,
+        mode: 'teleop',
+      },
       teamNumber: 254,
       battery: 12.5,
       tags: [{ type: 'commsMetrics', lostPackets: 5, sentPackets: 500, averageTripTime: 10 }],
@@ -52,13 +69,19 @@ describe('ds-to-fms', () => {
 
 describe('FMS TCP 1750', () => {
   it('decodes the DS team number 1503 first, then station Blue 2 good and event "CC"', () => {
-    expect(decodeDsToFmsFrame(bytes('00 03 18 05 df'))).toEqual({ type: 'teamNumber', teamNumber: 1503 });
+    expect(decodeDsToFmsFrame(bytes('00 03 18 05 df'))).toEqual({
+      type: 'teamNumber',
+      teamNumber: 1503,
+    });
     expect(decodeFmsToDsFrame(bytes('00 03 19 04 00'))).toEqual({
       type: 'stationInfo',
       alliance: { color: 'blue', position: 2 },
       stationStatus: 'good',
     });
-    expect(decodeFmsToDsFrame(bytes('00 04 14 02 43 43'))).toEqual({ type: 'eventCode', eventCode: 'CC' });
+    expect(decodeFmsToDsFrame(bytes('00 04 14 02 43 43'))).toEqual({
+      type: 'eventCode',
+      eventCode: 'CC',
+    });
     for (const hex of ['00 03 19 04 00', '00 04 14 02 43 43']) {
       expect(encodeFmsToDsFrame(decodeFmsToDsFrame(bytes(hex)))).toEqual(bytes(hex));
     }
@@ -75,17 +98,27 @@ describe('FMS TCP 1750', () => {
     expect(q).toEqual({ type: 'challengeQuestion', question: 'Hi', randomValue: 1500 });
     // 254 x 1500 = 381000 = 23 x 16565 + 5 -> index 5, Optimus Prime.
     expect(challengeResponse(254, 1500)).toBe('Optimus Prime');
-    const answer = encodeDsToFmsFrame({ type: 'challengeResponse', response: challengeResponse(254, 1500) });
-    expect(decodeDsToFmsFrame(answer)).toEqual({ type: 'challengeResponse', response: 'Optimus Prime' });
+    const answer = encodeDsToFmsFrame({
+      type: 'challengeResponse',
+      response: challengeResponse(254, 1500),
+    });
+    expect(decodeDsToFmsFrame(answer)).toEqual({
+      type: 'challengeResponse',
+      response: 'Optimus Prime',
+    });
   });
 
   it('decodes a version pair and error-and-event data with its LabVIEW time', () => {
     const v = bytes('00 0c 02 06 "<good>" 03 "1.0"');
     expect(decodeDsToFmsFrame(v)).toEqual({ type: 'dsVersion', status: '<good>', version: '1.0' });
-    const e = bytes('00 1d 17 00 00 00 01 00 00 00 00 de 3f 40 23 da e1 60 00 00 00 00 00 00 00 00 04 "Test"');
+    const e = bytes(
+      '00 1d 17 00 00 00 01 00 00 00 00 de 3f 40 23 da e1 60 00 00 00 00 00 00 00 00 04 "Test"',
+    );
     expect(decodeDsToFmsFrame(e)).toEqual({
       type: 'errorAndEventData',
-      messages: [{ time: { seconds: 3728687139, fraction: '15771992923144454144' }, message: 'Test' }],
+      messages: [
+        { time: { seconds: 3728687139, fraction: '15771992923144454144' }, message: 'Test' },
+      ],
     });
     expect(encodeDsToFmsFrame(decodeDsToFmsFrame(e))).toEqual(e);
   });

@@ -7,7 +7,7 @@ import { arbitraries } from '../test-support/arbitraries.js';
 import { captureFile, readFixture } from '../test-support/fixtures.js';
 import { readPcapng } from '../test-support/pcapng.js';
 import { FrameSplitter } from '../wire/frame-splitter.js';
-import { channelNames, channels, type ChannelName } from './index.js';
+import { type ChannelName, channelNames, channels } from './index.js';
 
 const RUNS = 100_000;
 const capture = readPcapng(readFixture(captureFile));
@@ -15,9 +15,23 @@ const capture = readPcapng(readFixture(captureFile));
 /** Valid messages to mutate: the real capture where it has the channel, plus encoded samples. */
 function seedsFor(name: ChannelName): Uint8Array[] {
   const codec = channels[name] as { encode(v: unknown): Uint8Array };
-  const seeds = fc.sample(arbitraries[name], { numRuns: 200, seed: 42 }).map((v) => codec.encode(v));
-  if (name === 'ds-to-rio') seeds.push(...capture.udp.filter((d) => d.dstPort === 1110).slice(0, 300).map((d) => d.payload));
-  if (name === 'rio-to-ds') seeds.push(...capture.udp.filter((d) => d.dstPort === 1150 && d.payload.length > 8).slice(0, 300).map((d) => d.payload));
+  const seeds = fc
+    .sample(arbitraries[name], { numRuns: 200, seed: 42 })
+    .map((v) => codec.encode(v));
+  if (name === 'ds-to-rio')
+    seeds.push(
+      ...capture.udp
+        .filter((d) => d.dstPort === 1110)
+        .slice(0, 300)
+        .map((d) => d.payload),
+    );
+  if (name === 'rio-to-ds')
+    seeds.push(
+      ...capture.udp
+        .filter((d) => d.dstPort === 1150 && d.payload.length > 8)
+        .slice(0, 300)
+        .map((d) => d.payload),
+    );
   if (name === 'ds-to-rio-tcp' || name === 'rio-to-ds-tcp') {
     for (const s of capture.tcp) {
       if ((name === 'ds-to-rio-tcp' ? s.dstPort : s.srcPort) !== 1740) continue;
@@ -42,7 +56,11 @@ function mutated(seeds: Uint8Array[]): fc.Arbitrary<Uint8Array> {
     .tuple(
       fc.constantFrom(...seeds),
       fc.array(
-        fc.tuple(fc.constantFrom('flip', 'set', 'cut', 'insert', 'drop'), fc.nat(), fc.integer({ min: 0, max: 255 })),
+        fc.tuple(
+          fc.constantFrom('flip', 'set', 'cut', 'insert', 'drop'),
+          fc.nat(),
+          fc.integer({ min: 0, max: 255 }),
+        ),
         { minLength: 1, maxLength: 4 },
       ),
     )
@@ -61,13 +79,20 @@ function mutated(seeds: Uint8Array[]): fc.Arbitrary<Uint8Array> {
 }
 
 describe.each(channelNames)('%s fuzz', (name) => {
-  const codec = channels[name] as { transport: string; decode(b: Uint8Array): unknown; encode(v: unknown): Uint8Array };
+  const codec = channels[name] as {
+    transport: string;
+    decode(b: Uint8Array): unknown;
+    encode(v: unknown): Uint8Array;
+  };
   const tcp = codec.transport === 'tcp';
   const seeds = seedsFor(name);
   const input = fc.oneof(
     { weight: 1, arbitrary: fc.uint8Array({ maxLength: 80 }).map((b) => (tcp ? framed(b) : b)) },
     // Mutated frames keep a matching length prefix half the time, so the payload decoders get hit.
-    { weight: 3, arbitrary: mutated(seeds).chain((b) => fc.constantFrom(b, tcp ? framed(b.subarray(2)) : b)) },
+    {
+      weight: 3,
+      arbitrary: mutated(seeds).chain((b) => fc.constantFrom(b, tcp ? framed(b.subarray(2)) : b)),
+    },
   );
 
   it(`${RUNS} random and mutated inputs: an exact value or a DecodeError`, () => {

@@ -48,7 +48,12 @@ export const channels = {
   'ds-to-fms': codec('ds-to-fms', 'udp', decodeDsToFms, encodeDsToFms),
   'ds-to-fms-tcp': codec('ds-to-fms-tcp', 'tcp', decodeDsToFmsFrame, encodeDsToFmsFrame),
   'fms-to-ds-tcp': codec('fms-to-ds-tcp', 'tcp', decodeFmsToDsFrame, encodeFmsToDsFrame),
-  'ds-to-dashboard-tcp': codec('ds-to-dashboard-tcp', 'tcp', decodeDsToDashboardFrame, encodeDsToDashboardFrame),
+  'ds-to-dashboard-tcp': codec(
+    'ds-to-dashboard-tcp',
+    'tcp',
+    decodeDsToDashboardFrame,
+    encodeDsToDashboardFrame,
+  ),
 } as const;
 
 export function isChannelName(name: string): name is ChannelName {

@@ -32,7 +32,8 @@ function decodeError(r: ByteReader): Omit<ErrorFrame, 'type'> {
     location: r.text16(),
     callStack: r.text16(),
   };
-  if ((flags & ~(ERROR_FLAG | LV_CODE_FLAG)) !== 0) frame.reservedBits = flags & ~(ERROR_FLAG | LV_CODE_FLAG);
+  if ((flags & ~(ERROR_FLAG | LV_CODE_FLAG)) !== 0)
+    frame.reservedBits = flags & ~(ERROR_FLAG | LV_CODE_FLAG);
   return frame;
 }
 function encodeError(w: ByteWriter, t: ErrorFrame): void {
@@ -40,7 +41,10 @@ function encodeError(w: ByteWriter, t: ErrorFrame): void {
   w.u16(t.sequence, 'sequence');
   w.u16(t.occurrences, 'occurrences');
   w.i32(t.code, 'code');
-  w.u8((t.reservedBits ?? 0) | (t.isError ? ERROR_FLAG : 0) | (t.isLVCode ? LV_CODE_FLAG : 0), 'flags');
+  w.u8(
+    (t.reservedBits ?? 0) | (t.isError ? ERROR_FLAG : 0) | (t.isLVCode ? LV_CODE_FLAG : 0),
+    'flags',
+  );
   w.text16(t.details, 'details');
   w.text16(t.location, 'location');
   w.text16(t.callStack, 'callStack');
@@ -48,18 +52,18 @@ function encodeError(w: ByteWriter, t: ErrorFrame): void {
 
 /** Ids: frcture 1.2.2 "Tags"; 0x0d (`00 00 04 04 04`, meaning unknown) stays unknown. */
 export const rioToDsFrames = defineTags<Exclude<RioToDsFrame, { type: 'keepalive' }>>({
-  0x00: {
+  0: {
     type: 'message',
     decode: (r) => ({ message: r.textRest() }),
     encode: (w, t) => {
       w.text(t.message, 'message');
     },
   },
-  0x01: { type: 'usageReport', ...usageReportPayload },
-  0x04: { type: 'disableFaults', ...disableFaultsPayload },
-  0x05: { type: 'railFaults', ...railFaultsPayload },
+  1: { type: 'usageReport', ...usageReportPayload },
+  4: { type: 'disableFaults', ...disableFaultsPayload },
+  5: { type: 'railFaults', ...railFaultsPayload },
   // 0x0a: device type u8, 2 reserved bytes, id u8, name and version u8-length strings (WIRE-NOTES).
-  0x0a: {
+  10: {
     type: 'versionInfo',
     decode: (r) => {
       const deviceType = r.u8();
@@ -74,8 +78,8 @@ export const rioToDsFrames = defineTags<Exclude<RioToDsFrame, { type: 'keepalive
       w.text8(t.version, 'version');
     },
   },
-  0x0b: { type: 'error', decode: decodeError, encode: encodeError },
-  0x0c: {
+  11: { type: 'error', decode: decodeError, encode: encodeError },
+  12: {
     type: 'stdout',
     decode: (r) => ({ timestamp: r.f32(), sequence: r.u16(), message: r.textRest() }),
     encode: (w, t) => {

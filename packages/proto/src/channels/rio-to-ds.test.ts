@@ -11,8 +11,21 @@ describe('rio-to-ds', () => {
     expect(decodeRioToDs(b)).toEqual({
       sequence: 0x0b51,
       commVersion: 1,
-      status: { estop: false, brownout: false, codeInitializing: false, enabled: false, mode: 'teleop' },
-      trace: { robotCode: true, isRoborio: true, test: false, autonomous: false, teleop: false, disabled: true },
+      status: {
+        estop: false,
+        brownout: false,
+        codeInitializing: false,
+        enabled: false,
+        mode: 'teleop',
+      },
+      trace: {
+        robotCode: true,
+        isRoborio: true,
+        test: false,
+        autonomous: false,
+        teleop: false,
+        disabled: true,
+      },
       battery: 12.21875,
       requestDate: false,
       tags: [],
@@ -31,7 +44,12 @@ describe('rio-to-ds', () => {
     const b = bytes(
       '0b 6b 01 00 31 0c 3a 00 22 05 02 42 36 00 b4 00 00 00 00 00 00 00 00 41 0d 2a ed 41 e5 c0 37 00 00 00 00 00 00 00 00 41 1d 0e 89',
     );
-    const [cpu] = decodeRioToDs(b).tags as [{ type: string; cpus: { timeCritical: number; aboveNormal: number; normal: number; low: number }[] }];
+    const [cpu] = decodeRioToDs(b).tags as [
+      {
+        type: string;
+        cpus: { timeCritical: number; aboveNormal: number; normal: number; low: number }[];
+      },
+    ];
     expect(cpu.type).toBe('cpu');
     expect(cpu.cpus).toHaveLength(2);
     expect(cpu.cpus[0].timeCritical).toBeCloseTo(45.5, 2);
@@ -50,13 +68,17 @@ describe('rio-to-ds', () => {
 
   it('keeps a non-zero reserved disk word', () => {
     const b = bytes('0b 70 01 00 31 0c 36 00 09 04 00 00 00 07 08 4c 40 00');
-    expect(decodeRioToDs(b).tags).toEqual([{ type: 'disk', freeBytes: 139_214_848, reserved: '00000007' }]);
+    expect(decodeRioToDs(b).tags).toEqual([
+      { type: 'disk', freeBytes: 139_214_848, reserved: '00000007' },
+    ]);
     roundTrips(b);
   });
 
   it('decodes CAN: util 0, bus-off 0, TX-full 1, RX 0, TX 128 (capture)', () => {
     const b = bytes('0b 56 01 00 31 0c 35 00 0f 0e 00 00 00 00 00 00 00 00 00 00 00 01 00 80');
-    expect(decodeRioToDs(b).tags).toEqual([{ type: 'can', utilization: 0, busOff: 0, txFull: 1, rxErrors: 0, txErrors: 128 }]);
+    expect(decodeRioToDs(b).tags).toEqual([
+      { type: 'can', utilization: 0, busOff: 0, txFull: 1, rxErrors: 0, txErrors: 128 },
+    ]);
     roundTrips(b);
   });
 
@@ -64,11 +86,15 @@ describe('rio-to-ds', () => {
     // The CTRE block of the real Fri.dslog entry 0 carried in a 0x08 tag (same layout, WIRE-NOTES).
     const block = '00 03 01 00 44 11 05 81 40 07 01 40 50 12 05 01 30 05 01 60 44 10 ff a4 58';
     const b = bytes(`00 01 01 00 31 0c 00 00 1a 08 ${block}`);
-    const [pdp] = decodeRioToDs(b).tags as [{ currents: number[]; resistance: number; voltage: number; temperature: number }];
+    const [pdp] = decodeRioToDs(b).tags as unknown as [
+      { currents: number[]; resistance: number; voltage: number; temperature: number },
+    ];
     expect(pdp.resistance).toBe(255);
     expect(pdp.voltage).toBeCloseTo(12.2, 5);
     expect(pdp.temperature).toBeCloseTo(23.0, 0);
-    expect(pdp.currents).toEqual([1.5, 2.0, 2.125, 2.125, 2.75, 2.5, 3.5, 2.5, 2.5, 2.25, 2.5, 2.375, 2.5, 2.75, 2.125, 2.0]);
+    expect(pdp.currents).toEqual([
+      1.5, 2.0, 2.125, 2.125, 2.75, 2.5, 3.5, 2.5, 2.5, 2.25, 2.5, 2.375, 2.5, 2.75, 2.125, 2.0,
+    ]);
     roundTrips(b);
   });
 

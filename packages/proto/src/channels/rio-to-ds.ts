@@ -15,7 +15,12 @@ import { decodeVolts, defineFlags, defineModeFlags, encodeVolts } from './fields
 export const channel = 'rio-to-ds';
 
 /** Status: 0x80 e-stop, 0x10 brownout, 0x08 code initializing, 0x04 enabled, 0x03 mode. */
-const status = defineModeFlags({ estop: 0x80, brownout: 0x10, codeInitializing: 0x08, enabled: 0x04 });
+const status = defineModeFlags({
+  estop: 0x80,
+  brownout: 0x10,
+  codeInitializing: 0x08,
+  enabled: 0x04,
+});
 /** Trace: 0x20 robot code, 0x10 is roboRIO, 0x08 test, 0x04 auto, 0x02 teleop, 0x01 disabled. */
 const trace = defineFlags({
   robotCode: 0x20,
@@ -67,7 +72,7 @@ function encodePdp(w: ByteWriter, t: PdpTag): void {
 
 /** roboRIO -> DS tags. Ids: frcture 1.2.1 "Tags"; 0x09 stays unknown (9 bytes, meaning unknown). */
 export const rioToDsTags = defineTags<RioToDsTag>({
-  0x01: {
+  1: {
     type: 'joystickOutput',
     // An idle slot is size 1: the id alone (frcture 1.2.1).
     decode: (r) =>
@@ -81,7 +86,7 @@ export const rioToDsTags = defineTags<RioToDsTag>({
       w.u16(t.rightRumble, 'rightRumble');
     },
   },
-  0x04: {
+  4: {
     type: 'disk',
     // 8 bytes: u32 always 0, u32 free (WIRE-NOTES; frcture 1.2.1 shows 4).
     decode: (r) => {
@@ -93,7 +98,7 @@ export const rioToDsTags = defineTags<RioToDsTag>({
       w.u32(t.freeBytes, 'freeBytes');
     },
   },
-  0x05: {
+  5: {
     type: 'cpu',
     decode: decodeCpus,
     encode: (w, t) => {
@@ -106,7 +111,7 @@ export const rioToDsTags = defineTags<RioToDsTag>({
       }
     },
   },
-  0x06: {
+  6: {
     type: 'ram',
     decode: (r) => ({ block: r.u32(), freeBytes: r.u32() }),
     encode: (w, t) => {
@@ -114,8 +119,8 @@ export const rioToDsTags = defineTags<RioToDsTag>({
       w.u32(t.freeBytes, 'freeBytes');
     },
   },
-  0x08: { type: 'pdp', decode: decodePdp, encode: encodePdp },
-  0x0e: {
+  8: { type: 'pdp', decode: decodePdp, encode: encodePdp },
+  14: {
     type: 'can',
     decode: (r) => ({
       utilization: r.f32(),

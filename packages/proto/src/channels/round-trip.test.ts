@@ -6,7 +6,10 @@ import { arbitraries } from '../test-support/arbitraries.js';
 import { channelNames, channels } from './index.js';
 
 describe.each(channelNames)('%s round trip', (name) => {
-  const codec = channels[name] as { decode(b: Uint8Array): unknown; encode(v: unknown): Uint8Array };
+  const codec = channels[name] as {
+    decode(b: Uint8Array): unknown;
+    encode(v: unknown): Uint8Array;
+  };
   it('decode(encode(value)) equals value, and re-encoding gives the same bytes', () => {
     fc.assert(
       fc.property(arbitraries[name], fc.integer({ min: 0, max: 7 }), (value, pad) => {

@@ -8,14 +8,19 @@ import type {
   VersionFrame,
   VersionFrameType,
 } from '../types.js';
-import { parseUsageReport, formatUsageReport } from '../usage-report.js';
+import { formatUsageReport, parseUsageReport } from '../usage-report.js';
 import type { ByteReader } from '../wire/byte-reader.js';
 import type { ByteWriter } from '../wire/byte-writer.js';
 import type { TagSpec } from '../wire/tags.js';
 import { decodeEnum, encodeEnum } from './fields.js';
 
 /** Match type byte (frcture 1.1.2 "Match Info"). */
-export const matchTypes: readonly MatchType[] = ['none', 'practice', 'qualification', 'elimination'];
+export const matchTypes: readonly MatchType[] = [
+  'none',
+  'practice',
+  'qualification',
+  'elimination',
+];
 
 // Match info: nameLen u8, name, matchType u8, then (long form) matchNumber u16, replay u8
 // (WIRE-NOTES "DS -> roboRIO, TCP 1740"; frcture's DS->RIO table omits the last two).
@@ -37,7 +42,10 @@ export const matchInfoPayload = {
 
 /** Disable counts: u16 comms, u16 12 V (frcture 1.2.2 0x04, 1.5.3 0x04). */
 export const disableFaultsPayload = {
-  decode: (r: ByteReader): Omit<DisableFaultsFrame, 'type'> => ({ comms: r.u16(), twelveVolt: r.u16() }),
+  decode: (r: ByteReader): Omit<DisableFaultsFrame, 'type'> => ({
+    comms: r.u16(),
+    twelveVolt: r.u16(),
+  }),
   encode(w: ByteWriter, t: Omit<DisableFaultsFrame, 'type'>): void {
     w.u16(t.comms, 'comms');
     w.u16(t.twelveVolt, 'twelveVolt');

@@ -5,9 +5,9 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DecodeError } from '../decode-error.js';
 import { readFixture, realLogs } from '../test-support/fixtures.js';
+import { readDsevents, writeDsevents } from './dsevents.js';
 import { readDslog } from './dslog.js';
 import { writeDslog } from './dslog-writer.js';
-import { readDsevents, writeDsevents } from './dsevents.js';
 
 const sat = readFixture(join(realLogs, '2022_03_19 12_55_56 Sat.dslog'));
 const sun = readFixture(join(realLogs, '2022_02_27 15_17_59 Sun.dsevents'));
@@ -27,7 +27,10 @@ function headerError(bytes: Uint8Array, read: (b: Uint8Array) => unknown): Decod
 
 describe('damaged .dslog', () => {
   it('zero bytes, a short header and a wrong version are one DecodeError each', () => {
-    expect(headerError(new Uint8Array(0), readDslog)).toMatchObject({ channel: 'dslog', offset: 0 });
+    expect(headerError(new Uint8Array(0), readDslog)).toMatchObject({
+      channel: 'dslog',
+      offset: 0,
+    });
     expect(headerError(sat.slice(0, 19), readDslog).reason).toContain('header needs 20');
     const v9 = sat.slice();
     v9[3] = 9;
@@ -42,7 +45,10 @@ describe('damaged .dslog', () => {
         while (whole < satLog.count && entryOffset(whole + 1) <= n) whole++;
         expect(log.count).toBe(whole);
         expect(log.trailingBytes).toBe(n - entryOffset(whole));
-        if (log.trailingBytes > 0) expect(log.problems).toEqual([{ offset: entryOffset(whole), reason: expect.stringContaining('partial entry') }]);
+        if (log.trailingBytes > 0)
+          expect(log.problems).toEqual([
+            { offset: entryOffset(whole), reason: expect.stringContaining('partial entry') },
+          ]);
         // The entries kept are the original's, byte for byte.
         expect(Buffer.compare(writeDslog(log), sat.subarray(0, entryOffset(whole)))).toBe(0);
       }),
@@ -57,7 +63,9 @@ describe('damaged .dslog', () => {
       new DataView(bytes.buffer).setInt32(at, length);
       const log = readDslog(bytes);
       expect(log.count).toBe(1000);
-      expect(log.problems).toEqual([{ offset: at, reason: `entry 1000: power-distribution block length ${length} is corrupt` }]);
+      expect(log.problems).toEqual([
+        { offset: at, reason: `entry 1000: power-distribution block length ${length} is corrupt` },
+      ]);
     }
   });
 
@@ -72,20 +80,29 @@ describe('damaged .dslog', () => {
     const log = readDslog(bytes);
     expect(log.count).toBe(satLog.count);
     expect(log.pdType[5]).toBe(3);
-    expect(log.problems).toEqual([{ offset: at + 10, reason: 'entry 5: unknown power-distribution block length 3, skipped' }]);
+    expect(log.problems).toEqual([
+      { offset: at + 10, reason: 'entry 5: unknown power-distribution block length 3, skipped' },
+    ]);
     expect(log.battery[6715]).toBe(satLog.battery[6715]);
     expect(Buffer.compare(writeDslog(log), bytes)).toBe(0);
   });
 
   it('random corruption anywhere: whole entries or a reported problem, never another error', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 })), { minLength: 1, maxLength: 20 }), fc.nat(), (edits, cut) => {
-        const bytes = sat.slice(0, 20 + (cut % (sat.length - 20)));
-        for (const [at, v] of edits) bytes[20 + (at % (bytes.length - 20))] = v;
-        const log = readDslog(bytes);
-        expect(log.count).toBeLessThanOrEqual((bytes.length - 20) / 14);
-        for (const p of log.problems) expect(p.offset).toBeLessThanOrEqual(bytes.length);
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 })), {
+          minLength: 1,
+          maxLength: 20,
+        }),
+        fc.nat(),
+        (edits, cut) => {
+          const bytes = sat.slice(0, 20 + (cut % (sat.length - 20)));
+          for (const [at, v] of edits) bytes[20 + (at % (bytes.length - 20))] = v;
+          const log = readDslog(bytes);
+          expect(log.count).toBeLessThanOrEqual((bytes.length - 20) / 14);
+          for (const p of log.problems) expect(p.offset).toBeLessThanOrEqual(bytes.length);
+        },
+      ),
       { numRuns: 300 },
     );
   });
@@ -112,18 +129,26 @@ describe('damaged .dsevents', () => {
       new DataView(bytes.buffer).setInt32(20 + 16, length);
       const log = readDsevents(bytes);
       expect(log.records).toHaveLength(0);
-      expect(log.problems).toEqual([{ offset: 36, reason: `record 0: text length ${length} is corrupt` }]);
+      expect(log.problems).toEqual([
+        { offset: 36, reason: `record 0: text length ${length} is corrupt` },
+      ]);
     }
   });
 
   it('random corruption: records or a problem, never another error', () => {
     fc.assert(
-      fc.property(fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 })), { minLength: 1, maxLength: 20 }), (edits) => {
-        const bytes = sun.slice();
-        for (const [at, v] of edits) bytes[20 + (at % (bytes.length - 20))] = v;
-        const log = readDsevents(bytes);
-        expect(log.records.length).toBeLessThanOrEqual(events.records.length + 20);
-      }),
+      fc.property(
+        fc.array(fc.tuple(fc.nat(), fc.integer({ min: 0, max: 255 })), {
+          minLength: 1,
+          maxLength: 20,
+        }),
+        (edits) => {
+          const bytes = sun.slice();
+          for (const [at, v] of edits) bytes[20 + (at % (bytes.length - 20))] = v;
+          const log = readDsevents(bytes);
+          expect(log.records.length).toBeLessThanOrEqual(events.records.length + 20);
+        },
+      ),
       { numRuns: 200 },
     );
   });

@@ -8,8 +8,8 @@ import type { LabviewTime } from '../types.js';
 import { ByteWriter } from '../wire/byte-writer.js';
 import { labviewToUnixMs } from '../wire/labview-time.js';
 import { decodeLogText, encodeWindows1252 } from '../wire/text.js';
-import { HEADER_BYTES, type LogHeader, readLogHeader, writeLogHeader } from './log-header.js';
 import type { LogProblem } from './dslog.js';
+import { HEADER_BYTES, type LogHeader, readLogHeader, writeLogHeader } from './log-header.js';
 
 export const DSEVENTS = 'dsevents';
 export const DSEVENTS_VERSIONS = [3, 4] as const;
@@ -83,9 +83,15 @@ function parseTagged(segment: string): DseventsMessage {
     const to = i + 1 < marks.length ? (marks[i + 1].index as number) : segment.length;
     // Every value but the stack is followed by one space; the stack runs to the next message.
     const raw = segment.slice(from, to);
-    fields[m[1]] = m[1] === 'stack' ? (raw.startsWith(' ') ? raw.slice(1) : raw) : value(raw, m[1] !== 'TagVersion');
+    fields[m[1]] =
+      m[1] === 'stack'
+        ? raw.startsWith(' ')
+          ? raw.slice(1)
+          : raw
+        : value(raw, m[1] !== 'TagVersion');
   });
-  const hasError = fields.count !== undefined || fields.flags !== undefined || fields.Code !== undefined;
+  const hasError =
+    fields.count !== undefined || fields.flags !== undefined || fields.Code !== undefined;
   const flags = fields.flags !== undefined ? Number(fields.flags) : undefined;
   const msg: DseventsMessage = {
     kind: hasError ? ((flags ?? 0) & 1 ? 'error' : 'warning') : 'message',
@@ -110,7 +116,9 @@ export function parseRecordText(text: string): DseventsMessage[] {
   const untagged = first < 0 ? text : text.slice(0, first);
   const newestFirst: DseventsMessage[] = [];
   if (untagged.length > 0) {
-    const starts = [...untagged.matchAll(DS_LINE)].map((m) => (m.index === 0 && !untagged.startsWith(' ') ? 0 : (m.index as number) + 1));
+    const starts = [...untagged.matchAll(DS_LINE)].map((m) =>
+      m.index === 0 && !untagged.startsWith(' ') ? 0 : (m.index as number) + 1,
+    );
     if (starts[0] !== 0) starts.unshift(0);
     starts.forEach((s, i) => {
       const end = i + 1 < starts.length ? starts[i + 1] : untagged.length;
@@ -130,7 +138,8 @@ export function parseRecordText(text: string): DseventsMessage[] {
  */
 export function formatRecordText(messages: readonly DseventsMessage[]): string {
   let out = '';
-  for (let i = messages.length - 1; i >= 0; i--) if (messages[i].kind === 'info') out += `${messages[i].message} `;
+  for (let i = messages.length - 1; i >= 0; i--)
+    if (messages[i].kind === 'info') out += `${messages[i].message} `;
   for (let i = messages.length - 1; i >= 0; i--) {
     const m = messages[i];
     if (m.kind === 'info') continue;
@@ -157,7 +166,11 @@ export function findMatch(records: readonly DseventsRecord[]): DseventsMatch | u
     for (const m of r.messages) {
       const connected = FMS_CONNECTED.exec(m.message);
       if (connected && !match) {
-        match = { matchType: connected[1], matchNumber: Number(connected[2]), replay: Number(connected[3]) };
+        match = {
+          matchType: connected[1],
+          matchNumber: Number(connected[2]),
+          replay: Number(connected[3]),
+        };
         if (connected[4]) match.fieldTime = connected[4];
       }
       const event = FMS_EVENT.exec(m.message);
@@ -181,17 +194,36 @@ function scanRecords(bytes: Uint8Array, at: number, start: LabviewTime, base: nu
   while (bytes.length - at >= RECORD_HEADER_BYTES) {
     const length = view.getInt32(at + 16);
     if (length < 0 || length > MAX_RECORD_BYTES) {
-      return { records, end: at, problem: { offset: base + at + 16, reason: `record ${records.length}: text length ${length} is corrupt` } };
+      return {
+        records,
+        end: at,
+        problem: {
+          offset: base + at + 16,
+          reason: `record ${records.length}: text length ${length} is corrupt`,
+        },
+      };
     }
     if (bytes.length - at - RECORD_HEADER_BYTES < length) break;
     const seconds = Number(view.getBigInt64(at));
     if (!Number.isSafeInteger(seconds)) {
-      return { records, end: at, problem: { offset: base + at, reason: `record ${records.length}: time is corrupt` } };
+      return {
+        records,
+        end: at,
+        problem: { offset: base + at, reason: `record ${records.length}: time is corrupt` },
+      };
     }
     const time = { seconds, fraction: view.getBigUint64(at + 8).toString() };
-    const { text, utf8 } = decodeLogText(bytes.subarray(at + RECORD_HEADER_BYTES, at + RECORD_HEADER_BYTES + length));
+    const { text, utf8 } = decodeLogText(
+      bytes.subarray(at + RECORD_HEADER_BYTES, at + RECORD_HEADER_BYTES + length),
+    );
     const unixMs = labviewToUnixMs(time);
-    const record: DseventsRecord = { time, unixMs, offsetSeconds: (unixMs - startMs) / 1000, messages: parseRecordText(text), text };
+    const record: DseventsRecord = {
+      time,
+      unixMs,
+      offsetSeconds: (unixMs - startMs) / 1000,
+      messages: parseRecordText(text),
+      text,
+    };
     if (!utf8) record.encoding = 'windows-1252';
     records.push(record);
     at += RECORD_HEADER_BYTES + length;
@@ -205,7 +237,8 @@ export function readDsevents(bytes: Uint8Array): Dsevents {
   const scan = scanRecords(bytes, HEADER_BYTES, header.start, 0);
   const problems = scan.problem ? [scan.problem] : [];
   const trailingBytes = bytes.length - scan.end;
-  if (!scan.problem && trailingBytes > 0) problems.push({ offset: scan.end, reason: `last ${trailingBytes} bytes are a partial record` });
+  if (!scan.problem && trailingBytes > 0)
+    problems.push({ offset: scan.end, reason: `last ${trailingBytes} bytes are a partial record` });
   const log: Dsevents = { ...header, records: scan.records, problems, trailingBytes };
   const match = findMatch(scan.records);
   if (match) log.match = match;
@@ -246,9 +279,13 @@ export class DseventsFollower {
 }
 
 /** One record's bytes: its time and text (`text` if given, else formatted from `messages`). */
-export function encodeDseventsRecord(record: Pick<DseventsRecord, 'time' | 'messages'> & Partial<Pick<DseventsRecord, 'text' | 'encoding'>>): Uint8Array {
+export function encodeDseventsRecord(
+  record: Pick<DseventsRecord, 'time' | 'messages'> &
+    Partial<Pick<DseventsRecord, 'text' | 'encoding'>>,
+): Uint8Array {
   const text = record.text ?? formatRecordText(record.messages);
-  const body = record.encoding === 'windows-1252' ? encodeWindows1252(text) : new TextEncoder().encode(text);
+  const body =
+    record.encoding === 'windows-1252' ? encodeWindows1252(text) : new TextEncoder().encode(text);
   const w = new ByteWriter(RECORD_HEADER_BYTES + body.length);
   w.i64(record.time.seconds, 'time.seconds');
   w.u64(BigInt(record.time.fraction), 'time.fraction');
@@ -264,8 +301,15 @@ export function encodeDseventsHeader(start: LabviewTime, version: 3 | 4 = 4): Ui
 }
 
 /** A whole .dsevents file. */
-export function writeDsevents(log: { start: LabviewTime; version?: number; records: readonly Parameters<typeof encodeDseventsRecord>[0][] }): Uint8Array {
-  const parts = [encodeDseventsHeader(log.start, (log.version ?? 4) as 3 | 4), ...log.records.map(encodeDseventsRecord)];
+export function writeDsevents(log: {
+  start: LabviewTime;
+  version?: number;
+  records: readonly Parameters<typeof encodeDseventsRecord>[0][];
+}): Uint8Array {
+  const parts = [
+    encodeDseventsHeader(log.start, (log.version ?? 4) as 3 | 4),
+    ...log.records.map(encodeDseventsRecord),
+  ];
   const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
   let o = 0;
   for (const p of parts) {

@@ -2,20 +2,35 @@
 // inverse of dslog.ts, so write(read(file)) gives the file back byte for byte.
 import type { LabviewTime } from '../types.js';
 import { ByteWriter } from '../wire/byte-writer.js';
-import { CTRE_CURRENT_BYTES, REV_CURRENT_BYTES, pdpTemperature, pdpVoltage, writeCtreCurrents, writeRevCurrents } from '../wire/pdp-packing.js';
+import {
+  CTRE_CURRENT_BYTES,
+  pdpTemperature,
+  pdpVoltage,
+  REV_CURRENT_BYTES,
+  writeCtreCurrents,
+  writeRevCurrents,
+} from '../wire/pdp-packing.js';
 import {
   CTRE_BLOCK_BYTES,
   type DslogColumns,
   type DslogStatusFlag,
+  dslogStatusBits,
   PdType,
   REV_BLOCK_BYTES,
-  dslogStatusBits,
 } from './dslog.js';
 import { writeLogHeader } from './log-header.js';
 
 export type DslogPd =
   | { type: 'none' }
-  | { type: 'ctre'; canId: number; currents: ArrayLike<number>; padding?: number; resistance: number; voltage: number; temperature: number }
+  | {
+      type: 'ctre';
+      canId: number;
+      currents: ArrayLike<number>;
+      padding?: number;
+      resistance: number;
+      voltage: number;
+      temperature: number;
+    }
   | { type: 'rev'; canId: number; currents: ArrayLike<number>; flags?: number }
   | { type: 'unknown'; block: Uint8Array };
 
@@ -38,13 +53,15 @@ export interface DslogEntry {
 /** The active-low status byte for a set of true flags. */
 export function dslogStatusByte(flags: Partial<Record<DslogStatusFlag, boolean>>): number {
   let byte = 0xff;
-  for (const [k, on] of Object.entries(flags) as [DslogStatusFlag, boolean][]) if (on) byte &= ~dslogStatusBits[k];
+  for (const [k, on] of Object.entries(flags) as [DslogStatusFlag, boolean][])
+    if (on) byte &= ~dslogStatusBits[k];
   return byte;
 }
 
 function scaledU8(value: number, scale: number, field: string): number {
   const raw = Math.round(value * scale);
-  if (!(raw >= 0 && raw <= 0xff)) throw new RangeError(`${field}: ${value} does not fit the log's byte`);
+  if (!(raw >= 0 && raw <= 0xff))
+    throw new RangeError(`${field}: ${value} does not fit the log's byte`);
   return raw;
 }
 
@@ -61,24 +78,37 @@ export function writeDslogEntry(w: ByteWriter, e: DslogEntry, version: 3 | 4): v
   const pd = e.pd;
   if (version === 3) {
     // v3 has no "none": every entry carries a CTRE block, zeros when there is no PDP.
-    writeCtreBlock(w, pd.type === 'ctre' ? pd : { type: 'ctre', canId: 0, currents: new Array(16).fill(0), resistance: 0, voltage: 4, temperature: pdpTemperature.fromRaw(0) });
+    writeCtreBlock(
+      w,
+      pd.type === 'ctre'
+        ? pd
+        : {
+            type: 'ctre',
+            canId: 0,
+            currents: new Array(16).fill(0),
+            resistance: 0,
+            voltage: 4,
+            temperature: pdpTemperature.fromRaw(0),
+          },
+    );
     return;
   }
-  if (pd.type === 'none') return w.i32(0);
-  if (pd.type === 'ctre') {
+  if (pd.type === 'none') {
+    w.i32(0);
+  } else if (pd.type === 'ctre') {
     w.i32(CTRE_BLOCK_BYTES);
-    return writeCtreBlock(w, pd);
-  }
-  if (pd.type === 'rev') {
+    writeCtreBlock(w, pd);
+  } else if (pd.type === 'rev') {
     w.i32(REV_BLOCK_BYTES);
     const block = new Uint8Array(REV_BLOCK_BYTES);
     block[0] = pd.canId;
     writeRevCurrents(block, 1, pd.currents, (pd.flags ?? 0) & 0xffff);
     block[1 + REV_CURRENT_BYTES + 4] = ((pd.flags ?? 0) >>> 16) & 0xff;
-    return w.bytes(block);
+    w.bytes(block);
+  } else {
+    w.i32(pd.block.length);
+    w.bytes(pd.block);
   }
-  w.i32(pd.block.length);
-  w.bytes(pd.block);
 }
 
 function writeCtreBlock(w: ByteWriter, pd: Extract<DslogPd, { type: 'ctre' }>): void {
@@ -106,7 +136,12 @@ export function dslogEntryAt(c: DslogColumns, i: number): DslogEntry {
       temperature: c.pdTemperature[i],
     };
   } else if (type === PdType.rev) {
-    pd = { type: 'rev', canId: c.pdCanId[i], currents: c.currents.map((ch) => ch[i]), flags: c.pdFlags[i] };
+    pd = {
+      type: 'rev',
+      canId: c.pdCanId[i],
+      currents: c.currents.map((ch) => ch[i]),
+      flags: c.pdFlags[i],
+    };
   } else if (type === PdType.unknown) {
     pd = { type: 'unknown', block: c.unknownBlocks.get(c.firstIndex + i) ?? new Uint8Array(0) };
   }
@@ -138,7 +173,10 @@ export function encodeDslogEntry(entry: DslogEntry, version: 3 | 4 = 4): Uint8Ar
 }
 
 /** A whole .dslog from decoded (or built) columns. */
-export function writeDslog(log: DslogColumns & { start: LabviewTime }, version: 3 | 4 = 4): Uint8Array {
+export function writeDslog(
+  log: DslogColumns & { start: LabviewTime },
+  version: 3 | 4 = 4,
+): Uint8Array {
   const w = new ByteWriter(20 + log.count * 47);
   writeLogHeader(w, version, log.start);
   for (let i = 0; i < log.count; i++) writeDslogEntry(w, dslogEntryAt(log, i), version);

@@ -5,7 +5,12 @@
 // status u8 (active-low), CAN u8 x 0.5 %, Wi-Fi u8 x 0.5 dB, bandwidth u16 / 256 Mb/s; then
 // v3: a 25-byte CTRE block; v4: i32 length L and L bytes (0 none, 25 CTRE PDP, 33 REV PDH).
 import { DecodeError } from '../decode-error.js';
-import { CTRE_CURRENT_BYTES, REV_CHANNELS, readCtreCurrents, readRevCurrents } from '../wire/pdp-packing.js';
+import {
+  CTRE_CURRENT_BYTES,
+  REV_CHANNELS,
+  readCtreCurrents,
+  readRevCurrents,
+} from '../wire/pdp-packing.js';
 import { HEADER_BYTES, type LogHeader, readLogHeader } from './log-header.js';
 
 export const DSLOG = 'dslog';
@@ -112,13 +117,19 @@ export function scanDslogEntries(
         count,
         end: at,
         unknown,
-        problem: { offset: base + at + FIXED_BYTES, reason: `entry ${count}: power-distribution block length ${length} is corrupt` },
+        problem: {
+          offset: base + at + FIXED_BYTES,
+          reason: `entry ${count}: power-distribution block length ${length} is corrupt`,
+        },
       };
     }
     if (bytes.length - at < FIXED_BYTES + 4 + length) break;
     if (length !== 0 && length !== CTRE_BLOCK_BYTES && length !== REV_BLOCK_BYTES) {
       // Skipped, never misaligned (WIRE-NOTES), and kept whole for the writer.
-      unknown.push({ offset: base + at + FIXED_BYTES, reason: `entry ${count}: unknown power-distribution block length ${length}, skipped` });
+      unknown.push({
+        offset: base + at + FIXED_BYTES,
+        reason: `entry ${count}: unknown power-distribution block length ${length}, skipped`,
+      });
     }
     at += FIXED_BYTES + 4 + length;
     count++;
@@ -160,15 +171,42 @@ function allocate(count: number, firstIndex: number): DslogColumns {
 const scratch = new Float64Array(REV_CHANNELS);
 
 /** Decodes `count` entries starting at `at` (already scanned) into fresh columns. */
-export function decodeDslogEntries(bytes: Uint8Array, at: number, count: number, version: number, firstIndex: number): DslogColumns {
+export function decodeDslogEntries(
+  bytes: Uint8Array,
+  at: number,
+  count: number,
+  version: number,
+  firstIndex: number,
+): DslogColumns {
   const c = allocate(count, firstIndex);
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const { tripMs, lostRaw, lostPercent, battery, cpuPercent, canPercent, wifiDb, bandwidthMbps, status, pdType, pdCanId, currents } = c;
-  const flagArrays = statusFlags.map((k) => c.flags[k]);
-  const flagMasks = statusFlags.map((k) => dslogStatusBits[k]);
+  const {
+    tripMs,
+    lostRaw,
+    lostPercent,
+    battery,
+    cpuPercent,
+    canPercent,
+    wifiDb,
+    bandwidthMbps,
+    status,
+    pdType,
+    pdCanId,
+    currents,
+  } = c;
+  const {
+    brownout,
+    watchdog,
+    dsTeleop,
+    dsAuto,
+    dsDisabled,
+    robotTeleop,
+    robotAuto,
+    robotDisabled,
+  } = c.flags;
   for (let i = 0; i < count; i++) {
     tripMs[i] = bytes[at] * 0.5;
-    const lost = view.getInt8(at + 1);
+    const lost = (bytes[at + 1] << 24) >> 24;
     lostRaw[i] = lost;
     lostPercent[i] = lost < 0 ? 0 : lost > 25 ? 100 : lost * 4;
     const volts = view.getUint16(at + 2);
@@ -176,7 +214,16 @@ export function decodeDslogEntries(bytes: Uint8Array, at: number, count: number,
     cpuPercent[i] = bytes[at + 4] * 0.5;
     const s = bytes[at + 5];
     status[i] = s;
-    for (let f = 0; f < 8; f++) flagArrays[f][i] = (s & flagMasks[f]) === 0 ? 1 : 0;
+    // Active-low: a 0 bit is true (WIRE-NOTES). Spelled out: this loop is the hot path.
+    const n = ~s;
+    brownout[i] = (n >> 7) & 1;
+    watchdog[i] = (n >> 6) & 1;
+    dsTeleop[i] = (n >> 5) & 1;
+    dsAuto[i] = (n >> 4) & 1;
+    dsDisabled[i] = (n >> 3) & 1;
+    robotTeleop[i] = (n >> 2) & 1;
+    robotAuto[i] = (n >> 1) & 1;
+    robotDisabled[i] = n & 1;
     canPercent[i] = bytes[at + 6] * 0.5;
     wifiDb[i] = bytes[at + 7] * 0.5;
     bandwidthMbps[i] = view.getUint16(at + 8) / 256;
@@ -251,7 +298,13 @@ export class DslogFollower {
       at = HEADER_BYTES;
     }
     const scan = scanDslogEntries(this.buffer, at, this.header.version, this.bufferOffset);
-    const columns = decodeDslogEntries(this.buffer, at, scan.count, this.header.version, this.count);
+    const columns = decodeDslogEntries(
+      this.buffer,
+      at,
+      scan.count,
+      this.header.version,
+      this.count,
+    );
     this.count += scan.count;
     if (scan.problem) this.problem = scan.problem;
     this.bufferOffset += scan.end;

@@ -17,13 +17,22 @@ export interface LogHeader {
   startUnixMs: number;
 }
 
-export function readLogHeader(bytes: Uint8Array, kind: string, versions: readonly number[]): LogHeader {
+export function readLogHeader(
+  bytes: Uint8Array,
+  kind: string,
+  versions: readonly number[],
+): LogHeader {
   if (bytes.length < HEADER_BYTES) {
-    throw new DecodeError(kind, bytes.length, `file is ${bytes.length} bytes, the header needs ${HEADER_BYTES}`);
+    throw new DecodeError(
+      kind,
+      bytes.length,
+      `file is ${bytes.length} bytes, the header needs ${HEADER_BYTES}`,
+    );
   }
   const r = new ByteReader(bytes, kind);
   const version = r.i32();
-  if (!versions.includes(version)) r.fail(`version ${version} (this reader knows ${versions.join(' and ')})`, 0);
+  if (!versions.includes(version))
+    r.fail(`version ${version} (this reader knows ${versions.join(' and ')})`, 0);
   const start = { seconds: r.i64(), fraction: r.u64().toString() };
   return { version, start, startIso: labviewToIso(start), startUnixMs: labviewToUnixMs(start) };
 }

@@ -4,16 +4,34 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readFixture, realLogs } from '../test-support/fixtures.js';
 import { pdpTemperature, pdpVoltage } from '../wire/pdp-packing.js';
+import {
+  DseventsFollower,
+  type DseventsMessage,
+  encodeDseventsHeader,
+  encodeDseventsRecord,
+  findMatch,
+  readDsevents,
+  writeDsevents,
+} from './dsevents.js';
 import { DslogFollower, readDslog } from './dslog.js';
-import { type DslogEntry, dslogEntryAt, dslogStatusByte, encodeDslogEntry, encodeDslogHeader, writeDslog } from './dslog-writer.js';
-import { DseventsFollower, type DseventsMessage, encodeDseventsHeader, encodeDseventsRecord, findMatch, readDsevents, writeDsevents } from './dsevents.js';
+import {
+  type DslogEntry,
+  dslogEntryAt,
+  dslogStatusByte,
+  encodeDslogEntry,
+  encodeDslogHeader,
+  writeDslog,
+} from './dslog-writer.js';
 
 const start = { seconds: 3728687139, fraction: '15771992923144454144' };
 const raw8 = (scale: number) => fc.integer({ min: 0, max: 255 }).map((r) => r / scale);
 const ctre = fc.record({
   type: fc.constant('ctre' as const),
   canId: fc.integer({ min: 0, max: 62 }),
-  currents: fc.array(fc.integer({ min: 0, max: 1023 }).map((r) => r / 8), { minLength: 16, maxLength: 16 }),
+  currents: fc.array(
+    fc.integer({ min: 0, max: 1023 }).map((r) => r / 8),
+    { minLength: 16, maxLength: 16 },
+  ),
   padding: fc.integer({ min: 0, max: 255 }),
   resistance: fc.integer({ min: 0, max: 255 }),
   // Through float32, as the reader stores them.
@@ -23,17 +41,28 @@ const ctre = fc.record({
 const rev = fc.record({
   type: fc.constant('rev' as const),
   canId: fc.integer({ min: 0, max: 62 }),
-  currents: fc.tuple(
-    fc.array(fc.integer({ min: 0, max: 1023 }).map((r) => r / 8), { minLength: 20, maxLength: 20 }),
-    fc.array(fc.integer({ min: 0, max: 255 }).map((r) => r / 16), { minLength: 4, maxLength: 4 }),
-  ).map(([a, b]) => [...a, ...b]),
+  currents: fc
+    .tuple(
+      fc.array(
+        fc.integer({ min: 0, max: 1023 }).map((r) => r / 8),
+        { minLength: 20, maxLength: 20 },
+      ),
+      fc.array(
+        fc.integer({ min: 0, max: 255 }).map((r) => r / 16),
+        { minLength: 4, maxLength: 4 },
+      ),
+    )
+    .map(([a, b]) => [...a, ...b]),
   flags: fc.integer({ min: 0, max: 0xffffff }),
 });
 const entry = (pd: fc.Arbitrary<DslogEntry['pd']>) =>
   fc.record({
     tripMs: raw8(2),
     lostRaw: fc.integer({ min: -128, max: 127 }),
-    battery: fc.oneof(fc.constant(Number.NaN), fc.integer({ min: 0, max: 0xfffe }).map((r) => r / 256)),
+    battery: fc.oneof(
+      fc.constant(Number.NaN),
+      fc.integer({ min: 0, max: 0xfffe }).map((r) => r / 256),
+    ),
     cpuPercent: raw8(2),
     status: fc.integer({ min: 0, max: 255 }),
     canPercent: raw8(2),
@@ -43,22 +72,30 @@ const entry = (pd: fc.Arbitrary<DslogEntry['pd']>) =>
   });
 
 function build(entries: DslogEntry[], version: 3 | 4): Uint8Array {
-  const parts = [encodeDslogHeader(start, version), ...entries.map((e) => encodeDslogEntry(e, version))];
+  const parts = [
+    encodeDslogHeader(start, version),
+    ...entries.map((e) => encodeDslogEntry(e, version)),
+  ];
   return Uint8Array.from(parts.flatMap((p) => [...p]));
 }
 
 describe('.dslog round trip', () => {
   it('v4: random entries with none / CTRE / REV blocks mixed read back equal', () => {
     fc.assert(
-      fc.property(fc.array(entry(fc.oneof(fc.constant({ type: 'none' as const }), ctre, rev)), { maxLength: 40 }), (entries) => {
-        const bytes = build(entries, 4);
-        const log = readDslog(bytes);
-        expect(log.count).toBe(entries.length);
-        expect(log.problems).toEqual([]);
-        const back = Array.from({ length: log.count }, (_, i) => dslogEntryAt(log, i));
-        expect(back.map(normal)).toEqual(entries.map(normal));
-        expect(writeDslog(log)).toEqual(bytes);
-      }),
+      fc.property(
+        fc.array(entry(fc.oneof(fc.constant({ type: 'none' as const }), ctre, rev)), {
+          maxLength: 40,
+        }),
+        (entries) => {
+          const bytes = build(entries, 4);
+          const log = readDslog(bytes);
+          expect(log.count).toBe(entries.length);
+          expect(log.problems).toEqual([]);
+          const back = Array.from({ length: log.count }, (_, i) => dslogEntryAt(log, i));
+          expect(back.map(normal)).toEqual(entries.map(normal));
+          expect(writeDslog(log)).toEqual(bytes);
+        },
+      ),
       { numRuns: 300 },
     );
   });
@@ -70,7 +107,9 @@ describe('.dslog round trip', () => {
         expect(bytes.length).toBe(20 + 35 * entries.length);
         const log = readDslog(bytes);
         expect(log.version).toBe(3);
-        expect(Array.from({ length: log.count }, (_, i) => normal(dslogEntryAt(log, i)))).toEqual(entries.map(normal));
+        expect(Array.from({ length: log.count }, (_, i) => normal(dslogEntryAt(log, i)))).toEqual(
+          entries.map(normal),
+        );
         expect(writeDslog(log, 3)).toEqual(bytes);
       }),
       { numRuns: 200 },
@@ -82,7 +121,8 @@ describe('.dslog round trip', () => {
     const v3 = readDslog(writeDslog(fri, 3));
     expect(v3.version).toBe(3);
     expect(v3.count).toBe(fri.count);
-    for (const i of [0, 6369, fri.count - 1]) expect(normal(dslogEntryAt(v3, i))).toEqual(normal(dslogEntryAt(fri, i)));
+    for (const i of [0, 6369, fri.count - 1])
+      expect(normal(dslogEntryAt(v3, i))).toEqual(normal(dslogEntryAt(fri, i)));
   });
 
   it('builds the active-low status byte from flags', () => {
@@ -93,28 +133,39 @@ describe('.dslog round trip', () => {
 
 /** Entries compared as JSON with NaN spelled out (toEqual treats NaN == NaN already; arrays plain). */
 function normal(e: DslogEntry): unknown {
-  return JSON.parse(JSON.stringify(e, (_k, v) => (typeof v === 'number' && Number.isNaN(v) ? 'NaN' : ArrayBuffer.isView(v) ? Array.from(v as Uint8Array) : v)));
+  return JSON.parse(
+    JSON.stringify(e, (_k, v) =>
+      typeof v === 'number' && Number.isNaN(v)
+        ? 'NaN'
+        : ArrayBuffer.isView(v)
+          ? Array.from(v as Uint8Array)
+          : v,
+    ),
+  );
 }
 
 describe('following a live log', () => {
   const fri = readFixture(join(realLogs, '2022_02_25 21_25_39 Fri.dslog'));
   it('.dslog fed in random chunks yields every entry once, a half entry waiting for more', () => {
     fc.assert(
-      fc.property(fc.array(fc.integer({ min: 1, max: 5000 }), { minLength: 1, maxLength: 40 }), (sizes) => {
-        const follower = new DslogFollower();
-        let at = 0;
-        const battery: number[] = [];
-        for (const size of sizes) {
-          const batch = follower.push(fri.subarray(at, Math.min(fri.length, at + size)));
-          at = Math.min(fri.length, at + size);
-          expect(batch.firstIndex).toBe(battery.length);
-          battery.push(...batch.battery);
-          expect(follower.pendingBytes).toBe(at < 20 ? at : (at - 20) % 39);
-        }
-        const whole = at < 20 ? 0 : Math.floor((at - 20) / 39);
-        expect(battery.length).toBe(whole);
-        if (whole > 0) expect(battery[0]).toBe(12.0859375);
-      }),
+      fc.property(
+        fc.array(fc.integer({ min: 1, max: 5000 }), { minLength: 1, maxLength: 40 }),
+        (sizes) => {
+          const follower = new DslogFollower();
+          let at = 0;
+          const battery: number[] = [];
+          for (const size of sizes) {
+            const batch = follower.push(fri.subarray(at, Math.min(fri.length, at + size)));
+            at = Math.min(fri.length, at + size);
+            expect(batch.firstIndex).toBe(battery.length);
+            battery.push(...batch.battery);
+            expect(follower.pendingBytes).toBe(at < 20 ? at : (at - 20) % 39);
+          }
+          const whole = at < 20 ? 0 : Math.floor((at - 20) / 39);
+          expect(battery.length).toBe(whole);
+          if (whole > 0) expect(battery[0]).toBe(12.0859375);
+        },
+      ),
       { numRuns: 100 },
     );
   });
@@ -124,7 +175,8 @@ describe('following a live log', () => {
     const whole = readDsevents(sun).records;
     const follower = new DseventsFollower();
     const got = [];
-    for (let at = 0; at < sun.length; at += 997) got.push(...follower.push(sun.subarray(at, at + 997)));
+    for (let at = 0; at < sun.length; at += 997)
+      got.push(...follower.push(sun.subarray(at, at + 997)));
     expect(got).toEqual(whole);
     expect(follower.pendingBytes).toBe(0);
   });
@@ -135,21 +187,48 @@ describe('.dsevents writer and FMS lines', () => {
     // Oldest first; the DS lines are the newest part of a record (written first, untagged).
     const messages: DseventsMessage[] = [
       { kind: 'message', displayTime: '01.250', message: 'Auto selected: TwoBall' },
-      { kind: 'error', displayTime: '01.300', message: 'CAN timeout', count: 1, flags: 1, code: -1154, details: 'CAN timeout', location: 'Shooter', stack: '' },
+      {
+        kind: 'error',
+        displayTime: '01.300',
+        message: 'CAN timeout',
+        count: 1,
+        flags: 1,
+        code: -1154,
+        details: 'CAN timeout',
+        location: 'Shooter',
+        stack: '',
+      },
       { kind: 'info', message: 'FMS Event Name: NYRO' },
-      { kind: 'info', message: 'FMS Connected:   Qualification - 14:1, Field Time: 22/3/19 12:55:56' },
+      {
+        kind: 'info',
+        message: 'FMS Connected:   Qualification - 14:1, Field Time: 22/3/19 12:55:56',
+      },
     ];
     const bytes = writeDsevents({ start, records: [{ time: start, messages }] });
     const log = readDsevents(bytes);
     expect(log.records[0].messages).toEqual(messages);
-    expect(log.match).toEqual({ matchType: 'Qualification', matchNumber: 14, replay: 1, fieldTime: '22/3/19 12:55:56', eventName: 'NYRO' });
+    expect(log.match).toEqual({
+      matchType: 'Qualification',
+      matchNumber: 14,
+      replay: 1,
+      fieldTime: '22/3/19 12:55:56',
+      eventName: 'NYRO',
+    });
     expect(findMatch([])).toBeUndefined();
     expect(encodeDseventsHeader(start)).toEqual(bytes.subarray(0, 20));
   });
 
   it('keeps Windows-1252 text exactly', () => {
-    const record = { time: start, messages: [], text: 'Caf\u00e9 \u20ac ', encoding: 'windows-1252' as const };
-    const bytes = Uint8Array.from([...encodeDseventsHeader(start), ...encodeDseventsRecord(record)]);
+    const record = {
+      time: start,
+      messages: [],
+      text: 'Caf\u00e9 \u20ac ',
+      encoding: 'windows-1252' as const,
+    };
+    const bytes = Uint8Array.from([
+      ...encodeDseventsHeader(start),
+      ...encodeDseventsRecord(record),
+    ]);
     expect(bytes.at(-2)).toBe(0x80); // the euro sign's 1252 byte
     const log = readDsevents(bytes);
     expect(log.records[0]).toMatchObject({ text: 'Caf\u00e9 \u20ac ', encoding: 'windows-1252' });

@@ -7,7 +7,12 @@ import { repoRoot } from '../test-support/fixtures.js';
 
 const bin = join(repoRoot, 'packages/proto/dist/node/cli.js');
 function run(args: string[], input?: string) {
-  const r = spawnSync(process.execPath, [bin, ...args], { input, encoding: 'utf8', timeout: 20_000, maxBuffer: 64 * 2 ** 20 });
+  const r = spawnSync(process.execPath, [bin, ...args], {
+    input,
+    encoding: 'utf8',
+    timeout: 20_000,
+    maxBuffer: 64 * 2 ** 20,
+  });
   return { code: r.status, out: r.stdout, err: r.stderr };
 }
 
@@ -15,12 +20,22 @@ describe('frc-proto', () => {
   it('decodes a hex argument to JSON', () => {
     const r = run(['decode', 'ds-to-rio', '0c 8c 01 04 10 04']);
     expect(r.code).toBe(0);
-    expect(JSON.parse(r.out)).toMatchObject({ sequence: 0x0c8c, control: { enabled: true }, alliance: { color: 'blue', position: 2 } });
+    expect(JSON.parse(r.out)).toMatchObject({
+      sequence: 0x0c8c,
+      control: { enabled: true },
+      alliance: { color: 'blue', position: 2 },
+    });
   });
 
   it('reads one hex message per line from stdin, with an error line for bad input, and goes on', () => {
-    const r = run(['decode', 'rio-to-ds'], '0b 51 01 00 31 0c 38 00\nzz\n0b 51 01\n14 26 01 08 10 0c 38 00\n');
-    const lines = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    const r = run(
+      ['decode', 'rio-to-ds'],
+      '0b 51 01 00 31 0c 38 00\nzz\n0b 51 01\n14 26 01 08 10 0c 38 00\n',
+    );
+    const lines = r.out
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
     expect(lines).toHaveLength(4);
     expect(lines[0].battery).toBe(12.21875);
     expect(lines[1]).toHaveProperty('error');
@@ -31,7 +46,12 @@ describe('frc-proto', () => {
 
   it('splits a TCP byte stream given across stdin lines into one line per frame', () => {
     const r = run(['decode', 'ds-to-rio-tcp'], '00 06 07 00 00\n00 00 00 00 01 0e 00\n00\n');
-    expect(r.out.trim().split('\n').map((l) => JSON.parse(l).type)).toEqual(['matchInfo', 'gameData', 'keepalive']);
+    expect(
+      r.out
+        .trim()
+        .split('\n')
+        .map((l) => JSON.parse(l).type),
+    ).toEqual(['matchInfo', 'gameData', 'keepalive']);
     expect(r.code).toBe(0);
   });
 
@@ -65,7 +85,10 @@ describe('frc-proto log commands', () => {
   it('lists a folder of logs with start, duration and whether a robot was connected', () => {
     const r = run(['logs', logs, '--json']);
     expect(r.code).toBe(0);
-    const rows = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    const rows = r.out
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
     expect(rows.map((x) => [x.name, x.start, x.seconds, x.robot])).toEqual([
       ['2022_02_25 21_25_39 Fri', '2022-02-26T02:25:39.855001Z', 254.76, true],
       ['2022_02_27 15_17_59 Sun', '2022-02-27T21:17:59.100167Z', 99.96, true],
@@ -80,16 +103,37 @@ describe('frc-proto log commands', () => {
     expect(csv).toHaveLength(12738 + 1);
     const header = csv[0].split(',');
     const first = Object.fromEntries(csv[1].split(',').map((v, i) => [header[i], v]));
-    expect(first).toMatchObject({ tripMs: '17.5', battery: '12.0859375', cpuPercent: '62.5', dsDisabled: '1', pdType: 'ctre', current0: '1.5', pdVoltage: '12.2' });
+    expect(first).toMatchObject({
+      tripMs: '17.5',
+      battery: '12.0859375',
+      cpuPercent: '62.5',
+      dsDisabled: '1',
+      pdType: 'ctre',
+      current0: '1.5',
+      pdVoltage: '12.2',
+    });
     const json = run(['dslog', file]).out.trim().split('\n');
-    expect(JSON.parse(json[0])).toEqual({ version: 4, start: '2022-02-26T02:25:39.855001Z', entries: 12738, problems: [] });
+    expect(JSON.parse(json[0])).toEqual({
+      version: 4,
+      start: '2022-02-26T02:25:39.855001Z',
+      entries: 12738,
+      problems: [],
+    });
   });
 
   it('prints a .dsevents one message per line, and a missing file is one line and exit 1', () => {
     const r = run(['dsevents', join(logs, '2022_02_25 21_25_39 Fri.dsevents')]);
-    const lines = r.out.trim().split('\n').map((l) => JSON.parse(l));
+    const lines = r.out
+      .trim()
+      .split('\n')
+      .map((l) => JSON.parse(l));
     expect(lines[0]).toMatchObject({ records: 552, match: null });
-    expect(lines[1]).toMatchObject({ record: 0, kind: 'message', displayTime: '04.803', message: '********** Robot program starting **********' });
+    expect(lines[1]).toMatchObject({
+      record: 0,
+      kind: 'message',
+      displayTime: '04.803',
+      message: '********** Robot program starting **********',
+    });
     const missing = run(['dslog', 'no-such.dslog']);
     expect(missing.code).toBe(1);
     expect(missing.err.trim()).toBe('frc-proto: no such file: no-such.dslog');

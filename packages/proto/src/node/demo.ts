@@ -12,20 +12,46 @@ export function runDemo(out: (line: string) => void): void {
     sequence: 1,
     commVersion: 1,
     control: { estop: false, fmsConnected: false, enabled: true, mode: 'teleop' },
-    request: { dsPresent: true, rebootRoborio: false, restartCode: false, versionInfo: false, raw: 0x10 },
+    request: {
+      dsPresent: true,
+      rebootRoborio: false,
+      restartCode: false,
+      versionInfo: false,
+      raw: 0x10,
+    },
     alliance: { color: 'red', position: 1 },
-    tags: [{ type: 'joystick', axes: [0, -64, 127], buttons: [true, false, false, true], povs: [-1] }],
+    tags: [
+      { type: 'joystick', axes: [0, -64, 127], buttons: [true, false, false, true], povs: [-1] },
+    ],
   };
   const reply: RioToDs = {
     sequence: 1,
     commVersion: 1,
-    status: { estop: false, brownout: false, codeInitializing: false, enabled: true, mode: 'teleop' },
-    trace: { robotCode: true, isRoborio: true, test: false, autonomous: false, teleop: true, disabled: false },
+    status: {
+      estop: false,
+      brownout: false,
+      codeInitializing: false,
+      enabled: true,
+      mode: 'teleop',
+    },
+    trace: {
+      robotCode: true,
+      isRoborio: true,
+      test: false,
+      autonomous: false,
+      teleop: true,
+      disabled: false,
+    },
     battery: 12.5,
     requestDate: false,
     tags: [{ type: 'can', utilization: 0.25, busOff: 0, txFull: 0, rxErrors: 0, txErrors: 0 }],
   };
-  const stdout = { type: 'stdout' as const, timestamp: 1.5, sequence: 1, message: 'Hello from the robot\n' };
+  const stdout = {
+    type: 'stdout' as const,
+    timestamp: 1.5,
+    sequence: 1,
+    message: 'Hello from the robot\n',
+  };
 
   out('frc-proto demo: one DS -> roboRIO -> DS exchange, through the codec\n');
   const controlBytes = encodeDsToRio(control);

@@ -2,8 +2,8 @@
 // `frc-proto dslog|dsevents|logs`: the log readers on the command line (issue: DS logs).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { basename, join } from 'node:path';
-import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
 import { readDsevents } from '../logs/dsevents.js';
+import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
 
 export const logCommands = ['dslog', 'dsevents', 'logs'] as const;
 
@@ -15,7 +15,11 @@ function readFile(path: string): Uint8Array {
     return new Uint8Array(readFileSync(path));
   } catch (error) {
     const code = (error as NodeJS.ErrnoException).code;
-    throw new Error(code === 'ENOENT' ? `no such file: ${path}` : `cannot read ${path}: ${(error as Error).message}`);
+    throw new Error(
+      code === 'ENOENT'
+        ? `no such file: ${path}`
+        : `cannot read ${path}: ${(error as Error).message}`,
+    );
   }
 }
 
@@ -59,7 +63,8 @@ function printProblems(problems: { offset: number; reason: string }[]): void {
 
 export async function runLogCommand(command: string, args: string[], out: Out): Promise<number> {
   const path = args.find((a) => !a.startsWith('--'));
-  if (path === undefined) throw new Error(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+  if (path === undefined)
+    throw new Error(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
   if (command === 'dslog') {
     const log = readDslog(readFile(path));
     if (args.includes('--csv')) {
@@ -67,7 +72,14 @@ export async function runLogCommand(command: string, args: string[], out: Out): 
       out(header.join(','));
       for (let i = 0; i < log.count; i++) out(Object.values(row(log, i)).map(csvCell).join(','));
     } else {
-      out(JSON.stringify({ version: log.version, start: log.startIso, entries: log.count, problems: log.problems }));
+      out(
+        JSON.stringify({
+          version: log.version,
+          start: log.startIso,
+          entries: log.count,
+          problems: log.problems,
+        }),
+      );
       for (let i = 0; i < log.count; i++) out(JSON.stringify(row(log, i)));
     }
     printProblems(log.problems);
@@ -75,9 +87,17 @@ export async function runLogCommand(command: string, args: string[], out: Out): 
   }
   if (command === 'dsevents') {
     const log = readDsevents(readFile(path));
-    out(JSON.stringify({ version: log.version, start: log.startIso, records: log.records.length, match: log.match ?? null }));
+    out(
+      JSON.stringify({
+        version: log.version,
+        start: log.startIso,
+        records: log.records.length,
+        match: log.match ?? null,
+      }),
+    );
     log.records.forEach((r, record) => {
-      for (const m of r.messages) out(JSON.stringify({ record, offsetSeconds: +r.offsetSeconds.toFixed(6), ...m }));
+      for (const m of r.messages)
+        out(JSON.stringify({ record, offsetSeconds: +r.offsetSeconds.toFixed(6), ...m }));
     });
     printProblems(log.problems);
     return log.problems.length > 0 ? 1 : 0;
@@ -89,14 +109,24 @@ export async function runLogCommand(command: string, args: string[], out: Out): 
 function listLogs(folder: string, json: boolean, out: Out): number {
   let names: string[];
   try {
-    names = readdirSync(folder).filter((n) => n.endsWith('.dslog')).sort();
+    names = readdirSync(folder)
+      .filter((n) => n.endsWith('.dslog'))
+      .sort();
   } catch {
     throw new Error(`no such folder: ${folder}`);
   }
   const rows = names.map((name, i) => {
-    if (process.stderr.isTTY && names.length > 20) process.stderr.write(`\rreading ${i + 1}/${names.length}`);
+    if (process.stderr.isTTY && names.length > 20)
+      process.stderr.write(`\rreading ${i + 1}/${names.length}`);
     const base = basename(name, '.dslog');
-    const row: Record<string, string | number | boolean | null> = { name: base, start: null, seconds: null, match: null, robot: null, problems: 0 };
+    const row: Record<string, string | number | boolean | null> = {
+      name: base,
+      start: null,
+      seconds: null,
+      match: null,
+      robot: null,
+      problems: 0,
+    };
     try {
       const log = readDslog(readFile(join(folder, name)));
       row.start = log.startIso;
@@ -106,7 +136,8 @@ function listLogs(folder: string, json: boolean, out: Out): number {
       const events = join(folder, `${base}.dsevents`);
       if (statSync(events, { throwIfNoEntry: false })) {
         const match = readDsevents(readFile(events)).match;
-        if (match) row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;
+        if (match)
+          row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;
       }
     } catch (error) {
       row.problems = 1;
@@ -119,9 +150,25 @@ function listLogs(folder: string, json: boolean, out: Out): number {
     for (const r of rows) out(JSON.stringify(r));
     return 0;
   }
-  out(['start (UTC)'.padEnd(27), 'duration'.padEnd(9), 'robot'.padEnd(6), 'match'.padEnd(28), 'file'].join(' '));
+  out(
+    [
+      'start (UTC)'.padEnd(27),
+      'duration'.padEnd(9),
+      'robot'.padEnd(6),
+      'match'.padEnd(28),
+      'file',
+    ].join(' '),
+  );
   for (const r of rows) {
-    out([String(r.start ?? '?').padEnd(27), `${r.seconds ?? '?'} s`.padEnd(9), (r.robot ? 'yes' : 'no').padEnd(6), String(r.match ?? '-').padEnd(28), r.name].join(' '));
+    out(
+      [
+        String(r.start ?? '?').padEnd(27),
+        `${r.seconds ?? '?'} s`.padEnd(9),
+        (r.robot ? 'yes' : 'no').padEnd(6),
+        String(r.match ?? '-').padEnd(28),
+        r.name,
+      ].join(' '),
+    );
   }
   if (rows.length === 0) out(`(no .dslog files in ${folder})`);
   return 0;

@@ -2,7 +2,7 @@
 /// <reference types="node" />
 // The one place in this package that may import node:* modules.
 import { createInterface } from 'node:readline';
-import { channels, isChannelName, channelNames, type ChannelCodec } from '../channels/index.js';
+import { type ChannelCodec, channelNames, channels, isChannelName } from '../channels/index.js';
 import { isDecodeError } from '../decode-error.js';
 import { formatUsageReport, parseUsageReport } from '../usage-report.js';
 import { FrameSplitter } from '../wire/frame-splitter.js';
@@ -47,9 +47,13 @@ function decoderFor(name: string): (input: string, out: Out) => void {
   if (name === 'usage-report') {
     return (input, out) => out(JSON.stringify(parseUsageReport(input.trim())));
   }
-  if (!isChannelName(name)) throw new UsageError(`unknown channel '${name}'; channels: ${channelNames.join(', ')}, usage-report`);
+  if (!isChannelName(name))
+    throw new UsageError(
+      `unknown channel '${name}'; channels: ${channelNames.join(', ')}, usage-report`,
+    );
   const codec = channels[name] as ChannelCodec;
-  if (codec.transport === 'udp') return (input, out) => out(JSON.stringify(codec.decode(fromHexInput(input))));
+  if (codec.transport === 'udp')
+    return (input, out) => out(JSON.stringify(codec.decode(fromHexInput(input))));
   const splitter = new FrameSplitter(name);
   return (input, out) => {
     try {
@@ -76,7 +80,8 @@ function encode(name: string, json: string): string {
   } catch (error) {
     throw new RangeError(`not JSON: ${(error as Error).message}`);
   }
-  if (name === 'usage-report') return formatUsageReport(value as Parameters<typeof formatUsageReport>[0]);
+  if (name === 'usage-report')
+    return formatUsageReport(value as Parameters<typeof formatUsageReport>[0]);
   if (!isChannelName(name)) throw new UsageError(`unknown channel '${name}'`);
   const codec = channels[name] as ChannelCodec;
   const values = codec.transport === 'tcp' && Array.isArray(value) ? value : [value];
@@ -98,7 +103,10 @@ async function decodeStdin(decode: (input: string, out: Out) => void, out: Out):
   return failures > 0 ? 1 : 0;
 }
 
-export async function main(argv: string[], out: Out = (l) => process.stdout.write(`${l}\n`)): Promise<number> {
+export async function main(
+  argv: string[],
+  out: Out = (l) => process.stdout.write(`${l}\n`),
+): Promise<number> {
   const [command, ...rest] = argv;
   try {
     if (command === undefined || command === '--help' || command === '-h' || command === 'help') {
@@ -115,7 +123,8 @@ export async function main(argv: string[], out: Out = (l) => process.stdout.writ
     }
     if (command === 'encode') {
       const [name, json] = rest;
-      if (name === undefined || json === undefined) throw new UsageError('encode needs a channel and JSON');
+      if (name === undefined || json === undefined)
+        throw new UsageError('encode needs a channel and JSON');
       out(encode(name, json));
       return 0;
     }
@@ -124,7 +133,8 @@ export async function main(argv: string[], out: Out = (l) => process.stdout.writ
       return 0;
     }
     if ((logCommands as readonly string[]).includes(command)) {
-      if (rest.length === 0) throw new UsageError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+      if (rest.length === 0)
+        throw new UsageError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
       return await runLogCommand(command, rest, out);
     }
     throw new UsageError(`unknown command '${command}'`);

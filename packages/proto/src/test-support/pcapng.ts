@@ -35,7 +35,11 @@ interface Flow {
 
 const ip = (b: Uint8Array, at: number): string => `${b[at]}.${b[at + 1]}.${b[at + 2]}.${b[at + 3]}`;
 
-export function readPcapng(file: Uint8Array): { udp: UdpDatagram[]; tcp: TcpStream[]; packets: number } {
+export function readPcapng(file: Uint8Array): {
+  udp: UdpDatagram[];
+  tcp: TcpStream[];
+  packets: number;
+} {
   const view = new DataView(file.buffer, file.byteOffset, file.byteLength);
   let little = true;
   const linkTypes: number[] = [];
@@ -51,7 +55,8 @@ export function readPcapng(file: Uint8Array): { udp: UdpDatagram[]; tcp: TcpStre
       type = 0x0a0d0d0a;
     }
     const length = view.getUint32(at + 4, little);
-    if (length < 12 || at + length > file.length) throw new Error(`pcapng block at ${at}: bad length ${length}`);
+    if (length < 12 || at + length > file.length)
+      throw new Error(`pcapng block at ${at}: bad length ${length}`);
     if (type === 1) linkTypes.push(view.getUint16(at + 8, little));
     if (type === 6) {
       packets++;
@@ -94,19 +99,49 @@ export function readPcapng(file: Uint8Array): { udp: UdpDatagram[]; tcp: TcpStre
     }
   }
 
-  function handleTcp(src: string, dst: string, srcPort: number, dstPort: number, seq: number, flags: number, payload: Uint8Array): void {
+  function handleTcp(
+    src: string,
+    dst: string,
+    srcPort: number,
+    dstPort: number,
+    seq: number,
+    flags: number,
+    payload: Uint8Array,
+  ): void {
     const key = `${src}:${srcPort}>${dst}:${dstPort}`;
     const syn = (flags & 0x02) !== 0;
     let flow = flows.get(key);
     if (syn) {
       // A new connection on the same ports: the old stream is finished.
       if (flow && (flow.chunks.length > 0 || flow.segments > 0)) done.push(flow);
-      flow = { key, src, dst, srcPort, dstPort, next: (seq + 1) >>> 0, chunks: [], held: new Map(), segments: 0, gaps: 0 };
+      flow = {
+        key,
+        src,
+        dst,
+        srcPort,
+        dstPort,
+        next: (seq + 1) >>> 0,
+        chunks: [],
+        held: new Map(),
+        segments: 0,
+        gaps: 0,
+      };
       flows.set(key, flow);
       return;
     }
     if (!flow) {
-      flow = { key, src, dst, srcPort, dstPort, next: null, chunks: [], held: new Map(), segments: 0, gaps: 0 };
+      flow = {
+        key,
+        src,
+        dst,
+        srcPort,
+        dstPort,
+        next: null,
+        chunks: [],
+        held: new Map(),
+        segments: 0,
+        gaps: 0,
+      };
       flows.set(key, flow);
     }
     if (payload.length === 0) return;
@@ -152,6 +187,14 @@ export function readPcapng(file: Uint8Array): { udp: UdpDatagram[]; tcp: TcpStre
       data.set(c, o);
       o += c.length;
     }
-    return { src: flow.src, dst: flow.dst, srcPort: flow.srcPort, dstPort: flow.dstPort, data, segments: flow.segments, gaps: flow.gaps };
+    return {
+      src: flow.src,
+      dst: flow.dst,
+      srcPort: flow.srcPort,
+      dstPort: flow.dstPort,
+      data,
+      segments: flow.segments,
+      gaps: flow.gaps,
+    };
   }
 }

@@ -19,7 +19,12 @@ describe('ByteReader', () => {
       r.u32();
       expect.unreachable();
     } catch (e) {
-      expect(e).toMatchObject({ name: 'DecodeError', channel: 'rio-to-ds', offset: 2, reason: 'need 4 bytes, 1 left' });
+      expect(e).toMatchObject({
+        name: 'DecodeError',
+        channel: 'rio-to-ds',
+        offset: 2,
+        reason: 'need 4 bytes, 1 left',
+      });
     }
   });
 
@@ -35,7 +40,14 @@ describe('ByteReader', () => {
     w.text8('é');
     const r = new ByteReader(w.finish(), 't');
     expect([r.u8(), r.i8(), r.u16(), r.i16(), r.u32(), r.i32(), r.f32(), r.text8()]).toEqual([
-      0xfe, -2, 0xbeef, -300, 0xdeadbeef, -5, 1.5, 'é',
+      0xfe,
+      -2,
+      0xbeef,
+      -300,
+      0xdeadbeef,
+      -5,
+      1.5,
+      'é',
     ]);
     expect(r.remaining).toBe(0);
   });

@@ -86,7 +86,7 @@ export class ByteReader {
     this.need(4);
     const v = this.view.getFloat32(this.offset);
     // JS keeps one NaN; any other NaN bit pattern could not be re-encoded, so keep the raw bytes.
-    if (v !== v && this.view.getUint32(this.offset) !== 0x7fc00000) this.lossy = true;
+    if (Number.isNaN(v) && this.view.getUint32(this.offset) !== 0x7fc00000) this.lossy = true;
     this.offset += 4;
     return v;
   }

@@ -31,11 +31,14 @@ describe('FrameSplitter', () => {
 
   it('gives the same frames for any chunking (property)', () => {
     fc.assert(
-      fc.property(fc.array(fc.integer({ min: 0, max: stream.length }), { maxLength: 8 }), (cuts) => {
-        const points = [0, ...cuts.sort((a, b) => a - b), stream.length];
-        const chunks = points.slice(1).map((p, i) => stream.subarray(points[i], p));
-        expect(split(chunks)).toEqual(expected);
-      }),
+      fc.property(
+        fc.array(fc.integer({ min: 0, max: stream.length }), { maxLength: 8 }),
+        (cuts) => {
+          const points = [0, ...cuts.sort((a, b) => a - b), stream.length];
+          const chunks = points.slice(1).map((p, i) => stream.subarray(points[i], p));
+          expect(split(chunks)).toEqual(expected);
+        },
+      ),
     );
   });
 

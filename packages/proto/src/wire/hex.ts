@@ -14,7 +14,9 @@ export function toHex(bytes: Uint8Array, start = 0, end = bytes.length): string 
 export function fromHex(text: string): Uint8Array {
   const clean = text.replace(/\s+/g, '');
   if (clean.length % 2 !== 0 || !/^[0-9a-fA-F]*$/.test(clean)) {
-    throw new RangeError(`not a hex string: ${text.length > 40 ? `${text.slice(0, 40)}...` : text}`);
+    throw new RangeError(
+      `not a hex string: ${text.length > 40 ? `${text.slice(0, 40)}...` : text}`,
+    );
   }
   const out = new Uint8Array(clean.length / 2);
   for (let i = 0; i < out.length; i++) out[i] = Number.parseInt(clean.substr(i * 2, 2), 16);

@@ -2,21 +2,30 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bytes } from '../test-support/fixtures.js';
-import { readCtreCurrents, readRevCurrents, writeCtreCurrents, writeRevCurrents } from './pdp-packing.js';
+import {
+  readCtreCurrents,
+  readRevCurrents,
+  writeCtreCurrents,
+  writeRevCurrents,
+} from './pdp-packing.js';
 
 describe('pdp packing', () => {
   it('reads the Fri.dslog entry 0 currents MSB-first, as the fixture README lists', () => {
     const block = bytes('03 01 00 44 11 05 81 40 07 01 40 50 12 05 01 30 05 01 60 44 10');
     const out = new Array(16);
     expect(readCtreCurrents(block, 0, out)).toBe(0);
-    expect(out).toEqual([1.5, 2.0, 2.125, 2.125, 2.75, 2.5, 3.5, 2.5, 2.5, 2.25, 2.5, 2.375, 2.5, 2.75, 2.125, 2.0]);
+    expect(out).toEqual([
+      1.5, 2.0, 2.125, 2.125, 2.75, 2.5, 3.5, 2.5, 2.5, 2.25, 2.5, 2.375, 2.5, 2.75, 2.125, 2.0,
+    ]);
     const again = new Uint8Array(21);
     writeCtreCurrents(again, 0, out);
     expect(again).toEqual(block);
   });
 
   it('reads the Sun.dslog entry 0 PDH currents: ch0-19 0, ch20-23 0.3125 0.25 0.0625 1.0', () => {
-    const block = bytes('00 00 00 00 00 00 00 c0 00 00 00 c0 00 00 00 40 00 00 00 00 00 00 00 00 00 00 00 05 04 01 10');
+    const block = bytes(
+      '00 00 00 00 00 00 00 c0 00 00 00 c0 00 00 00 40 00 00 00 00 00 00 00 00 00 00 00 05 04 01 10',
+    );
     const out = new Array(24);
     const flags = readRevCurrents(block, 0, out);
     expect(out.slice(0, 20)).toEqual(new Array(20).fill(0));
@@ -33,7 +42,12 @@ describe('pdp packing', () => {
         fc.integer({ min: 0, max: 255 }),
         (raw, padding) => {
           const b = new Uint8Array(21);
-          writeCtreCurrents(b, 0, raw.map((r) => r / 8), padding);
+          writeCtreCurrents(
+            b,
+            0,
+            raw.map((r) => r / 8),
+            padding,
+          );
           const out = new Array(16);
           expect(readCtreCurrents(b, 0, out)).toBe(padding);
           expect(out).toEqual(raw.map((r) => r / 8));

@@ -83,10 +83,7 @@ export function encodeTagBody<T extends { type: string }>(
   if (extras.extra !== undefined) w.hex(extras.extra, 'extra');
 }
 
-export function tagId<T extends { type: string }>(
-  table: TagTable<T>,
-  tag: T | UnknownTag,
-): number {
+export function tagId<T extends { type: string }>(table: TagTable<T>, tag: T | UnknownTag): number {
   if (tag.type === 'unknown') {
     const id = (tag as UnknownTag).id;
     if (!Number.isInteger(id) || id < 0 || id > 0xff) throw new RangeError(`id: ${id} is not a u8`);

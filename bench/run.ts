@@ -1,10 +1,12 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
 import { runCodecBench } from './codec.js';
 import { runDslogBench } from './dslog.js';
+import { runFpgaBench } from './fpga.js';
 
 const benches: Record<string, () => void | Promise<void>> = {
   codec: runCodecBench,
   dslog: runDslogBench,
+  fpga: runFpgaBench,
 };
 
 const filter = process.argv[2] ?? '';

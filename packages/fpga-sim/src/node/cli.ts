@@ -1,6 +1,5 @@
 #!/usr/bin/env node
 import { WatchdogFeeder } from '../feeder.js';
-/// <reference types="node" />
 // frc-fpga: inspect the register table and run the system watchdog (frcture chapter 2).
 import { Fpga } from '../fpga.js';
 import { registerTable } from '../register-table.js';

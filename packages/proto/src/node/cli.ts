@@ -1,5 +1,4 @@
 #!/usr/bin/env node
-/// <reference types="node" />
 // The frc-proto bin; all the work is in main.ts so tests can call it in-process.
 import { main } from './main.js';
 

@@ -1,4 +1,3 @@
-/// <reference types="node" />
 // `frc-proto dslog|dsevents|logs`: the log readers on the command line (issue: DS logs).
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { basename, join } from 'node:path';

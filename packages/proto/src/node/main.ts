@@ -1,5 +1,4 @@
 // frc-proto: decode and encode any channel, read .dslog/.dsevents files (DESIGN "CLI frc-proto").
-/// <reference types="node" />
 // The one place in this package that may import node:* modules.
 import { createInterface } from 'node:readline';
 import { type ChannelCodec, channelNames, channels, isChannelName } from '../channels/index.js';

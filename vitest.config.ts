@@ -7,7 +7,11 @@ const src = (pkg: string): string =>
 export default defineConfig({
   resolve: {
     // The monorepo runs each package's src/ unbuilt; published packages use dist/.
-    alias: { '@frc-sim/proto': src('proto'), '@frc-sim/fpga-sim': src('fpga-sim') },
+    alias: {
+      '@frc-sim/proto': src('proto'),
+      '@frc-sim/fpga-sim': src('fpga-sim'),
+      '@frc-sim/rio-sim': src('rio-sim'),
+    },
   },
   test: {
     include: ['packages/*/src/**/*.test.ts', 'e2e/**/*.test.ts'],

@@ -1,0 +1,20 @@
+// @frc-sim/rio-sim: a simulated roboRIO for a Driver Station (npx frc-sim), as a library.
+
+export { PortInUseError } from './bind.js';
+export { BROWNOUT_VOLTS, DRIVE_CHANNELS, RobotModel } from './model.js';
+export {
+  Robot,
+  type RobotEvents,
+  type RobotOptions,
+  type RobotPhase,
+  type RobotState,
+  startRobot,
+} from './robot.js';
+export { motorCommands } from './robot-program.js';
+export {
+  isScenarioName,
+  type Scenario,
+  type ScenarioName,
+  scenarioNames,
+  scenarios,
+} from './scenarios.js';

@@ -1,0 +1,674 @@
+// The simulated roboRIO: answers DS control packets on UDP 1110 (and 1115) at the sender's
+// address, port 1150; serves TCP 1740; runs the robot program and model behind the FPGA
+// watchdog (WIRE-NOTES "DS -> roboRIO", "roboRIO -> DS"; frcture 1.1-1.2, 2.2).
+import type { Socket as UdpSocket } from 'node:dgram';
+import { EventEmitter } from 'node:events';
+import type { Server, Socket as TcpSocket } from 'node:net';
+import { createRandom, Fpga, pwmFromSpeed, speedFromPwm, WatchdogFeeder } from '@frc-sim/fpga-sim';
+import {
+  type DateFields,
+  type DsToRio,
+  decodeDsToRio,
+  decodeDsToRioFrame,
+  encodeRioToDs,
+  encodeRioToDsFrame,
+  FrameSplitter,
+  isDecodeError,
+  type JoystickDescriptorFrame,
+  type JoystickTag,
+  type MatchInfoFrame,
+  type Mode,
+  ports,
+  type RioToDsFrame,
+  type RioToDsTag,
+  usageEntry,
+} from '@frc-sim/proto';
+import { bindUdp, listenTcp } from './bind.js';
+import { RobotModel } from './model.js';
+import { motorCommands } from './robot-program.js';
+import { type Scenario, type ScenarioName, scenarios } from './scenarios.js';
+
+export interface RobotOptions {
+  /** Address to bind; 127.0.0.1 by default, 0.0.0.0 to let a DS on another machine in. */
+  host?: string;
+  /** UDP port for DS packets (0 = any free port). */
+  udpPort?: number;
+  /** The second UDP port a DS uses on an FMS; false to leave it closed. */
+  fmsUdpPort?: number | false;
+  tcpPort?: number;
+  /** Replies go to the sender's address at this port, whatever port the DS sent from. */
+  replyPort?: number;
+  teamNumber?: number;
+  scenario?: ScenarioName;
+  seed?: number;
+  /** How long robot code takes to start, ms. */
+  codeStartMs?: number;
+  /** How long a reboot leaves the roboRIO silent, ms. */
+  rebootMs?: number;
+  /** DS silence after which the robot disables, ms. */
+  silenceMs?: number;
+}
+
+export type RobotPhase = 'booting' | 'codeStarting' | 'running' | 'crashed' | 'noCode';
+
+export interface RobotState {
+  phase: RobotPhase;
+  enabled: boolean;
+  mode: Mode;
+  estop: boolean;
+  brownout: boolean;
+  battery: number;
+  requestDate: boolean;
+  dsLinkAlive: boolean;
+  dsAddress: string | null;
+  lastSequence: number | null;
+  joysticks: JoystickTag[];
+  descriptors: (JoystickDescriptorFrame | null)[];
+  matchInfo: MatchInfoFrame | null;
+  gameData: string;
+  date: DateFields | null;
+  timezone: string | null;
+  tcpClients: number;
+  counts: {
+    packets: number;
+    garbage: number;
+    replies: number;
+    repliesDropped: number;
+    tcpFrames: number;
+    tcpGarbage: number;
+  };
+  disableFaults: { comms: number; twelveVolt: number };
+  railFaults: { sixVolt: number; fiveVolt: number; threeThreeVolt: number };
+}
+
+export interface RobotEvents {
+  enabled: [{ enabled: boolean; mode: Mode }];
+  estop: [];
+  joysticks: [JoystickTag[]];
+  descriptor: [JoystickDescriptorFrame];
+  matchInfo: [MatchInfoFrame];
+  gameData: [string];
+  date: [DateFields, string | null];
+  reboot: [];
+  booted: [];
+  restartCode: [];
+  codeStarted: [];
+  crashed: [];
+  link: [boolean];
+  dsConnected: [string];
+  dsDisconnected: [];
+  garbage: [{ transport: 'udp' | 'tcp'; reason: string }];
+  brownout: [boolean];
+  console: [RioToDsFrame];
+}
+
+const TICK_MS = 20;
+const VERSION_REQUEST_DEBOUNCE_MS = 1000;
+const DS_PRESENT = 0x10;
+
+/** Version list the robot reports (frcture 1.2.2 0x0a), ended by the empty entry. */
+const versions: RioToDsFrame[] = [
+  {
+    type: 'versionInfo',
+    deviceType: 0,
+    id: 0,
+    name: 'roboRIO Image',
+    version: 'FRC_roboRIO_2026_v2.0 (frc-sim)',
+  },
+  {
+    type: 'versionInfo',
+    deviceType: 0,
+    id: 0,
+    name: 'FRC_Lib_Version',
+    version: 'Java 2026.2.2 (frc-sim)',
+  },
+  { type: 'versionInfo', deviceType: 8, id: 0, name: 'PDP', version: '1.40' },
+  { type: 'versionInfo', deviceType: 0, id: 0, name: '', version: '' },
+];
+
+export class Robot extends EventEmitter<RobotEvents> {
+  readonly state: RobotState;
+  readonly fpga: Fpga;
+  readonly model: RobotModel;
+  readonly ports = { udp: 0, fmsUdp: null as number | null, tcp: 0 };
+  private readonly options: Required<Omit<RobotOptions, 'fmsUdpPort'>> & {
+    fmsUdpPort: number | false;
+  };
+  private readonly scenario: Scenario;
+  private readonly random: () => number;
+  private readonly feeder: WatchdogFeeder;
+  private sockets: UdpSocket[] = [];
+  private server: Server | null = null;
+  private readonly sessions = new Set<TcpSocket>();
+  private readonly timers = new Set<NodeJS.Timeout>();
+  private ticker: NodeJS.Timeout | null = null;
+  private lastPacketMs = 0;
+  private lastTickMs = performance.now();
+  private phaseSinceMs = performance.now();
+  private enabledSinceMs = 0;
+  private feeding = false;
+  private consoleSequence = 0;
+  private codeStartedMs = 0;
+  private lastVersionsMs = Number.NEGATIVE_INFINITY;
+  private lastOverrunMs = Number.NEGATIVE_INFINITY;
+  private replyCount = 0;
+  private joysticksKey = '';
+  private closed = false;
+
+  constructor(options: RobotOptions = {}) {
+    super();
+    this.options = {
+      host: options.host ?? '127.0.0.1',
+      udpPort: options.udpPort ?? ports.robotUdp,
+      fmsUdpPort: options.fmsUdpPort ?? ports.robotUdpFms,
+      tcpPort: options.tcpPort ?? ports.robotTcp,
+      replyPort: options.replyPort ?? ports.dsUdp,
+      teamNumber: options.teamNumber ?? 9999,
+      scenario: options.scenario ?? 'normal',
+      seed: options.seed ?? 1,
+      codeStartMs: options.codeStartMs ?? 2000,
+      rebootMs: options.rebootMs ?? 5000,
+      silenceMs: options.silenceMs ?? 100,
+    };
+    this.scenario = scenarios[this.options.scenario];
+    this.random = createRandom(this.options.seed);
+    this.fpga = new Fpga({ seed: this.options.seed });
+    this.feeder = new WatchdogFeeder(this.fpga.registers, { seed: this.options.seed + 1 });
+    this.model = new RobotModel(this.scenario, createRandom(this.options.seed + 2));
+    this.state = {
+      phase: 'booting',
+      enabled: false,
+      mode: 'teleop',
+      estop: false,
+      brownout: false,
+      battery: this.model.battery,
+      requestDate: true,
+      dsLinkAlive: false,
+      dsAddress: null,
+      lastSequence: null,
+      joysticks: [],
+      descriptors: new Array(6).fill(null),
+      matchInfo: null,
+      gameData: '',
+      date: null,
+      timezone: null,
+      tcpClients: 0,
+      counts: {
+        packets: 0,
+        garbage: 0,
+        replies: 0,
+        repliesDropped: 0,
+        tcpFrames: 0,
+        tcpGarbage: 0,
+      },
+      disableFaults: { comms: 0, twelveVolt: 0 },
+      railFaults: { sixVolt: 0, fiveVolt: 0, threeThreeVolt: 0 },
+    };
+  }
+
+  /** Binds every port (one clear PortInUseError if one is taken), then boots. */
+  async start(): Promise<void> {
+    const { host } = this.options;
+    const holders = 'another frc-sim, a WPILib simulated robot or a real roboRIO tool';
+    try {
+      const udp = await bindUdp(host, this.options.udpPort, holders, '--udp-port');
+      this.sockets.push(udp);
+      this.ports.udp = udp.address().port;
+      if (this.options.fmsUdpPort !== false) {
+        const fms = await bindUdp(host, this.options.fmsUdpPort, holders, '--fms-udp-port');
+        this.sockets.push(fms);
+        this.ports.fmsUdp = fms.address().port;
+      }
+      this.server = await listenTcp(
+        host,
+        this.options.tcpPort,
+        (s) => this.accept(s),
+        holders,
+        '--tcp-port',
+      );
+    } catch (error) {
+      await this.close();
+      throw error;
+    }
+    const address = this.server.address();
+    this.ports.tcp = typeof address === 'object' && address ? address.port : 0;
+    for (const socket of this.sockets)
+      socket.on('message', (msg, rinfo) => this.onPacket(msg, rinfo.address));
+    this.ticker = setInterval(() => this.tick(), TICK_MS);
+    this.boot();
+  }
+
+  /** A reboot request: silent for rebootMs, then boots again and asks for the date. */
+  reboot(): void {
+    if (this.state.phase === 'booting' && this.phaseSinceMs > 0) return;
+    this.emit('reboot');
+    this.setPhase('booting');
+    this.disable();
+    for (const s of this.sessions) s.destroy();
+    this.later(this.options.rebootMs, () => this.boot());
+  }
+
+  /** A restart-code request: the robot program starts again. */
+  restartCode(): void {
+    if (this.state.phase === 'booting' || this.scenario.noCode) return;
+    this.emit('restartCode');
+    this.disable();
+    this.setPhase('codeStarting');
+  }
+
+  /** Prints to the DS console as the robot program would (TCP 0x0c). */
+  printStdout(message: string): void {
+    this.console({
+      type: 'stdout',
+      timestamp: this.codeSeconds(),
+      sequence: this.nextSequence(),
+      message,
+    });
+  }
+
+  /** Reports an error or warning to the DS (TCP 0x0b). */
+  reportError(
+    details: string,
+    options: { isError?: boolean; code?: number; location?: string; callStack?: string } = {},
+  ): void {
+    this.console({
+      type: 'error',
+      timestamp: this.codeSeconds(),
+      sequence: this.nextSequence(),
+      occurrences: 1,
+      code: options.code ?? 0,
+      isError: options.isError ?? true,
+      isLVCode: false,
+      details,
+      location: options.location ?? '',
+      callStack: options.callStack ?? '',
+    });
+  }
+
+  async close(): Promise<void> {
+    if (this.closed) return;
+    this.closed = true;
+    if (this.ticker) clearInterval(this.ticker);
+    for (const t of this.timers) clearTimeout(t);
+    this.timers.clear();
+    for (const s of this.sessions) s.destroy();
+    await Promise.all(this.sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
+    this.sockets = [];
+    const server = this.server;
+    this.server = null;
+    if (server) await new Promise<void>((r) => server.close(() => r()));
+    this.removeAllListeners();
+  }
+
+  // ---- lifecycle ----
+
+  private boot(): void {
+    this.state.estop = false;
+    this.state.requestDate = true;
+    this.state.date = null;
+    this.emit('booted');
+    this.setPhase(this.scenario.noCode ? 'noCode' : 'codeStarting');
+  }
+
+  private setPhase(phase: RobotPhase): void {
+    this.state.phase = phase;
+    this.phaseSinceMs = performance.now();
+    if (phase === 'codeStarting') this.consoleSequence = 0;
+  }
+
+  private later(ms: number, fn: () => void): void {
+    const t = setTimeout(() => {
+      this.timers.delete(t);
+      if (!this.closed) fn();
+    }, ms);
+    this.timers.add(t);
+  }
+
+  private tick(): void {
+    const now = performance.now();
+    const dt = Math.min(200, now - this.lastTickMs);
+    this.lastTickMs = now;
+    const s = this.state;
+    if (s.phase === 'codeStarting' && now - this.phaseSinceMs >= this.options.codeStartMs) {
+      this.setPhase('running');
+      this.codeStartedMs = now;
+      this.emit('codeStarted');
+      this.printStdout('********** Robot program starting **********\n');
+    }
+    if (
+      s.phase === 'running' &&
+      this.scenario.crashAfterSeconds !== undefined &&
+      now - this.codeStartedMs > this.scenario.crashAfterSeconds * 1000
+    ) {
+      this.crash();
+    }
+    if (s.dsLinkAlive && now - this.lastPacketMs > this.options.silenceMs) {
+      s.dsLinkAlive = false;
+      this.emit('link', false);
+      if (s.enabled) s.disableFaults.comms++;
+      this.disable();
+      this.sendFaults();
+    }
+    // The HAL feeds the watchdog only while enabled with a live DS link (frcture 2.2).
+    if (s.enabled && s.dsLinkAlive) {
+      this.feeder.feed();
+      this.feeding = true;
+    } else if (this.feeding) {
+      this.feeder.stop();
+      this.feeding = false;
+    }
+    const enabledSeconds = s.enabled ? (now - this.enabledSinceMs) / 1000 : 0;
+    const wanted = s.enabled
+      ? motorCommands(s.mode, s.joysticks, this.scenario, enabledSeconds)
+      : [0, 0, 0, 0];
+    wanted.forEach((speed, i) =>
+      this.fpga.registers.write(`PWM.Hdr${i}`, s.enabled ? pwmFromSpeed(speed) : 0, 'hal'),
+    );
+    const atPins = [0, 1, 2, 3].map((i) => speedFromPwm(this.fpga.output(`PWM.Hdr${i}`) as number));
+    this.model.step(dt, atPins);
+    s.battery = this.model.battery;
+    if (this.model.brownout !== s.brownout) {
+      s.brownout = this.model.brownout;
+      this.fpga.watchdog.setPowerAlive(!s.brownout);
+      if (s.brownout) {
+        s.disableFaults.twelveVolt++;
+        s.railFaults.sixVolt++;
+        this.sendFaults();
+      }
+      this.emit('brownout', s.brownout);
+    }
+    if (this.model.loadedSeconds > 1 && now - this.lastOverrunMs > 2000 && s.phase === 'running') {
+      this.lastOverrunMs = now;
+      this.reportError('Loop time of 0.02s overrun\n', {
+        isError: false,
+        code: 1,
+        location:
+          'edu.wpi.first.wpilibj.IterativeRobotBase.printLoopOverrunMessage(IterativeRobotBase.java:412)',
+      });
+    }
+  }
+
+  private crash(): void {
+    this.reportError(
+      'Unhandled exception: java.lang.NullPointerException: Cannot invoke "Shooter.spinUp()" because "shooter" is null',
+      {
+        code: 1,
+        location: 'frc.robot.Robot.teleopPeriodic(Robot.java:87)',
+        callStack:
+          'Error at frc.robot.Robot.teleopPeriodic(Robot.java:87): Unhandled exception\n\tat frc.robot.Robot.teleopPeriodic(Robot.java:87)\n\tat edu.wpi.first.wpilibj.IterativeRobotBase.loopFunc(IterativeRobotBase.java:412)\n\tat edu.wpi.first.wpilibj.TimedRobot.startCompetition(TimedRobot.java:131)\n',
+      },
+    );
+    this.printStdout('Robots should not quit, but yours did!\n');
+    this.disable();
+    this.setPhase('crashed');
+    this.emit('crashed');
+    this.later((this.scenario.restartSeconds ?? 4) * 1000, () => {
+      if (this.state.phase === 'crashed') this.setPhase('codeStarting');
+    });
+  }
+
+  private disable(): void {
+    if (this.state.enabled) {
+      this.state.enabled = false;
+      this.emit('enabled', { enabled: false, mode: this.state.mode });
+    }
+  }
+
+  // ---- UDP ----
+
+  private onPacket(msg: Buffer, address: string): void {
+    const s = this.state;
+    if (s.phase === 'booting') return; // a rebooting roboRIO answers nothing
+    let packet: DsToRio;
+    try {
+      packet = decodeDsToRio(msg);
+    } catch (error) {
+      if (!isDecodeError(error)) throw error;
+      s.counts.garbage++;
+      this.emit('garbage', { transport: 'udp', reason: error.message });
+      return;
+    }
+    s.counts.packets++;
+    this.lastPacketMs = performance.now();
+    s.lastSequence = packet.sequence;
+    if (s.dsAddress !== address) s.dsAddress = address;
+    if (!s.dsLinkAlive) {
+      s.dsLinkAlive = true;
+      this.emit('link', true);
+    }
+    this.applyControl(packet);
+    this.applyTags(packet);
+    this.reply(packet, address);
+    if (packet.request.rebootRoborio) this.reboot();
+    else if (packet.request.restartCode && s.phase !== 'codeStarting') this.restartCode();
+    if (
+      packet.request.versionInfo &&
+      performance.now() - this.lastVersionsMs > VERSION_REQUEST_DEBOUNCE_MS
+    ) {
+      this.lastVersionsMs = performance.now();
+      for (const v of versions) this.send(v);
+    }
+  }
+
+  private applyControl(packet: DsToRio): void {
+    const s = this.state;
+    if (packet.control.estop && !s.estop) {
+      s.estop = true; // latched until reboot
+      this.emit('estop');
+    }
+    // WPILib's robot will not enable unless the DS says it is present (WIRE-NOTES: request 0x10).
+    const canEnable = !s.estop && s.phase === 'running' && (packet.request.raw & DS_PRESENT) !== 0;
+    const enabled = packet.control.enabled && canEnable;
+    const modeChanged = packet.control.mode !== s.mode;
+    s.mode = packet.control.mode;
+    if (enabled !== s.enabled || (enabled && modeChanged)) {
+      s.enabled = enabled;
+      if (enabled) this.enabledSinceMs = performance.now();
+      this.emit('enabled', { enabled, mode: s.mode });
+      if (s.phase === 'running')
+        this.printStdout(
+          enabled ? `${s.mode[0].toUpperCase()}${s.mode.slice(1)} enabled\n` : 'Robot disabled\n',
+        );
+    }
+  }
+
+  private applyTags(packet: DsToRio): void {
+    const s = this.state;
+    const joysticks = packet.tags.filter((t): t is JoystickTag => t.type === 'joystick');
+    const key = JSON.stringify(joysticks);
+    if (key !== this.joysticksKey) {
+      this.joysticksKey = key;
+      s.joysticks = joysticks;
+      this.emit('joysticks', joysticks);
+    }
+    const date = packet.tags.find((t) => t.type === 'date');
+    const timezone = packet.tags.find((t) => t.type === 'timezone');
+    if (timezone?.type === 'timezone') s.timezone = timezone.timezone;
+    if (date?.type === 'date') {
+      const { type: _type, ...fields } = date;
+      s.date = fields;
+      s.requestDate = false;
+      this.emit('date', fields, s.timezone);
+    }
+  }
+
+  private reply(packet: DsToRio, address: string): void {
+    const s = this.state;
+    const code = s.phase === 'running';
+    const bytes = encodeRioToDs({
+      sequence: packet.sequence,
+      commVersion: 1,
+      status: {
+        estop: s.estop,
+        brownout: s.brownout,
+        codeInitializing: s.phase === 'codeStarting',
+        enabled: s.enabled,
+        mode: s.mode,
+      },
+      trace: {
+        robotCode: code,
+        isRoborio: true,
+        test: code && s.enabled && s.mode === 'test',
+        autonomous: code && s.enabled && s.mode === 'autonomous',
+        teleop: code && s.enabled && s.mode === 'teleop',
+        disabled: code && !s.enabled,
+      },
+      battery: s.battery,
+      requestDate: s.requestDate,
+      tags: this.diagnosticTags(),
+    });
+    const socket = this.sockets[0];
+    const send = () => {
+      if (this.closed) return;
+      socket.send(bytes, this.options.replyPort, address);
+      s.counts.replies++;
+    };
+    const dropShare = this.scenario.dropShare ?? 0;
+    const delayShare = this.scenario.delayShare ?? 0;
+    const roll = this.random() / 0x100000000;
+    if (roll < dropShare) {
+      s.counts.repliesDropped++;
+    } else if (roll < dropShare + delayShare) {
+      this.later(20 + (this.random() % 60), send);
+    } else {
+      send();
+    }
+  }
+
+  /** About once a second each, staggered, at most two per packet, as a real roboRIO (WIRE-NOTES). */
+  private diagnosticTags(): RioToDsTag[] {
+    const n = this.replyCount++ % 50;
+    const tags: RioToDsTag[] = [];
+    if (n === 0) tags.push({ type: 'cpu', cpus: this.model.cpus() });
+    if (n === 10) tags.push({ type: 'ram', block: 0, freeBytes: this.model.ramFreeBytes() });
+    if (n === 20) tags.push({ type: 'disk', freeBytes: 139_214_848 });
+    if (n === 30) tags.push({ type: 'can', ...this.model.can() });
+    if (n % 10 === 5) {
+      tags.push({
+        type: 'pdp',
+        canId: 0,
+        currents: [...this.model.currents],
+        resistance: 255,
+        voltage: 0.05 * Math.round((this.state.battery - 4) / 0.05) + 4,
+        temperature: 1.0325 * 88 - 67.856,
+      });
+    }
+    return tags;
+  }
+
+  // ---- TCP ----
+
+  private accept(socket: TcpSocket): void {
+    if (this.state.phase === 'booting' || this.closed) {
+      socket.destroy();
+      return;
+    }
+    socket.setNoDelay(true);
+    this.sessions.add(socket);
+    this.state.tcpClients = this.sessions.size;
+    this.emit('dsConnected', socket.remoteAddress ?? '');
+    const splitter = new FrameSplitter('ds-to-rio-tcp');
+    socket.on('data', (chunk) => {
+      try {
+        splitter.push(chunk, (frame) => this.onFrame(frame));
+      } catch (error) {
+        // A frame over the limit: the stream cannot resync, so drop the connection.
+        this.state.counts.tcpGarbage++;
+        this.emit('garbage', { transport: 'tcp', reason: (error as Error).message });
+        socket.destroy();
+      }
+    });
+    socket.on('error', () => socket.destroy());
+    socket.on('close', () => {
+      this.sessions.delete(socket);
+      this.state.tcpClients = this.sessions.size;
+      this.emit('dsDisconnected');
+    });
+    // A fresh session: versions, the usage report, the 0x0d frame seen on real robots, faults.
+    for (const v of versions) this.sendTo(socket, v);
+    this.sendTo(socket, {
+      type: 'usageReport',
+      teamNumber: this.options.teamNumber,
+      entries: this.usageEntries(),
+    });
+    this.sendTo(socket, { type: 'unknown', id: 0x0d, data: '0000040404' });
+    this.sendFaults(socket);
+  }
+
+  private onFrame(frame: Uint8Array): void {
+    const s = this.state;
+    let decoded: ReturnType<typeof decodeDsToRioFrame>;
+    try {
+      decoded = decodeDsToRioFrame(frame);
+    } catch (error) {
+      s.counts.tcpGarbage++;
+      this.emit('garbage', { transport: 'tcp', reason: (error as Error).message });
+      return;
+    }
+    s.counts.tcpFrames++;
+    if (decoded.type === 'joystickDescriptor') {
+      if (decoded.index < s.descriptors.length) s.descriptors[decoded.index] = decoded;
+      this.emit('descriptor', decoded);
+    } else if (decoded.type === 'matchInfo') {
+      s.matchInfo = decoded;
+      this.emit('matchInfo', decoded);
+    } else if (decoded.type === 'gameData') {
+      s.gameData = decoded.gameData;
+      this.emit('gameData', decoded.gameData);
+    }
+  }
+
+  /** What this robot uses, as its usage report says (frcture 1.7). */
+  private usageEntries() {
+    return [
+      usageEntry('C', 3), // Java
+      usageEntry('W', 1), // iterative framework
+      usageEntry('Y', 0),
+      usageEntry('Y', 1),
+      ...[0, 1, 2, 3].map((ch) => usageEntry('d', ch)), // PWM motors
+      usageEntry('f', 4, 1), // RobotDrive: 4 motors, arcade
+      usageEntry('>H', 0), // PDP
+    ];
+  }
+
+  private sendFaults(to?: TcpSocket): void {
+    const { disableFaults, railFaults } = this.state;
+    const frames: RioToDsFrame[] = [
+      { type: 'disableFaults', ...disableFaults },
+      { type: 'railFaults', ...railFaults },
+    ];
+    for (const f of frames) to ? this.sendTo(to, f) : this.send(f);
+  }
+
+  private console(frame: RioToDsFrame): void {
+    this.emit('console', frame);
+    this.send(frame);
+  }
+
+  private send(frame: RioToDsFrame): void {
+    for (const s of this.sessions) this.sendTo(s, frame);
+  }
+
+  private sendTo(socket: TcpSocket, frame: RioToDsFrame): void {
+    if (!socket.destroyed) socket.write(encodeRioToDsFrame(frame));
+  }
+
+  /** Stdout and error frames share one sequence counter (WIRE-NOTES). */
+  private nextSequence(): number {
+    this.consoleSequence = (this.consoleSequence + 1) & 0xffff;
+    return this.consoleSequence;
+  }
+
+  private codeSeconds(): number {
+    return this.state.phase === 'running' || this.state.phase === 'crashed'
+      ? (performance.now() - this.codeStartedMs) / 1000
+      : 0;
+  }
+}
+
+/** Starts a simulated roboRIO; resolves once every port is bound. */
+export async function startRobot(options: RobotOptions = {}): Promise<Robot> {
+  const robot = new Robot(options);
+  await robot.start();
+  return robot;
+}

@@ -361,9 +361,10 @@ export class Robot extends EventEmitter<RobotEvents> {
     const wanted = s.enabled
       ? motorCommands(s.mode, s.joysticks, this.scenario, enabledSeconds)
       : [0, 0, 0, 0];
-    wanted.forEach((speed, i) =>
-      this.fpga.registers.write(`PWM.Hdr${i}`, s.enabled ? pwmFromSpeed(speed) : 0, 'hal'),
-    );
+    // Disabled robot code sends no pulse (raw 0); enabled, the speed as a pulse width.
+    for (let i = 0; i < wanted.length; i++) {
+      this.fpga.registers.write(`PWM.Hdr${i}`, s.enabled ? pwmFromSpeed(wanted[i]) : 0, 'hal');
+    }
     const atPins = [0, 1, 2, 3].map((i) => speedFromPwm(this.fpga.output(`PWM.Hdr${i}`) as number));
     this.model.step(dt, atPins);
     s.battery = this.model.battery;

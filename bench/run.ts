@@ -2,11 +2,13 @@
 import { runCodecBench } from './codec.js';
 import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
+import { runRioSimBench } from './rio-sim.js';
 
 const benches: Record<string, () => void | Promise<void>> = {
   codec: runCodecBench,
   dslog: runDslogBench,
   fpga: runFpgaBench,
+  'rio-sim': runRioSimBench,
 };
 
 const filter = process.argv[2] ?? '';

@@ -39,7 +39,8 @@ export interface RobotOptions {
   /** Replies go to the sender's address at this port, whatever port the DS sent from. */
   replyPort?: number;
   teamNumber?: number;
-  scenario?: ScenarioName;
+  /** A scenario by name, or your own (e.g. `{ ...scenarios['code-crash'], crashAfterSeconds: 1 }`). */
+  scenario?: ScenarioName | Scenario;
   seed?: number;
   /** How long robot code takes to start, ms. */
   codeStartMs?: number;
@@ -170,7 +171,8 @@ export class Robot extends EventEmitter<RobotEvents> {
       rebootMs: options.rebootMs ?? 5000,
       silenceMs: options.silenceMs ?? 100,
     };
-    this.scenario = scenarios[this.options.scenario];
+    const chosen = this.options.scenario;
+    this.scenario = typeof chosen === 'string' ? scenarios[chosen] : chosen;
     this.random = createRandom(this.options.seed);
     this.fpga = new Fpga({ seed: this.options.seed });
     this.feeder = new WatchdogFeeder(this.fpga.registers, { seed: this.options.seed + 1 });

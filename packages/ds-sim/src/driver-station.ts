@@ -1,0 +1,515 @@
+// A Driver Station client: control packets every 20 ms to the robot's UDP 1110, replies on 1150,
+// TCP 1740 (descriptors, match info, game data, keepalives; everything the robot sends decoded),
+// link metrics, and the safety rules of the NI DS (WIRE-NOTES "DS -> roboRIO"; frcture 1.1-1.2).
+import { createSocket, type Socket } from 'node:dgram';
+import { EventEmitter } from 'node:events';
+import {
+  type Alliance,
+  type DsToRioTag,
+  decodeRioToDs,
+  decodeRioToDsFrame,
+  encodeDsToRio,
+  encodeDsToRioFrame,
+  type JoystickDescriptorFrame,
+  type JoystickTag,
+  type MatchInfoFrame,
+  type Mode,
+  ports,
+  type RioToDs,
+  type RioToDsFrame,
+  type VersionInfoFrame,
+} from '@frc-sim/proto';
+import { LinkMetrics } from './link-metrics.js';
+import { ReconnectingTcpClient } from './tcp-client.js';
+
+export interface DsOptions {
+  /** The robot's address. Nothing is sent anywhere you do not name (tests use 127.0.0.1). */
+  robot?: string;
+  robotUdpPort?: number;
+  robotTcpPort?: number;
+  /** Local UDP port for replies (the robot sends to 1150 of our address); 0 = any. */
+  replyPort?: number;
+  /** Local address to bind; loopback when the robot is on loopback, else all interfaces. */
+  bindHost?: string;
+  teamNumber?: number;
+  alliance?: Alliance;
+  /** POSIX TZ string sent with the date (WIRE-NOTES: e.g. PST8PDT). */
+  timezone?: string;
+  periodMs?: number;
+  /** Without replies this long, comms are down (and enable drops). */
+  commsTimeoutMs?: number;
+  /** A version-info request burst (0x11 for 4 packets) this often; 0 = never. */
+  versionRequestEveryMs?: number;
+}
+
+export interface JoystickState {
+  axes: number[];
+  buttons: boolean[];
+  povs: number[];
+}
+
+export interface DsState {
+  enabled: boolean;
+  mode: Mode;
+  estop: boolean;
+  alliance: Alliance;
+  comms: boolean;
+  robotCode: boolean;
+  battery: number;
+  brownout: boolean;
+  tripMs: number;
+  lostPercent: number;
+  sent: number;
+  received: number;
+  tcpConnected: boolean;
+  lastReply: RioToDs | null;
+  versions: VersionInfoFrame[];
+  disableFaults: { comms: number; twelveVolt: number } | null;
+  railFaults: { sixVolt: number; fiveVolt: number; threeThreeVolt: number } | null;
+  /** Set while an FMS drives enable and mode. */
+  fmsConnected: boolean;
+  gameData: string;
+  matchInfo: Omit<MatchInfoFrame, 'type'>;
+}
+
+export interface DsEvents {
+  /** Every control packet's bytes, as sent (the dashboard mirror copies these). */
+  sent: [Uint8Array];
+  /** Every reply's bytes and decoded value, with its round trip. */
+  reply: [RioToDs, Uint8Array, number];
+  comms: [boolean];
+  robotCode: [boolean];
+  enabled: [{ enabled: boolean; mode: Mode }];
+  estop: [];
+  tcp: [boolean];
+  /** Every frame the robot sends on TCP 1740. */
+  frame: [RioToDsFrame];
+  /** Stdout and error/warning frames, in arrival order. */
+  console: [RioToDsFrame];
+  versions: [VersionInfoFrame[]];
+  change: [];
+}
+
+type OneShot = 'reboot' | 'restartCode' | 'versions';
+const REQUEST = { dsPresent: 0x10, reboot: 0x08, restartCode: 0x04, versions: 0x01 } as const;
+const ONE_SHOT_PACKETS: Record<OneShot, number> = { reboot: 3, restartCode: 3, versions: 4 };
+const KEEPALIVE_MS = 2000;
+const SLOTS = 6;
+
+const emptyDescriptor = (index: number): JoystickDescriptorFrame => ({
+  type: 'joystickDescriptor',
+  index,
+  isXbox: false,
+  joystickType: -1,
+  name: '',
+  axisTypes: [],
+  buttonCount: 0,
+  povCount: 0,
+});
+
+export class DriverStation extends EventEmitter<DsEvents> {
+  readonly state: DsState;
+  readonly metrics = new LinkMetrics();
+  readonly options: Required<DsOptions>;
+  private socket: Socket | null = null;
+  private tcp: ReconnectingTcpClient;
+  private loop: NodeJS.Timeout | null = null;
+  private keepalive: NodeJS.Timeout | null = null;
+  private sequence = 0;
+  private lastReplyMs = Number.NEGATIVE_INFINITY;
+  private lastDateSentMs = Number.NEGATIVE_INFINITY;
+  private lastVersionBurstMs = Number.NEGATIVE_INFINITY;
+  private firstPacket = true;
+  private readonly pending: Record<OneShot, number> = { reboot: 0, restartCode: 0, versions: 0 };
+  private readonly joysticks: (JoystickState | null)[] = new Array(SLOTS).fill(null);
+  private readonly descriptors: JoystickDescriptorFrame[] = Array.from({ length: SLOTS }, (_, i) => emptyDescriptor(i));
+  private countdown: number | null = null;
+  private collectingVersions: VersionInfoFrame[] = [];
+  private closed = false;
+
+  constructor(options: DsOptions = {}) {
+    super();
+    const robot = options.robot ?? '127.0.0.1';
+    this.options = {
+      robot,
+      robotUdpPort: options.robotUdpPort ?? ports.robotUdp,
+      robotTcpPort: options.robotTcpPort ?? ports.robotTcp,
+      replyPort: options.replyPort ?? ports.dsUdp,
+      bindHost: options.bindHost ?? (robot.startsWith('127.') ? '127.0.0.1' : '0.0.0.0'),
+      teamNumber: options.teamNumber ?? 9999,
+      alliance: options.alliance ?? { color: 'red', position: 1 },
+      timezone: options.timezone ?? 'UTC',
+      periodMs: options.periodMs ?? 20,
+      commsTimeoutMs: options.commsTimeoutMs ?? 500,
+      versionRequestEveryMs: options.versionRequestEveryMs ?? 5000,
+    };
+    this.state = {
+      enabled: false,
+      mode: 'teleop',
+      estop: false,
+      alliance: this.options.alliance,
+      comms: false,
+      robotCode: false,
+      battery: 0,
+      brownout: false,
+      tripMs: Number.NaN,
+      lostPercent: 0,
+      sent: 0,
+      received: 0,
+      tcpConnected: false,
+      lastReply: null,
+      versions: [],
+      disableFaults: null,
+      railFaults: null,
+      fmsConnected: false,
+      gameData: '',
+      matchInfo: { competition: '', matchType: 'none', matchNumber: 0, replay: 0 },
+    };
+    this.tcp = new ReconnectingTcpClient(robot, this.options.robotTcpPort, 'rio-to-ds-tcp');
+  }
+
+  /** Binds the reply port (start() does it too); then replyPort is known. */
+  async bindReplies(): Promise<void> {
+    if (this.socket) return;
+    const socket = createSocket('udp4');
+    await new Promise<void>((resolve, reject) => {
+      socket.once('error', reject);
+      socket.bind(this.options.replyPort, this.options.bindHost, () => {
+        socket.removeListener('error', reject);
+        resolve();
+      });
+    });
+    this.socket = socket;
+    socket.on('error', () => {});
+    socket.on('message', (msg) => this.onReply(new Uint8Array(msg)));
+  }
+
+  /** Points the DS at another robot (the DS's team-number box); reconnects TCP. */
+  setRobot(robot: string, udpPort: number = ports.robotUdp, tcpPort: number = ports.robotTcp): void {
+    Object.assign(this.options, { robot, robotUdpPort: udpPort, robotTcpPort: tcpPort });
+    const running = this.loop !== null;
+    this.tcp.stop();
+    this.tcp.removeAllListeners();
+    this.tcp = new ReconnectingTcpClient(robot, tcpPort, 'rio-to-ds-tcp');
+    if (running) this.startTcp();
+  }
+
+  /** Binds the reply port, starts the 20 ms loop and the TCP link. */
+  async start(): Promise<void> {
+    await this.bindReplies();
+    this.startTcp();
+    this.loop = setInterval(() => this.tick(), this.options.periodMs);
+    this.keepalive = setInterval(() => this.tcp.write(encodeDsToRioFrame({ type: 'keepalive' })), KEEPALIVE_MS);
+  }
+
+  /** The local UDP port replies arrive on. */
+  get replyPort(): number {
+    return this.socket?.address().port ?? 0;
+  }
+
+  // ---- what a driver does ----
+
+  /** Enables in a mode. Refused while e-stopped, without comms or robot code, or under an FMS. */
+  enable(mode: Mode = this.state.mode): boolean {
+    const s = this.state;
+    if (s.estop || !s.comms || !s.robotCode || s.fmsConnected) return false;
+    this.setEnabled(true, mode);
+    return true;
+  }
+
+  disable(): void {
+    this.setEnabled(false, this.state.mode);
+  }
+
+  setMode(mode: Mode): void {
+    this.setEnabled(this.state.enabled, mode);
+  }
+
+  /** E-stop: latched in this client until resetEstop() (the robot latches it until reboot). */
+  estop(): void {
+    if (!this.state.estop) {
+      this.state.estop = true;
+      this.emit('estop');
+    }
+    this.setEnabled(false, this.state.mode);
+  }
+
+  resetEstop(): void {
+    this.state.estop = false;
+    this.emit('change');
+  }
+
+  /** A joystick in slot 0-5 (null unplugs it); the descriptor goes over TCP when it changes. */
+  setJoystick(slot: number, joystick: JoystickState | null, descriptor?: Partial<Omit<JoystickDescriptorFrame, 'type' | 'index'>>): void {
+    if (!Number.isInteger(slot) || slot < 0 || slot >= SLOTS) throw new RangeError(`slot: ${slot} is not 0-5`);
+    this.joysticks[slot] = joystick;
+    const next: JoystickDescriptorFrame = joystick
+      ? {
+          ...emptyDescriptor(slot),
+          isXbox: false,
+          joystickType: 20,
+          name: 'frc-ds joystick',
+          axisTypes: joystick.axes.map((_, i) => Math.min(i, 4)),
+          buttonCount: joystick.buttons.length,
+          povCount: joystick.povs.length,
+          ...descriptor,
+        }
+      : emptyDescriptor(slot);
+    if (JSON.stringify(next) !== JSON.stringify(this.descriptors[slot])) {
+      this.descriptors[slot] = next;
+      this.tcp.write(encodeDsToRioFrame(next));
+    }
+  }
+
+  setGameData(gameData: string): void {
+    this.state.gameData = gameData;
+    this.tcp.write(encodeDsToRioFrame({ type: 'gameData', gameData }));
+    this.emit('change');
+  }
+
+  setMatchInfo(info: Omit<MatchInfoFrame, 'type'>): void {
+    this.state.matchInfo = info;
+    this.tcp.write(encodeDsToRioFrame({ type: 'matchInfo', ...info }));
+    this.emit('change');
+  }
+
+  setAlliance(alliance: Alliance): void {
+    this.state.alliance = alliance;
+    this.emit('change');
+  }
+
+  /** The countdown tag (seconds left), or null to stop sending it. */
+  setCountdown(seconds: number | null): void {
+    this.countdown = seconds;
+  }
+
+  rebootRoborio(): void {
+    this.pending.reboot = ONE_SHOT_PACKETS.reboot;
+    this.disable();
+  }
+
+  restartCode(): void {
+    this.pending.restartCode = ONE_SHOT_PACKETS.restartCode;
+    this.disable();
+  }
+
+  requestVersions(): void {
+    this.pending.versions = ONE_SHOT_PACKETS.versions;
+  }
+
+  /** An FMS takes over enable and mode (see fms-link.ts). */
+  applyFieldControl(control: { enabled: boolean; mode: Mode; estop: boolean; astop: boolean }, alliance: Alliance): void {
+    this.state.fmsConnected = true;
+    this.state.alliance = alliance;
+    if (control.estop) this.estop();
+    const enabled = control.enabled && !control.astop && !this.state.estop;
+    this.setEnabled(enabled, control.mode);
+  }
+
+  releaseFieldControl(): void {
+    if (!this.state.fmsConnected) return;
+    this.state.fmsConnected = false;
+    this.disable();
+  }
+
+  async close(): Promise<void> {
+    if (this.closed) return;
+    this.closed = true;
+    if (this.loop) clearInterval(this.loop);
+    if (this.keepalive) clearInterval(this.keepalive);
+    this.tcp.stop();
+    const socket = this.socket;
+    this.socket = null;
+    if (socket) await new Promise<void>((r) => socket.close(() => r()));
+  }
+
+  // ---- the 20 ms loop ----
+
+  private setEnabled(enabled: boolean, mode: Mode): void {
+    const s = this.state;
+    if (s.enabled === enabled && s.mode === mode) return;
+    s.enabled = enabled;
+    s.mode = mode;
+    this.emit('enabled', { enabled, mode });
+    this.emit('change');
+  }
+
+  private requestByte(now: number): number {
+    // The real DS sends 0x00 on its very first packet, then 0x10 "DS present" (WIRE-NOTES).
+    if (this.firstPacket) {
+      this.firstPacket = false;
+      return 0x00;
+    }
+    const every = this.options.versionRequestEveryMs;
+    if (every > 0 && this.state.comms && now - this.lastVersionBurstMs >= every) {
+      this.lastVersionBurstMs = now;
+      this.pending.versions = ONE_SHOT_PACKETS.versions;
+    }
+    let byte = REQUEST.dsPresent;
+    if (this.pending.reboot > 0) {
+      this.pending.reboot--;
+      byte |= REQUEST.reboot;
+    } else if (this.pending.restartCode > 0) {
+      this.pending.restartCode--;
+      byte |= REQUEST.restartCode;
+    }
+    if (this.pending.versions > 0) {
+      this.pending.versions--;
+      byte |= REQUEST.versions;
+    }
+    return byte;
+  }
+
+  private tags(now: number): DsToRioTag[] {
+    const tags: DsToRioTag[] = [];
+    if (this.countdown !== null) tags.push({ type: 'countdown', seconds: this.countdown });
+    // One joystick tag per slot, in slot order, up to the last plugged-in slot (WIRE-NOTES).
+    let last = -1;
+    for (let i = 0; i < SLOTS; i++) if (this.joysticks[i]) last = i;
+    for (let i = 0; i <= last; i++) {
+      const j = this.joysticks[i] ?? { axes: [], buttons: [], povs: [] };
+      tags.push({ type: 'joystick', axes: j.axes, buttons: j.buttons, povs: j.povs });
+    }
+    // Date (UTC, month 0-11) and timezone once the robot asks, at most once a second.
+    if (this.state.lastReply?.requestDate && now - this.lastDateSentMs > 1000) {
+      this.lastDateSentMs = now;
+      const d = new Date();
+      tags.push({
+        type: 'date',
+        microseconds: d.getUTCMilliseconds() * 1000,
+        second: d.getUTCSeconds(),
+        minute: d.getUTCMinutes(),
+        hour: d.getUTCHours(),
+        day: d.getUTCDate(),
+        month: d.getUTCMonth(),
+        year: d.getUTCFullYear(),
+      });
+      tags.push({ type: 'timezone', timezone: this.options.timezone });
+    }
+    return tags;
+  }
+
+  private tick(): void {
+    if (!this.socket) return;
+    const now = performance.now();
+    const s = this.state;
+    if (s.comms && now - this.lastReplyMs > this.options.commsTimeoutMs) {
+      s.comms = false;
+      s.robotCode = false;
+      this.setEnabled(false, s.mode); // losing the link drops enable
+      this.emit('comms', false);
+      this.emit('change');
+    }
+    this.sequence = (this.sequence + 1) & 0xffff;
+    const request = this.requestByte(now);
+    const bytes = encodeDsToRio({
+      sequence: this.sequence,
+      commVersion: 1,
+      control: { estop: s.estop, fmsConnected: s.fmsConnected, enabled: s.enabled, mode: s.mode },
+      request: {
+        dsPresent: (request & REQUEST.dsPresent) !== 0,
+        rebootRoborio: (request & REQUEST.reboot) !== 0,
+        restartCode: (request & REQUEST.restartCode) !== 0,
+        versionInfo: (request & REQUEST.versions) !== 0,
+        raw: request,
+      },
+      alliance: s.alliance,
+      tags: this.tags(now),
+    });
+    this.metrics.onSend(this.sequence, now);
+    s.sent = this.metrics.sent;
+    s.lostPercent = this.metrics.lostPercent(now);
+    this.socket.send(bytes, this.options.robotUdpPort, this.options.robot);
+    this.emit('sent', bytes);
+  }
+
+  private onReply(bytes: Uint8Array): void {
+    let reply: RioToDs;
+    try {
+      reply = decodeRioToDs(bytes);
+    } catch {
+      return; // not a robot reply; the dashboard mirror only copies what decodes
+    }
+    const now = performance.now();
+    const trip = this.metrics.onReply(reply.sequence, now);
+    const s = this.state;
+    this.lastReplyMs = now;
+    s.lastReply = reply;
+    s.received = this.metrics.received;
+    if (!Number.isNaN(trip)) s.tripMs = trip;
+    s.battery = reply.battery;
+    s.brownout = reply.status.brownout;
+    if (!s.comms) {
+      s.comms = true;
+      this.emit('comms', true);
+      this.emit('change');
+    }
+    if (reply.trace.robotCode !== s.robotCode) {
+      s.robotCode = reply.trace.robotCode;
+      if (!s.robotCode) this.setEnabled(false, s.mode);
+      this.emit('robotCode', s.robotCode);
+      this.emit('change');
+    }
+    if (reply.status.estop && !s.estop) this.estop();
+    this.emit('reply', reply, bytes, trip);
+  }
+
+  // ---- TCP 1740 ----
+
+  private startTcp(): void {
+    this.tcp.on('connect', () => this.onTcpConnect());
+    this.tcp.on('close', () => {
+      this.state.tcpConnected = false;
+      this.emit('tcp', false);
+      this.emit('change');
+    });
+    this.tcp.on('frame', (f) => this.onFrame(f));
+    this.tcp.start();
+  }
+
+  private onTcpConnect(): void {
+    this.state.tcpConnected = true;
+    this.emit('tcp', true);
+    this.emit('change');
+    // On connect: a descriptor for each of the 6 slots, then match info and game data (WIRE-NOTES).
+    for (const d of this.descriptors) this.tcp.write(encodeDsToRioFrame(d));
+    this.tcp.write(encodeDsToRioFrame({ type: 'matchInfo', ...this.state.matchInfo }));
+    this.tcp.write(encodeDsToRioFrame({ type: 'gameData', gameData: this.state.gameData }));
+  }
+
+  private onFrame(bytes: Uint8Array): void {
+    let frame: RioToDsFrame;
+    try {
+      frame = decodeRioToDsFrame(bytes);
+    } catch {
+      return;
+    }
+    this.emit('frame', frame);
+    if (frame.type === 'stdout' || frame.type === 'error' || frame.type === 'message') this.emit('console', frame);
+    else if (frame.type === 'versionInfo') {
+      // The list ends with an empty entry (WIRE-NOTES).
+      if (frame.name === '' && frame.version === '') {
+        this.state.versions = this.collectingVersions;
+        this.collectingVersions = [];
+        this.emit('versions', this.state.versions);
+      } else {
+        this.collectingVersions.push(frame);
+      }
+    } else if (frame.type === 'disableFaults') {
+      this.state.disableFaults = { comms: frame.comms, twelveVolt: frame.twelveVolt };
+      this.emit('change');
+    } else if (frame.type === 'railFaults') {
+      this.state.railFaults = { sixVolt: frame.sixVolt, fiveVolt: frame.fiveVolt, threeThreeVolt: frame.threeThreeVolt };
+      this.emit('change');
+    }
+  }
+}
+
+/** Starts a Driver Station against a robot. */
+export async function connect(options: DsOptions = {}): Promise<DriverStation> {
+  const ds = new DriverStation(options);
+  await ds.start();
+  return ds;
+}
+
+export type { JoystickTag };

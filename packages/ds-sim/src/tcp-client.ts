@@ -1,0 +1,95 @@
+// A TCP client that reconnects with backoff and hands out whole frames: the DS's links to the
+// robot (1740), a dashboard (1741) and the FMS (1750) all behave this way.
+import { EventEmitter } from 'node:events';
+import { connect, type Socket } from 'node:net';
+import { FrameSplitter } from '@frc-sim/proto';
+
+export interface TcpClientEvents {
+  connect: [];
+  close: [];
+  frame: [Uint8Array];
+  /** A stream that could not be split (a frame over the limit): the connection is dropped. */
+  garbage: [string];
+}
+
+const MIN_BACKOFF_MS = 250;
+const MAX_BACKOFF_MS = 5000;
+
+export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
+  private socket: Socket | null = null;
+  private timer: NodeJS.Timeout | null = null;
+  private backoffMs = MIN_BACKOFF_MS;
+  private stopped = false;
+  connected = false;
+
+  constructor(
+    readonly host: string,
+    readonly port: number,
+    private readonly channel: string,
+  ) {
+    super();
+  }
+
+  start(): void {
+    this.stopped = false;
+    this.dial();
+  }
+
+  write(bytes: Uint8Array): void {
+    if (this.connected && this.socket) this.socket.write(bytes);
+  }
+
+  /** Closes this connection and dials again after a pause (the FMS "waiting" answer needs this). */
+  redial(afterMs: number): void {
+    this.socket?.destroy();
+    this.schedule(afterMs);
+  }
+
+  stop(): void {
+    this.stopped = true;
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    this.socket?.destroy();
+    this.socket = null;
+  }
+
+  private dial(): void {
+    if (this.stopped) return;
+    const socket = connect({ host: this.host, port: this.port });
+    this.socket = socket;
+    const splitter = new FrameSplitter(this.channel);
+    socket.setNoDelay(true);
+    socket.on('connect', () => {
+      this.connected = true;
+      this.backoffMs = MIN_BACKOFF_MS;
+      this.emit('connect');
+    });
+    socket.on('data', (chunk) => {
+      try {
+        splitter.push(chunk, (frame) => this.emit('frame', frame));
+      } catch (error) {
+        this.emit('garbage', (error as Error).message);
+        socket.destroy();
+      }
+    });
+    socket.on('error', () => {});
+    socket.on('close', () => {
+      if (this.socket !== socket) return;
+      const was = this.connected;
+      this.connected = false;
+      this.socket = null;
+      if (was) this.emit('close');
+      if (!this.stopped) this.schedule(this.backoffMs);
+      this.backoffMs = Math.min(MAX_BACKOFF_MS, this.backoffMs * 2);
+    });
+  }
+
+  private schedule(ms: number): void {
+    if (this.stopped) return;
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      this.dial();
+    }, ms);
+  }
+}

@@ -19,19 +19,38 @@ describe('ds-sim <-> rio-sim session', () => {
     expect(ds.state.battery).toBeGreaterThan(12);
     await waitFor('TCP', () => ds.state.tcpConnected);
     await waitFor('versions', () => ds.state.versions.length === 3, 8000);
-    expect(ds.state.versions.map((v) => v.name)).toEqual(['roboRIO Image', 'FRC_Lib_Version', 'PDP']);
+    expect(ds.state.versions.map((v) => v.name)).toEqual([
+      'roboRIO Image',
+      'FRC_Lib_Version',
+      'PDP',
+    ]);
     // Enabling needs an explicit call; then the robot follows.
     expect(robot.state.enabled).toBe(false);
-    ds.setJoystick(0, { axes: [0, -128, 0, 0, 0, 0], buttons: new Array(10).fill(false), povs: [-1] }, { isXbox: true, joystickType: 1, name: 'Xbox' });
+    ds.setJoystick(
+      0,
+      { axes: [0, -128, 0, 0, 0, 0], buttons: new Array(10).fill(false), povs: [-1] },
+      { isXbox: true, joystickType: 1, name: 'Xbox' },
+    );
     expect(ds.enable('teleop')).toBe(true);
     await waitFor('robot enabled', () => robot.state.enabled && robot.state.mode === 'teleop');
     await waitFor('descriptor at the robot', () => robot.state.descriptors[0]?.name === 'Xbox');
     await waitFor('motors drawing current', () => robot.model.currents[0] > 20, 2000);
-    const banner = await waitFor('banner', () => consoleFrames.find((f) => f.type === 'stdout' && f.message.includes('Teleop enabled')));
+    const banner = await waitFor('banner', () =>
+      consoleFrames.find((f) => f.type === 'stdout' && f.message.includes('Teleop enabled')),
+    );
     expect(banner).toBeDefined();
-    robot.reportError('Something broke', { code: -1, location: 'Robot.java:10', callStack: 'at Robot.java:10' });
+    robot.reportError('Something broke', {
+      code: -1,
+      location: 'Robot.java:10',
+      callStack: 'at Robot.java:10',
+    });
     const error = await waitFor('error frame', () => consoleFrames.find((f) => f.type === 'error'));
-    expect(error).toMatchObject({ details: 'Something broke', code: -1, isError: true, location: 'Robot.java:10' });
+    expect(error).toMatchObject({
+      details: 'Something broke',
+      code: -1,
+      isError: true,
+      location: 'Robot.java:10',
+    });
     // Link metrics like the NI DS.
     await sleep(500);
     expect(ds.state.tripMs).toBeGreaterThanOrEqual(0);
@@ -40,7 +59,10 @@ describe('ds-sim <-> rio-sim session', () => {
     expect(ds.state.received).toBeGreaterThan(20);
     // Mode changes arrive.
     ds.setMode('autonomous');
-    await waitFor('autonomous at the robot', () => robot.state.mode === 'autonomous' && robot.state.enabled);
+    await waitFor(
+      'autonomous at the robot',
+      () => robot.state.mode === 'autonomous' && robot.state.enabled,
+    );
     // E-stop latches in the client and on the robot.
     ds.estop();
     await waitFor('robot e-stopped', () => robot.state.estop);
@@ -55,13 +77,27 @@ describe('ds-sim <-> rio-sim session', () => {
     cleanup = close;
     await waitFor('date at the robot', () => robot.state.date);
     const now = new Date();
-    expect(robot.state.date).toMatchObject({ year: now.getUTCFullYear(), month: now.getUTCMonth(), day: now.getUTCDate() });
+    expect(robot.state.date).toMatchObject({
+      year: now.getUTCFullYear(),
+      month: now.getUTCMonth(),
+      day: now.getUTCDate(),
+    });
     expect(robot.state.timezone).toBe('PST8PDT');
     await waitFor('TCP', () => robot.state.tcpClients === 1);
-    ds.setMatchInfo({ competition: 'NYRO', matchType: 'qualification', matchNumber: 14, replay: 1 });
+    ds.setMatchInfo({
+      competition: 'NYRO',
+      matchType: 'qualification',
+      matchNumber: 14,
+      replay: 1,
+    });
     ds.setGameData('LRL');
     await waitFor('game data', () => robot.state.gameData === 'LRL');
-    expect(robot.state.matchInfo).toMatchObject({ competition: 'NYRO', matchType: 'qualification', matchNumber: 14, replay: 1 });
+    expect(robot.state.matchInfo).toMatchObject({
+      competition: 'NYRO',
+      matchType: 'qualification',
+      matchNumber: 14,
+      replay: 1,
+    });
   });
 
   it('reboot: the robot goes silent, comms drop and enable with it, then it comes back and TCP reconnects', async () => {
@@ -75,7 +111,11 @@ describe('ds-sim <-> rio-sim session', () => {
     await waitFor('comms lost', () => !ds.state.comms, 2000);
     expect(ds.state.enabled).toBe(false);
     await waitFor('comms back', () => ds.state.comms && ds.state.robotCode, 5000);
-    await waitFor('TCP reconnected', () => ds.state.tcpConnected && robot.state.tcpClients === 1, 8000);
+    await waitFor(
+      'TCP reconnected',
+      () => ds.state.tcpConnected && robot.state.tcpClients === 1,
+      8000,
+    );
     expect(ds.state.enabled).toBe(false); // a driver must enable again
   });
 
@@ -99,7 +139,13 @@ describe('ds-sim <-> rio-sim session', () => {
     await first.robot.close();
     await waitFor('TCP down', () => !ds.state.tcpConnected);
     const { startRobot } = await import('@frc-sim/rio-sim');
-    const second = await startRobot({ udpPort: ports.udp, fmsUdpPort: false, tcpPort: ports.tcp, replyPort: ds.replyPort, codeStartMs: 50 });
+    const second = await startRobot({
+      udpPort: ports.udp,
+      fmsUdpPort: false,
+      tcpPort: ports.tcp,
+      replyPort: ds.replyPort,
+      codeStartMs: 50,
+    });
     cleanup = async () => {
       await ds.close();
       await second.close();

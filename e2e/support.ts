@@ -2,7 +2,11 @@
 import { DriverStation, type DsOptions } from '@frc-sim/ds-sim';
 import { type Robot, type RobotOptions, startRobot } from '@frc-sim/rio-sim';
 
-export async function waitFor<T>(what: string, probe: () => T | undefined | false | null, timeoutMs = 5000): Promise<T> {
+export async function waitFor<T>(
+  what: string,
+  probe: () => T | undefined | false | null,
+  timeoutMs = 5000,
+): Promise<T> {
   const start = Date.now();
   while (Date.now() - start < timeoutMs) {
     const value = probe();
@@ -18,7 +22,15 @@ export const sleep = (ms: number) => new Promise((r) => setTimeout(r, ms));
 export async function robotAndDs(robotOptions: RobotOptions = {}, dsOptions: DsOptions = {}) {
   const ds = new DriverStation({ robot: '127.0.0.1', replyPort: 0, ...dsOptions });
   await ds.bindReplies();
-  const robot: Robot = await startRobot({ udpPort: 0, fmsUdpPort: false, tcpPort: 0, replyPort: ds.replyPort, codeStartMs: 100, rebootMs: 400, ...robotOptions });
+  const robot: Robot = await startRobot({
+    udpPort: 0,
+    fmsUdpPort: false,
+    tcpPort: 0,
+    replyPort: ds.replyPort,
+    codeStartMs: 100,
+    rebootMs: 400,
+    ...robotOptions,
+  });
   ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
   await ds.start();
   return {

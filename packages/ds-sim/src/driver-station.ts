@@ -122,7 +122,9 @@ export class DriverStation extends EventEmitter<DsEvents> {
   private firstPacket = true;
   private readonly pending: Record<OneShot, number> = { reboot: 0, restartCode: 0, versions: 0 };
   private readonly joysticks: (JoystickState | null)[] = new Array(SLOTS).fill(null);
-  private readonly descriptors: JoystickDescriptorFrame[] = Array.from({ length: SLOTS }, (_, i) => emptyDescriptor(i));
+  private readonly descriptors: JoystickDescriptorFrame[] = Array.from({ length: SLOTS }, (_, i) =>
+    emptyDescriptor(i),
+  );
   private countdown: number | null = null;
   private collectingVersions: VersionInfoFrame[] = [];
   private closed = false;
@@ -185,7 +187,11 @@ export class DriverStation extends EventEmitter<DsEvents> {
   }
 
   /** Points the DS at another robot (the DS's team-number box); reconnects TCP. */
-  setRobot(robot: string, udpPort: number = ports.robotUdp, tcpPort: number = ports.robotTcp): void {
+  setRobot(
+    robot: string,
+    udpPort: number = ports.robotUdp,
+    tcpPort: number = ports.robotTcp,
+  ): void {
     Object.assign(this.options, { robot, robotUdpPort: udpPort, robotTcpPort: tcpPort });
     const running = this.loop !== null;
     this.tcp.stop();
@@ -199,7 +205,10 @@ export class DriverStation extends EventEmitter<DsEvents> {
     await this.bindReplies();
     this.startTcp();
     this.loop = setInterval(() => this.tick(), this.options.periodMs);
-    this.keepalive = setInterval(() => this.tcp.write(encodeDsToRioFrame({ type: 'keepalive' })), KEEPALIVE_MS);
+    this.keepalive = setInterval(
+      () => this.tcp.write(encodeDsToRioFrame({ type: 'keepalive' })),
+      KEEPALIVE_MS,
+    );
   }
 
   /** The local UDP port replies arrive on. */
@@ -240,8 +249,13 @@ export class DriverStation extends EventEmitter<DsEvents> {
   }
 
   /** A joystick in slot 0-5 (null unplugs it); the descriptor goes over TCP when it changes. */
-  setJoystick(slot: number, joystick: JoystickState | null, descriptor?: Partial<Omit<JoystickDescriptorFrame, 'type' | 'index'>>): void {
-    if (!Number.isInteger(slot) || slot < 0 || slot >= SLOTS) throw new RangeError(`slot: ${slot} is not 0-5`);
+  setJoystick(
+    slot: number,
+    joystick: JoystickState | null,
+    descriptor?: Partial<Omit<JoystickDescriptorFrame, 'type' | 'index'>>,
+  ): void {
+    if (!Number.isInteger(slot) || slot < 0 || slot >= SLOTS)
+      throw new RangeError(`slot: ${slot} is not 0-5`);
     this.joysticks[slot] = joystick;
     const next: JoystickDescriptorFrame = joystick
       ? {
@@ -298,7 +312,10 @@ export class DriverStation extends EventEmitter<DsEvents> {
   }
 
   /** An FMS takes over enable and mode (see fms-link.ts). */
-  applyFieldControl(control: { enabled: boolean; mode: Mode; estop: boolean; astop: boolean }, alliance: Alliance): void {
+  applyFieldControl(
+    control: { enabled: boolean; mode: Mode; estop: boolean; astop: boolean },
+    alliance: Alliance,
+  ): void {
     this.state.fmsConnected = true;
     this.state.alliance = alliance;
     if (control.estop) this.estop();
@@ -485,7 +502,8 @@ export class DriverStation extends EventEmitter<DsEvents> {
       return;
     }
     this.emit('frame', frame);
-    if (frame.type === 'stdout' || frame.type === 'error' || frame.type === 'message') this.emit('console', frame);
+    if (frame.type === 'stdout' || frame.type === 'error' || frame.type === 'message')
+      this.emit('console', frame);
     else if (frame.type === 'versionInfo') {
       // The list ends with an empty entry (WIRE-NOTES).
       if (frame.name === '' && frame.version === '') {
@@ -499,7 +517,11 @@ export class DriverStation extends EventEmitter<DsEvents> {
       this.state.disableFaults = { comms: frame.comms, twelveVolt: frame.twelveVolt };
       this.emit('change');
     } else if (frame.type === 'railFaults') {
-      this.state.railFaults = { sixVolt: frame.sixVolt, fiveVolt: frame.fiveVolt, threeThreeVolt: frame.threeThreeVolt };
+      this.state.railFaults = {
+        sixVolt: frame.sixVolt,
+        fiveVolt: frame.fiveVolt,
+        threeThreeVolt: frame.threeThreeVolt,
+      };
       this.emit('change');
     }
   }

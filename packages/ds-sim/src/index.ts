@@ -1,4 +1,11 @@
 // @frc-sim/ds-sim: a Driver Station client (frc-ds), its dashboard mirror and its FMS side.
-export { DriverStation, connect, type DsOptions, type DsState, type DsEvents, type JoystickState } from './driver-station.js';
+export {
+  connect,
+  DriverStation,
+  type DsEvents,
+  type DsOptions,
+  type DsState,
+  type JoystickState,
+} from './driver-station.js';
 export { LinkMetrics } from './link-metrics.js';
 export { ReconnectingTcpClient } from './tcp-client.js';

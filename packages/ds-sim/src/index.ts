@@ -1,4 +1,6 @@
 // @frc-sim/ds-sim: a Driver Station client (frc-ds), its dashboard mirror and its FMS side.
+
+export { DashboardMirror, type MirrorOptions } from './dashboard-mirror.js';
 export {
   connect,
   DriverStation,
@@ -7,5 +9,6 @@ export {
   type DsState,
   type JoystickState,
 } from './driver-station.js';
+export { FmsLink, type FmsLinkOptions, type FmsState } from './fms-link.js';
 export { LinkMetrics } from './link-metrics.js';
 export { ReconnectingTcpClient } from './tcp-client.js';

@@ -1,0 +1,227 @@
+// The DS side of the field link (frcture 1.3-1.4, WIRE-NOTES "FMS <-> DS", Cheesy Arena as the
+// reference FMS): TCP 1750 with the team number first, station info / event code / game data /
+// challenge in; DS status to UDP 1160 every 500 ms with the comms tag; FMS control on UDP 1121.
+import { createSocket, type Socket } from 'node:dgram';
+import {
+  challengeResponse,
+  decodeFmsToDs,
+  decodeFmsToDsFrame,
+  encodeDsToFms,
+  encodeDsToFmsFrame,
+  type FmsToDs,
+  type MatchType,
+  ports,
+  type StationStatus,
+  type TournamentLevel,
+} from '@frc-sim/proto';
+import type { DriverStation } from './driver-station.js';
+import { ReconnectingTcpClient } from './tcp-client.js';
+
+export interface FmsLinkOptions {
+  fms: string;
+  tcpPort?: number;
+  /** The FMS's UDP port for DS status. */
+  udpPort?: number;
+  /** Our UDP port for FMS control packets; 0 = any. */
+  controlPort?: number;
+  bindHost?: string;
+  statusEveryMs?: number;
+}
+
+export interface FmsState {
+  tcpConnected: boolean;
+  stationStatus: StationStatus | null;
+  eventCode: string;
+  lastControl: FmsToDs | null;
+  controlPackets: number;
+  statusPackets: number;
+}
+
+/** The FMS's tournament level as the match type the DS tells the robot. */
+const matchTypeOfLevel: Record<TournamentLevel, MatchType> = {
+  test: 'none',
+  practice: 'practice',
+  qualification: 'qualification',
+  playoff: 'elimination',
+};
+
+const KEEPALIVE_MS = 1000; // Cheesy Arena drops a DS silent for 5 s
+const WAITING_REDIAL_MS = 2000; // "waiting" is never upgraded on the same connection
+const CONTROL_TIMEOUT_MS = 2000;
+
+export class FmsLink {
+  readonly state: FmsState = {
+    tcpConnected: false,
+    stationStatus: null,
+    eventCode: '',
+    lastControl: null,
+    controlPackets: 0,
+    statusPackets: 0,
+  };
+  private readonly options: Required<FmsLinkOptions>;
+  private readonly tcp: ReconnectingTcpClient;
+  private udp: Socket | null = null;
+  private timers: NodeJS.Timeout[] = [];
+  private lastControlMs = Number.NEGATIVE_INFINITY;
+  private sequence = 0;
+  private lastSent = 0;
+  private lastReceived = 0;
+
+  constructor(
+    private readonly ds: DriverStation,
+    options: FmsLinkOptions,
+  ) {
+    this.options = {
+      fms: options.fms,
+      tcpPort: options.tcpPort ?? ports.fmsTcp,
+      udpPort: options.udpPort ?? ports.fmsUdp,
+      controlPort: options.controlPort ?? ports.dsFmsUdp,
+      bindHost: options.bindHost ?? (options.fms.startsWith('127.') ? '127.0.0.1' : '0.0.0.0'),
+      statusEveryMs: options.statusEveryMs ?? 500,
+    };
+    this.tcp = new ReconnectingTcpClient(this.options.fms, this.options.tcpPort, 'fms-to-ds-tcp');
+  }
+
+  get controlPort(): number {
+    return this.udp?.address().port ?? 0;
+  }
+
+  async start(): Promise<void> {
+    const udp = createSocket('udp4');
+    await new Promise<void>((resolve, reject) => {
+      udp.once('error', reject);
+      udp.bind(this.options.controlPort, this.options.bindHost, () => {
+        udp.removeListener('error', reject);
+        resolve();
+      });
+    });
+    udp.on('error', () => {});
+    udp.on('message', (msg) => this.onControl(new Uint8Array(msg)));
+    this.udp = udp;
+    this.tcp.on('connect', () => {
+      this.state.tcpConnected = true;
+      // The DS must send its team number first (WIRE-NOTES).
+      this.tcp.write(
+        encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: this.ds.options.teamNumber }),
+      );
+    });
+    this.tcp.on('close', () => {
+      this.state.tcpConnected = false;
+      this.state.stationStatus = null;
+    });
+    this.tcp.on('frame', (f) => this.onFrame(f));
+    this.tcp.start();
+    this.timers.push(setInterval(() => this.sendStatus(), this.options.statusEveryMs));
+    this.timers.push(
+      setInterval(() => this.tcp.write(encodeDsToFmsFrame({ type: 'dsKeepalive' })), KEEPALIVE_MS),
+    );
+    this.timers.push(
+      setInterval(() => {
+        if (
+          this.ds.state.fmsConnected &&
+          performance.now() - this.lastControlMs > CONTROL_TIMEOUT_MS
+        )
+          this.ds.releaseFieldControl();
+      }, 250),
+    );
+  }
+
+  async close(): Promise<void> {
+    for (const t of this.timers) clearInterval(t);
+    this.timers = [];
+    this.tcp.stop();
+    const udp = this.udp;
+    this.udp = null;
+    if (udp) await new Promise<void>((r) => udp.close(() => r()));
+  }
+
+  private onFrame(bytes: Uint8Array): void {
+    let frame: ReturnType<typeof decodeFmsToDsFrame>;
+    try {
+      frame = decodeFmsToDsFrame(bytes);
+    } catch {
+      return;
+    }
+    if (frame.type === 'stationInfo') {
+      this.state.stationStatus = frame.stationStatus;
+      this.ds.setAlliance(frame.alliance);
+      if (frame.stationStatus === 'waiting') this.tcp.redial(WAITING_REDIAL_MS);
+    } else if (frame.type === 'eventCode') {
+      this.state.eventCode = frame.eventCode;
+      this.ds.setMatchInfo({ ...this.ds.state.matchInfo, competition: frame.eventCode });
+    } else if (frame.type === 'gameData') {
+      this.ds.setGameData(frame.gameData);
+    } else if (frame.type === 'challengeQuestion') {
+      this.tcp.write(
+        encodeDsToFmsFrame({
+          type: 'challengeResponse',
+          response: challengeResponse(this.ds.options.teamNumber, frame.randomValue),
+        }),
+      );
+    }
+  }
+
+  private onControl(bytes: Uint8Array): void {
+    let packet: FmsToDs;
+    try {
+      packet = decodeFmsToDs(bytes);
+    } catch {
+      return;
+    }
+    this.state.lastControl = packet;
+    this.state.controlPackets++;
+    this.lastControlMs = performance.now();
+    this.ds.applyFieldControl(packet.control, packet.alliance);
+    this.ds.setCountdown(packet.remainingSeconds);
+    const info = this.ds.state.matchInfo;
+    const matchType = matchTypeOfLevel[packet.tournamentLevel];
+    if (
+      info.matchNumber !== packet.matchNumber ||
+      info.replay !== packet.playNumber ||
+      info.matchType !== matchType
+    ) {
+      this.ds.setMatchInfo({
+        ...info,
+        matchType,
+        matchNumber: packet.matchNumber,
+        replay: packet.playNumber,
+      });
+    }
+  }
+
+  private sendStatus(): void {
+    if (!this.udp) return;
+    const s = this.ds.state;
+    const m = this.ds.metrics;
+    const sent = m.sent - this.lastSent;
+    const lost = sent - (m.received - this.lastReceived);
+    this.lastSent = m.sent;
+    this.lastReceived = m.received;
+    this.sequence = (this.sequence + 1) & 0xffff;
+    const bytes = encodeDsToFms({
+      sequence: this.sequence,
+      commVersion: 0,
+      status: {
+        estop: s.estop,
+        robotComms: s.comms,
+        radioPing: s.comms,
+        rioPing: s.comms,
+        enabled: s.enabled,
+        mode: s.mode,
+      },
+      teamNumber: this.ds.options.teamNumber,
+      battery: s.comms ? s.battery : 0,
+      // Comms tag: lost u16, sent u16, average trip u8 (WIRE-NOTES).
+      tags: [
+        {
+          type: 'commsMetrics',
+          lostPackets: Math.max(0, Math.min(0xffff, lost)),
+          sentPackets: Math.min(0xffff, sent),
+          averageTripTime: Math.min(255, Math.round(m.takeAverageTripMs())),
+        },
+      ],
+    });
+    this.udp.send(bytes, this.options.udpPort, this.options.fms);
+    this.state.statusPackets++;
+  }
+}

@@ -79,7 +79,7 @@ describe('frc-ds against WPILib 2026 simulated robot', () => {
     // WPILib scales int8 axes by 1/127 (positive) or 1/128 (negative).
     const sent = result.sent.joystick;
     const expectedAxes = sent.axes.map((a) => (a < 0 ? a / 128 : a / 127));
-    teleop.axes.forEach((a, i) => expect(a).toBeCloseTo(expectedAxes[i], 2));
+    for (const [i, a] of teleop.axes.entries()) expect(a).toBeCloseTo(expectedAxes[i], 2);
     expect(teleop.buttons).toEqual(sent.buttons);
     expect(teleop.povs).toEqual(sent.povs);
     expect(teleop).toMatchObject({

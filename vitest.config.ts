@@ -1,17 +1,20 @@
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
-const src = (pkg: string): string =>
-  fileURLToPath(new URL(`./packages/${pkg}/src/index.ts`, import.meta.url));
+const file = (path: string): string =>
+  fileURLToPath(new URL(`./packages/${path}`, import.meta.url));
+const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim'];
 
 export default defineConfig({
   resolve: {
     // The monorepo runs each package's src/ unbuilt; published packages use dist/.
-    alias: {
-      '@frc-sim/proto': src('proto'),
-      '@frc-sim/fpga-sim': src('fpga-sim'),
-      '@frc-sim/rio-sim': src('rio-sim'),
-    },
+    alias: [
+      { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/flags.ts') },
+      ...packages.map((pkg) => ({
+        find: new RegExp(`^@frc-sim/${pkg}$`),
+        replacement: file(`${pkg}/src/index.ts`),
+      })),
+    ],
   },
   test: {
     include: ['packages/*/src/**/*.test.ts', 'e2e/**/*.test.ts'],

@@ -1,5 +1,6 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
 import { runCodecBench } from './codec.js';
+import { runDsSimBench } from './ds-sim.js';
 import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
 import { runRioSimBench } from './rio-sim.js';
@@ -9,6 +10,7 @@ const benches: Record<string, () => void | Promise<void>> = {
   dslog: runDslogBench,
   fpga: runFpgaBench,
   'rio-sim': runRioSimBench,
+  'ds-sim': runDsSimBench,
 };
 
 const filter = process.argv[2] ?? '';

@@ -1,10 +1,10 @@
 #!/usr/bin/env node
 // frc-sim: a simulated roboRIO a Driver Station can drive (issue: rio-sim CLI).
 import { ports } from '@frc-sim/proto';
+import { FlagError, type FlagSpec, flagHelp, parseFlags } from '@frc-sim/proto/node';
 import { PortInUseError } from '../bind.js';
 import { startRobot } from '../robot.js';
 import { type ScenarioName, scenarioNames, scenarios } from '../scenarios.js';
-import { FlagError, type FlagSpec, flagHelp, parseFlags } from './flags.js';
 
 const flags: FlagSpec[] = [
   {

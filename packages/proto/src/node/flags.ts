@@ -1,4 +1,5 @@
-// A table-driven flag parser: each flag once, with its env var, default and help line.
+// A table-driven flag parser for the CLIs: each flag once, with its env var, default and help line.
+// Node only: exported as @frc-sim/proto/node, never from the browser-safe entry.
 
 export interface FlagSpec {
   /** Long name without dashes: 'udp-port'. */

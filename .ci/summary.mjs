@@ -14,6 +14,9 @@ const passed = report.numPassedTests ?? 0;
 const brokenFiles = (report.testResults ?? []).filter(
   (file) => file.status === 'failed' && (file.assertionResults ?? []).length === 0,
 ).length;
-const failed = (report.numFailedTests ?? 0) + brokenFiles + (passed === 0 ? 1 : 0);
+// Errors outside any test (an uncaught exception in a socket handler) fail the run too.
+const unhandled =
+  report.success === false && (report.numFailedTests ?? 0) + brokenFiles === 0 ? 1 : 0;
+const failed = (report.numFailedTests ?? 0) + brokenFiles + unhandled + (passed === 0 ? 1 : 0);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed === 0 ? 0 : 1);

@@ -18,6 +18,7 @@ import {
   type JoystickTag,
   type MatchInfoFrame,
   type Mode,
+  pdpVoltage,
   ports,
   type RioToDsFrame,
   type RioToDsTag,
@@ -552,7 +553,9 @@ export class Robot extends EventEmitter<RobotEvents> {
         canId: 0,
         currents: [...this.model.currents],
         resistance: 255,
-        voltage: 0.05 * Math.round((this.state.battery - 4) / 0.05) + 4,
+        voltage: pdpVoltage.fromRaw(
+          Math.max(0, Math.min(255, pdpVoltage.toRaw(this.state.battery))),
+        ),
         temperature: 1.0325 * 88 - 67.856,
       });
     }

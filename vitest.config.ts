@@ -3,13 +3,14 @@ import { defineConfig } from 'vitest/config';
 
 const file = (path: string): string =>
   fileURLToPath(new URL(`./packages/${path}`, import.meta.url));
-const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim'];
+const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim', 'server'];
 
 export default defineConfig({
   resolve: {
     // The monorepo runs each package's src/ unbuilt; published packages use dist/.
     alias: [
       { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/flags.ts') },
+      { find: /^@frc-sim\/server\/wire$/, replacement: file('server/src/wire/schema.ts') },
       ...packages.map((pkg) => ({
         find: new RegExp(`^@frc-sim/${pkg}$`),
         replacement: file(`${pkg}/src/index.ts`),

@@ -8,6 +8,8 @@ export interface TcpClientEvents {
   connect: [];
   close: [];
   frame: [Uint8Array];
+  /** With framing 'lines': one text line, without its newline (the DS's JSON on 1742). */
+  line: [string];
   /** A stream that could not be split (a frame over the limit): the connection is dropped. */
   garbage: [string];
 }
@@ -22,10 +24,12 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
   private stopped = false;
   connected = false;
 
+  /** `channel` names the frame channel for errors; 'lines' framing reads newline-ended text. */
   constructor(
     readonly host: string,
     readonly port: number,
     private readonly channel: string,
+    private readonly framing: 'frames' | 'lines' = 'frames',
   ) {
     super();
   }
@@ -58,6 +62,7 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
     const socket = connect({ host: this.host, port: this.port });
     this.socket = socket;
     const splitter = new FrameSplitter(this.channel);
+    let text = '';
     socket.setNoDelay(true);
     socket.on('connect', () => {
       this.connected = true;
@@ -65,6 +70,20 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
       this.emit('connect');
     });
     socket.on('data', (chunk) => {
+      if (this.framing === 'lines') {
+        text += chunk.toString('utf8');
+        // A line over 64 KiB is not the DS's status line: drop the connection rather than buffer it.
+        if (text.length > 65536) {
+          this.emit('garbage', `${this.channel}: a line over 64 KiB`);
+          socket.destroy();
+          return;
+        }
+        for (let nl = text.indexOf('\n'); nl >= 0; nl = text.indexOf('\n')) {
+          this.emit('line', text.slice(0, nl).replace(/\r$/, ''));
+          text = text.slice(nl + 1);
+        }
+        return;
+      }
       try {
         splitter.push(chunk, (frame) => this.emit('frame', frame));
       } catch (error) {

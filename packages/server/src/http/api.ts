@@ -1,0 +1,72 @@
+// GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
+import { readdir, readFile, stat } from 'node:fs/promises';
+import { basename, join } from 'node:path';
+import { readDsevents, readDslog } from '@frc-sim/proto';
+import type { FastifyInstance } from 'fastify';
+import type { Hub } from '../hub/hub.js';
+
+export interface ApiOptions {
+  hub: Hub;
+  sources: () => { name: string }[];
+  logsDir: string | null;
+  startedAt: number;
+}
+
+export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Promise<void> {
+  const { hub } = options;
+  app.get('/api/health', async () => ({
+    ok: true,
+    uptimeSeconds: Math.round((Date.now() - options.startedAt) / 1000),
+    sources: options.sources().map((s) => s.name),
+    events: hub.lastEventNumber,
+  }));
+
+  app.get('/api/metrics', async () => ({
+    sources: hub.metrics.toJSON(),
+    historySamples: hub.historyLength,
+    events: hub.lastEventNumber,
+  }));
+
+  app.get('/api/logs', async (_request, reply) => {
+    if (!options.logsDir)
+      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
+    const names = (await readdir(options.logsDir)).filter((n) => n.endsWith('.dslog')).sort();
+    const logs = [];
+    for (const name of names) {
+      const base = basename(name, '.dslog');
+      try {
+        const log = readDslog(new Uint8Array(await readFile(join(options.logsDir, name))));
+        const events = join(options.logsDir, `${base}.dsevents`);
+        const match = (await stat(events).catch(() => null))
+          ? (readDsevents(new Uint8Array(await readFile(events))).match ?? null)
+          : null;
+        logs.push({
+          name: base,
+          start: log.startIso,
+          seconds: +(log.count * 0.02).toFixed(2),
+          robot: log.battery.some((v) => !Number.isNaN(v)),
+          match,
+          problems: log.problems.length,
+        });
+      } catch (error) {
+        logs.push({ name: base, error: (error as Error).message });
+      }
+    }
+    return { logs };
+  });
+
+  app.get<{ Params: { name: string } }>('/api/logs/:name', async (request, reply) => {
+    if (!options.logsDir)
+      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
+    const name = request.params.name;
+    // Only a file of the folder, by its own name: no paths.
+    if (name !== basename(name) || !/\.(dslog|dsevents)$/.test(name))
+      return reply.code(400).send({ error: 'name a .dslog or .dsevents file of the log folder' });
+    try {
+      const bytes = await readFile(join(options.logsDir, name));
+      return reply.type('application/octet-stream').send(bytes);
+    } catch {
+      return reply.code(404).send({ error: `no log named ${name}` });
+    }
+  });
+}

@@ -1,0 +1,63 @@
+// Per-source counters for GET /api/metrics, and the failure kinds (one list, one key each),
+// logged at most once a second per source and kind (STYLE "Errors").
+
+export const failureKinds = ['decode-error', 'port-in-use', 'peer-gone', 'client-dropped'] as const;
+export type FailureKind = (typeof failureKinds)[number];
+
+export interface SourceCounters {
+  packets: number;
+  bytes: number;
+  decodeErrors: number;
+  drops: number;
+  clients: number;
+  failures: Record<FailureKind, number>;
+}
+
+export class Metrics {
+  readonly sources = new Map<string, SourceCounters>();
+  private readonly lastLog = new Map<string, number>();
+
+  constructor(
+    private readonly log: (line: string) => void = (l) => process.stderr.write(`${l}\n`),
+  ) {}
+
+  source(name: string): SourceCounters {
+    let c = this.sources.get(name);
+    if (!c) {
+      c = {
+        packets: 0,
+        bytes: 0,
+        decodeErrors: 0,
+        drops: 0,
+        clients: 0,
+        failures: { 'decode-error': 0, 'port-in-use': 0, 'peer-gone': 0, 'client-dropped': 0 },
+      };
+      this.sources.set(name, c);
+    }
+    return c;
+  }
+
+  packet(source: string, bytes: number): void {
+    const c = this.source(source);
+    c.packets++;
+    c.bytes += bytes;
+  }
+
+  /** Counts a failure and logs one line about it, at most once a second per source and kind. */
+  failure(source: string, kind: FailureKind, detail: string): void {
+    const c = this.source(source);
+    c.failures[kind]++;
+    if (kind === 'decode-error') c.decodeErrors++;
+    if (kind === 'client-dropped') c.drops++;
+    const key = `${source} ${kind}`;
+    const now = Date.now();
+    if ((this.lastLog.get(key) ?? 0) + 1000 <= now) {
+      this.lastLog.set(key, now);
+      this.log(`frc-dashboard: ${source}: ${kind}: ${detail}`);
+    }
+  }
+
+  toJSON(): Record<string, SourceCounters> {
+    return Object.fromEntries(this.sources);
+  }
+}

@@ -1,0 +1,113 @@
+#!/usr/bin/env node
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+// frc-dashboard: flags + env -> options, start sources, listen, one line per port.
+import { FlagError, flagHelp, parseFlags } from '@frc-sim/proto/node';
+import { buildApp } from './app.js';
+import { Hub } from './hub/hub.js';
+import { serverFlags } from './options.js';
+import { DemoSource } from './sources/demo.js';
+import { DsPortsSource } from './sources/ds-ports.js';
+import { RobotSource } from './sources/robot.js';
+import type { Source } from './sources/source.js';
+
+const usage = `frc-dashboard: the FRC Driver Station's view of the robot, in a browser
+
+Usage: frc-dashboard [flags]
+
+${flagHelp(serverFlags)}
+
+It listens where the NI DS sends dashboard traffic (UDP 1164/1166, TCP 1741) and reads the DS's
+status line (TCP 1742), keeps the state and a bounded history, and streams it on ws://HOST:PORT/ws.
+A port already in use is one line, and everything else keeps serving.
+Exit codes: 0 ok, 1 the HTTP port in use, 2 usage error.`;
+
+export async function main(argv: string[]): Promise<number> {
+  let v: ReturnType<typeof parseFlags>;
+  try {
+    v = parseFlags(serverFlags, argv);
+  } catch (error) {
+    if (!(error instanceof FlagError)) throw error;
+    process.stderr.write(`frc-dashboard: ${error.message} (see frc-dashboard --help)\n`);
+    return 2;
+  }
+  if (v.help) {
+    console.log(usage);
+    return 0;
+  }
+  const host = v.host as string;
+  const hub = new Hub({
+    historySeconds: (v.history as number) / 1000,
+    consoleLines: v['console-lines'] as number,
+  });
+  const dsPorts = new DsPortsSource({
+    host,
+    dsHost: v['ds-host'] as string,
+    controlPort: v['control-port'] as number,
+    statusPort: v['status-port'] as number,
+    tcpPort: v['dashboard-tcp-port'] as number,
+    dsStatusPort: v['ds-status-port'] as number,
+  });
+  const sources: Source[] = [dsPorts];
+  if (v.robot) sources.push(new RobotSource({ robot: v.robot as string }));
+  if (v.demo) sources.push(new DemoSource());
+  for (const s of sources) await s.start(hub);
+  const port = v.port as number;
+  const exposed = host !== '127.0.0.1' && host !== 'localhost';
+  const allowedOrigins = exposed
+    ? null
+    : new Set([`http://127.0.0.1:${port}`, `http://localhost:${port}`]);
+  const dashboardDir = join(
+    dirname(fileURLToPath(import.meta.url)),
+    '..',
+    '..',
+    'dashboard',
+    'dist',
+  );
+  const app = await buildApp({
+    hub,
+    sources: () => sources,
+    logsDir: (v.logs as string | undefined) ?? null,
+    dashboardDir,
+    allowedOrigins,
+  });
+  try {
+    await app.listen({ host, port });
+  } catch (error) {
+    if ((error as NodeJS.ErrnoException).code === 'EADDRINUSE') {
+      process.stderr.write(
+        `frc-dashboard: HTTP port ${port} on ${host} is in use (another frc-dashboard may hold it); pick another with --port\n`,
+      );
+      for (const s of sources) await s.stop();
+      return 1;
+    }
+    throw error;
+  }
+  const address = app.server.address();
+  const httpPort = typeof address === 'object' && address ? address.port : port;
+  console.log(`frc-dashboard: http://${host}:${httpPort} (WebSocket /ws)`);
+  const b = dsPorts.bound;
+  console.log(
+    `frc-dashboard: DS ports on ${host}: UDP ${b.control ?? 'off'} (control copies), UDP ${b.status ?? 'off'} (reply copies), TCP ${b.tcp ?? 'off'} (DS dashboard TCP); DS status from ${v['ds-host']}:${v['ds-status-port']}`,
+  );
+  if (v.robot) console.log(`frc-dashboard: driving robot ${v.robot} with a built-in DS`);
+  if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
+  const stop = async () => {
+    await app.close();
+    for (const s of sources) await s.stop();
+    process.exit(0);
+  };
+  process.once('SIGINT', () => void stop());
+  process.once('SIGTERM', () => void stop());
+  return 0;
+}
+
+main(process.argv.slice(2)).then(
+  (code) => {
+    if (code !== 0) process.exit(code);
+  },
+  (error: Error) => {
+    process.stderr.write(`frc-dashboard: ${error.message}\n`);
+    process.exit(1);
+  },
+);

@@ -1,0 +1,66 @@
+// Every frc-dashboard flag with its env var and default, as one table.
+import { ports } from '@frc-sim/proto';
+import type { FlagSpec } from '@frc-sim/proto/node';
+
+export const serverFlags: FlagSpec[] = [
+  {
+    name: 'host',
+    env: 'FRC_DASHBOARD_HOST',
+    kind: 'string',
+    default: '127.0.0.1',
+    help: 'address for HTTP and the DS ports; 0.0.0.0 exposes them',
+  },
+  {
+    name: 'port',
+    env: 'FRC_DASHBOARD_PORT',
+    kind: 'integer',
+    default: ports.dashboardHttp,
+    help: 'HTTP + WebSocket port',
+  },
+  {
+    name: 'ds-host',
+    env: 'FRC_DASHBOARD_DS_HOST',
+    kind: 'string',
+    default: '127.0.0.1',
+    help: "the Driver Station's address (for its TCP 1742)",
+  },
+  {
+    name: 'robot',
+    env: 'FRC_DASHBOARD_ROBOT',
+    kind: 'string',
+    help: 'run a DS here against this robot (no NI DS needed)',
+  },
+  { name: 'demo', kind: 'boolean', help: 'a simulated robot and DS in-process: live data at once' },
+  {
+    name: 'logs',
+    env: 'FRC_DASHBOARD_LOGS',
+    kind: 'string',
+    help: 'a folder of .dslog/.dsevents for /api/logs',
+  },
+  { name: 'history', kind: 'duration', default: 600_000, help: 'sample history kept' },
+  { name: 'console-lines', kind: 'integer', default: 100_000, help: 'console lines kept' },
+  {
+    name: 'control-port',
+    kind: 'integer',
+    default: ports.dashboardControlUdp,
+    help: "UDP port for the DS's control copies",
+  },
+  {
+    name: 'status-port',
+    kind: 'integer',
+    default: ports.dashboardStatusUdp,
+    help: "UDP port for the DS's reply copies",
+  },
+  {
+    name: 'dashboard-tcp-port',
+    kind: 'integer',
+    default: ports.dashboardTcp,
+    help: 'TCP port the DS connects to',
+  },
+  {
+    name: 'ds-status-port',
+    kind: 'integer',
+    default: ports.dsStatusTcp,
+    help: "the DS's JSON status port",
+  },
+];

@@ -1,0 +1,96 @@
+// Sink: WebSocket clients at /ws. A new client gets the snapshot, then the numbered event stream
+// in batches; a send never blocks the hub. A client past its buffer bound is coalesced (no events,
+// then a fresh snapshot once it drains) and dropped if it stays behind.
+import type { FastifyInstance } from 'fastify';
+import type { WebSocket } from 'ws';
+import type { Hub } from '../hub/hub.js';
+import type { HubEvent, ServerMessage } from '../wire/schema.js';
+
+export interface WebsocketOptions {
+  hub: Hub;
+  /** Origins allowed to connect; null allows any (the server was exposed with --host). */
+  allowedOrigins: Set<string> | null;
+  /** Bytes buffered before a client is coalesced (default 1 MiB). */
+  softLimitBytes?: number;
+  /** Bytes buffered, or ms spent coalesced, before a client is dropped. */
+  hardLimitBytes?: number;
+  maxBehindMs?: number;
+  batchMs?: number;
+}
+
+const SOURCE = 'websocket';
+
+export async function websocketSink(
+  app: FastifyInstance,
+  options: WebsocketOptions,
+): Promise<void> {
+  const { hub } = options;
+  const soft = options.softLimitBytes ?? 1 << 20;
+  const hard = options.hardLimitBytes ?? 8 << 20;
+  const maxBehindMs = options.maxBehindMs ?? 10_000;
+  const batchMs = options.batchMs ?? 20;
+  const counters = hub.metrics.source(SOURCE);
+
+  app.get('/ws', { websocket: true }, (socket: WebSocket, request) => {
+    const origin = request.headers.origin;
+    if (
+      origin !== undefined &&
+      options.allowedOrigins !== null &&
+      !options.allowedOrigins.has(origin)
+    ) {
+      socket.close(1008, 'origin not allowed');
+      return;
+    }
+    counters.clients++;
+    let pending: HubEvent[] = [];
+    let coalesced = 0;
+    let behindSince = 0;
+    const send = (message: ServerMessage) => {
+      const text = JSON.stringify(message);
+      counters.packets++;
+      counters.bytes += text.length;
+      socket.send(text);
+    };
+    send(hub.snapshot());
+    const unsubscribe = hub.subscribe((event) => {
+      if (coalesced > 0) coalesced++;
+      else pending.push(event);
+    });
+    const flush = setInterval(() => {
+      const buffered = socket.bufferedAmount;
+      if (buffered > hard || (behindSince > 0 && Date.now() - behindSince > maxBehindMs)) {
+        hub.metrics.failure(
+          SOURCE,
+          'client-dropped',
+          `a client ${Math.round(buffered / 1024)} KiB behind was dropped`,
+        );
+        socket.terminate();
+        return;
+      }
+      if (buffered > soft) {
+        // Behind: stop queueing events; the client gets the latest state when it catches up.
+        if (coalesced === 0) coalesced = pending.length + 1;
+        pending = [];
+        behindSince ||= Date.now();
+        return;
+      }
+      if (coalesced > 0) {
+        send(hub.snapshot());
+        coalesced = 0;
+        behindSince = 0;
+        return;
+      }
+      if (pending.length > 0) {
+        send({ type: 'events', events: pending });
+        pending = [];
+      }
+    }, batchMs);
+    const close = () => {
+      clearInterval(flush);
+      unsubscribe();
+      counters.clients--;
+    };
+    socket.once('close', close);
+    socket.on('error', () => socket.terminate());
+  });
+}

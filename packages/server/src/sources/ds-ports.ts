@@ -1,0 +1,194 @@
+// Source 'ds-ports': where the NI DS sends dashboard traffic (frcture 1.5, WIRE-NOTES "Dashboard
+// ports"): UDP 1164 (copies of control packets), UDP 1166 (copies of replies), TCP 1741 (the DS
+// connects to us), and our client to the DS's TCP 1742 JSON status line.
+import { createSocket, type Socket as UdpSocket } from 'node:dgram';
+import { createServer, type Server, type Socket } from 'node:net';
+import { ReconnectingTcpClient } from '@frc-sim/ds-sim';
+import { decodeDsToDashboardFrame, FrameSplitter, parseDsStatus, ports } from '@frc-sim/proto';
+import type { Hub } from '../hub/hub.js';
+import { LinkObserver } from './link-observer.js';
+import type { Source } from './source.js';
+
+export interface DsPortsOptions {
+  host?: string;
+  /** Where the DS runs, for its 1742 status line. */
+  dsHost?: string;
+  controlPort?: number;
+  statusPort?: number;
+  tcpPort?: number;
+  /** The DS's JSON status port; false to not connect. */
+  dsStatusPort?: number | false;
+}
+
+const NAME = 'ds-ports';
+
+export class DsPortsSource implements Source {
+  readonly name = NAME;
+  readonly bound: { control: number | null; status: number | null; tcp: number | null } = {
+    control: null,
+    status: null,
+    tcp: null,
+  };
+  private udp: UdpSocket[] = [];
+  private server: Server | null = null;
+  private readonly clients = new Set<Socket>();
+  private json: ReconnectingTcpClient | null = null;
+  private timer: NodeJS.Timeout | null = null;
+  private readonly options: Required<DsPortsOptions>;
+
+  constructor(options: DsPortsOptions = {}) {
+    this.options = {
+      host: options.host ?? '127.0.0.1',
+      dsHost: options.dsHost ?? '127.0.0.1',
+      controlPort: options.controlPort ?? ports.dashboardControlUdp,
+      statusPort: options.statusPort ?? ports.dashboardStatusUdp,
+      tcpPort: options.tcpPort ?? ports.dashboardTcp,
+      dsStatusPort: options.dsStatusPort ?? ports.dsStatusTcp,
+    };
+  }
+
+  async start(hub: Hub): Promise<void> {
+    const observer = new LinkObserver(hub, NAME);
+    const { host } = this.options;
+    const control = await this.bindUdp(hub, this.options.controlPort, '--control-port', (b) =>
+      observer.control(b),
+    );
+    const status = await this.bindUdp(hub, this.options.statusPort, '--status-port', (b) =>
+      observer.reply(b),
+    );
+    this.bound.control = control;
+    this.bound.status = status;
+    try {
+      this.server = await new Promise<Server>((resolve, reject) => {
+        const server = createServer((socket) => this.accept(hub, observer, socket));
+        server.once('error', reject);
+        server.listen(this.options.tcpPort, host, () => {
+          server.removeListener('error', reject);
+          resolve(server);
+        });
+      });
+      const a = this.server.address();
+      this.bound.tcp = typeof a === 'object' && a ? a.port : null;
+    } catch (error) {
+      if ((error as NodeJS.ErrnoException).code !== 'EADDRINUSE') throw error;
+      hub.metrics.failure(
+        NAME,
+        'port-in-use',
+        `TCP port ${this.options.tcpPort} on ${host} in use, Elastic may hold it; DS dashboard TCP off, see --dashboard-tcp-port`,
+      );
+    }
+    if (this.options.dsStatusPort !== false) {
+      const json = new ReconnectingTcpClient(
+        this.options.dsHost,
+        this.options.dsStatusPort,
+        'ds-status',
+        'lines',
+      );
+      json.on('line', (line) => {
+        hub.metrics.packet(NAME, line.length + 1);
+        try {
+          const s = parseDsStatus(line);
+          hub.publish({
+            kind: 'dsStatus',
+            source: NAME,
+            robotIp: s.robotIp,
+            fmsConnected: s.fmsConnected,
+            robotConnected: s.robotConnected,
+            robotCode: s.robotCode,
+          });
+        } catch (error) {
+          hub.metrics.failure(NAME, 'decode-error', `ds-status: ${(error as Error).message}`);
+        }
+      });
+      json.on('garbage', (reason) => hub.metrics.failure(NAME, 'decode-error', reason));
+      json.start();
+      this.json = json;
+    }
+    this.timer = setInterval(() => observer.tick(), 100);
+  }
+
+  async stop(): Promise<void> {
+    if (this.timer) clearInterval(this.timer);
+    this.json?.stop();
+    for (const c of this.clients) c.destroy();
+    await Promise.all(this.udp.map((s) => new Promise<void>((r) => s.close(() => r()))));
+    this.udp = [];
+    const server = this.server;
+    this.server = null;
+    if (server) await new Promise<void>((r) => server.close(() => r()));
+  }
+
+  private async bindUdp(
+    hub: Hub,
+    port: number,
+    flag: string,
+    onPacket: (b: Uint8Array) => void,
+  ): Promise<number | null> {
+    const socket = createSocket('udp4');
+    try {
+      await new Promise<void>((resolve, reject) => {
+        socket.once('error', reject);
+        socket.bind(port, this.options.host, () => {
+          socket.removeListener('error', reject);
+          resolve();
+        });
+      });
+    } catch (error) {
+      socket.close();
+      if ((error as NodeJS.ErrnoException).code !== 'EADDRINUSE') throw error;
+      hub.metrics.failure(
+        NAME,
+        'port-in-use',
+        `UDP port ${port} on ${this.options.host} in use, another dashboard may hold it; see ${flag}`,
+      );
+      return null;
+    }
+    socket.on('error', () => {});
+    socket.on('message', (msg) =>
+      onPacket(new Uint8Array(msg.buffer, msg.byteOffset, msg.byteLength)),
+    );
+    this.udp.push(socket);
+    return socket.address().port;
+  }
+
+  private accept(hub: Hub, observer: LinkObserver, socket: Socket): void {
+    this.clients.add(socket);
+    hub.metrics.source(NAME).clients = this.clients.size;
+    const splitter = new FrameSplitter('ds-to-dashboard-tcp');
+    socket.on('data', (chunk) => {
+      hub.metrics.packet(NAME, chunk.length);
+      try {
+        splitter.push(chunk, (frame) => {
+          try {
+            observer.dashboardFrame(decodeDsToDashboardFrame(frame));
+          } catch (error) {
+            hub.metrics.failure(
+              NAME,
+              'decode-error',
+              `ds-to-dashboard-tcp: ${(error as Error).message}`,
+            );
+          }
+        });
+      } catch (error) {
+        // A length over the limit: this stream cannot resync. Drop it; the DS reconnects.
+        hub.metrics.failure(
+          NAME,
+          'decode-error',
+          `ds-to-dashboard-tcp: ${(error as Error).message}`,
+        );
+        socket.destroy();
+      }
+    });
+    socket.on('error', () => socket.destroy());
+    socket.on('close', () => {
+      this.clients.delete(socket);
+      hub.metrics.source(NAME).clients = this.clients.size;
+      if (splitter.buffered > 0)
+        hub.metrics.failure(
+          NAME,
+          'peer-gone',
+          `the DS left mid-frame (${splitter.buffered} bytes)`,
+        );
+    });
+  }
+}

@@ -1,0 +1,245 @@
+// The one decode path from DS traffic to hub events, for every source: copies of control packets
+// and robot replies (UDP 1164/1166, or the in-process DS), the robot's TCP frames, and the DS's
+// dashboard frames (TCP 1741). Link metrics come from the two copy streams by sequence number.
+import { LinkMetrics } from '@frc-sim/ds-sim';
+import {
+  type DsToDashboardFrame,
+  type DsToRio,
+  decodeDsToRio,
+  decodeRioToDs,
+  type RioToDs,
+  type RioToDsFrame,
+} from '@frc-sim/proto';
+import type { Hub } from '../hub/hub.js';
+
+const COMMS_TIMEOUT_MS = 500;
+
+export class LinkObserver {
+  private readonly metrics = new LinkMetrics();
+  private lastControl: DsToRio | null = null;
+  private lastReplyMs = Number.NEGATIVE_INFINITY;
+  private versions: { deviceType: number; id: number; name: string; version: string }[] = [];
+  private disable: { comms: number; twelveVolt: number } | null = null;
+  private rail: { sixVolt: number; fiveVolt: number; threeThreeVolt: number } | null = null;
+  private comms = false;
+
+  constructor(
+    private readonly hub: Hub,
+    readonly source: string,
+  ) {}
+
+  /** A DS -> roboRIO packet (a copy, or one we sent). Bad bytes are counted, never thrown. */
+  control(bytes: Uint8Array): void {
+    this.hub.metrics.packet(this.source, bytes.length);
+    try {
+      this.lastControl = decodeDsToRio(bytes);
+    } catch (error) {
+      this.hub.metrics.failure(
+        this.source,
+        'decode-error',
+        `ds-to-rio: ${(error as Error).message}`,
+      );
+      return;
+    }
+    this.metrics.onSend(this.lastControl.sequence, performance.now());
+  }
+
+  /** A roboRIO -> DS reply. */
+  reply(bytes: Uint8Array): void {
+    this.hub.metrics.packet(this.source, bytes.length);
+    let reply: RioToDs;
+    try {
+      reply = decodeRioToDs(bytes);
+    } catch (error) {
+      this.hub.metrics.failure(
+        this.source,
+        'decode-error',
+        `rio-to-ds: ${(error as Error).message}`,
+      );
+      return;
+    }
+    const now = performance.now();
+    const trip = this.metrics.onReply(reply.sequence, now);
+    this.lastReplyMs = now;
+    this.comms = true;
+    this.hub.publish({
+      kind: 'sample',
+      source: this.source,
+      sequence: reply.sequence,
+      comms: true,
+      robotCode: reply.trace.robotCode,
+      enabled: reply.status.enabled,
+      mode: reply.status.mode,
+      estop: reply.status.estop,
+      brownout: reply.status.brownout,
+      codeInitializing: reply.status.codeInitializing,
+      battery: reply.battery,
+      tripMs: Number.isNaN(trip) ? null : +trip.toFixed(3),
+      lostPercent: this.metrics.lostPercent(now),
+    });
+    for (const tag of reply.tags) {
+      if (tag.type === 'pdp')
+        this.hub.publish({ kind: 'pdp', source: this.source, currents: tag.currents });
+      else if (tag.type === 'cpu' && tag.cpus.length > 0) {
+        const busy =
+          tag.cpus.reduce((sum, c) => sum + c.timeCritical + c.aboveNormal + c.normal + c.low, 0) /
+          tag.cpus.length;
+        this.hub.publish({
+          kind: 'diagnostics',
+          source: this.source,
+          cpuPercent: +busy.toFixed(2),
+        });
+      } else if (tag.type === 'ram')
+        this.hub.publish({ kind: 'diagnostics', source: this.source, ramFreeBytes: tag.freeBytes });
+      else if (tag.type === 'disk')
+        this.hub.publish({
+          kind: 'diagnostics',
+          source: this.source,
+          diskFreeBytes: tag.freeBytes,
+        });
+      else if (tag.type === 'can') {
+        this.hub.publish({
+          kind: 'diagnostics',
+          source: this.source,
+          canUtilization: +(tag.utilization * 100).toFixed(2),
+          canBusOff: tag.busOff,
+          canTxFull: tag.txFull,
+        });
+      }
+    }
+  }
+
+  /** Comms go down after 500 ms without a reply; call it now and then (sources tick it). */
+  tick(): void {
+    if (this.comms && performance.now() - this.lastReplyMs > COMMS_TIMEOUT_MS) {
+      this.comms = false;
+      const c = this.lastControl;
+      this.hub.publish({
+        kind: 'sample',
+        source: this.source,
+        sequence: c?.sequence ?? 0,
+        comms: false,
+        robotCode: false,
+        enabled: false,
+        mode: c?.control.mode ?? 'teleop',
+        estop: c?.control.estop ?? false,
+        brownout: false,
+        codeInitializing: false,
+        battery: 0,
+        tripMs: null,
+        lostPercent: 100,
+      });
+    }
+  }
+
+  /** A frame the robot sent on TCP 1740 (the in-process DS sees these). */
+  robotFrame(frame: RioToDsFrame): void {
+    if (frame.type === 'stdout') {
+      this.hub.publish({
+        kind: 'console',
+        source: this.source,
+        level: 'stdout',
+        sequence: frame.sequence,
+        timestamp: frame.timestamp,
+        message: frame.message,
+      });
+    } else if (frame.type === 'error') {
+      this.hub.publish({
+        kind: 'console',
+        source: this.source,
+        level: frame.isError ? 'error' : 'warning',
+        sequence: frame.sequence,
+        timestamp: frame.timestamp,
+        message: frame.details,
+        code: frame.code,
+        location: frame.location,
+        callStack: frame.callStack,
+      });
+    } else if (frame.type === 'message') {
+      this.hub.publish({
+        kind: 'console',
+        source: this.source,
+        level: 'message',
+        sequence: null,
+        timestamp: null,
+        message: frame.message,
+      });
+    } else if (frame.type === 'versionInfo') {
+      if (frame.name === '' && frame.version === '') {
+        this.hub.publish({ kind: 'versions', source: this.source, versions: this.versions });
+        this.versions = [];
+      } else {
+        this.versions.push({
+          deviceType: frame.deviceType,
+          id: frame.id,
+          name: frame.name,
+          version: frame.version,
+        });
+      }
+    } else if (frame.type === 'usageReport') {
+      this.hub.publish({
+        kind: 'usageReport',
+        source: this.source,
+        teamNumber: frame.teamNumber,
+        entries: frame.entries,
+      });
+    } else if (frame.type === 'disableFaults') {
+      this.disable = { comms: frame.comms, twelveVolt: frame.twelveVolt };
+      this.hub.publish({
+        kind: 'faults',
+        source: this.source,
+        disable: this.disable,
+        rail: this.rail,
+      });
+    } else if (frame.type === 'railFaults') {
+      this.rail = {
+        sixVolt: frame.sixVolt,
+        fiveVolt: frame.fiveVolt,
+        threeThreeVolt: frame.threeThreeVolt,
+      };
+      this.hub.publish({
+        kind: 'faults',
+        source: this.source,
+        disable: this.disable,
+        rail: this.rail,
+      });
+    }
+  }
+
+  /** A frame the DS sent to a dashboard on TCP 1741. */
+  dashboardFrame(frame: DsToDashboardFrame): void {
+    if (frame.type === 'errorMessage') {
+      this.hub.publish({
+        kind: 'console',
+        source: this.source,
+        level: 'message',
+        sequence: null,
+        timestamp: null,
+        message: frame.message,
+      });
+    } else if (frame.type === 'disableCounts') {
+      this.disable = { comms: frame.comms, twelveVolt: frame.twelveVolt };
+      this.hub.publish({
+        kind: 'faults',
+        source: this.source,
+        disable: this.disable,
+        rail: this.rail,
+      });
+    } else if (frame.type === 'railFaults') {
+      this.rail = {
+        sixVolt: frame.sixVolt,
+        fiveVolt: frame.fiveVolt,
+        threeThreeVolt: frame.threeThreeVolt,
+      };
+      this.hub.publish({
+        kind: 'faults',
+        source: this.source,
+        disable: this.disable,
+        rail: this.rail,
+      });
+    } else if (frame.type === 'matchInfo') {
+      const { type: _t, ...info } = frame;
+      this.hub.publish({ kind: 'match', source: this.source, ...info });
+    }
+  }
+}

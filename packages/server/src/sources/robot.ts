@@ -1,0 +1,39 @@
+// Source 'robot': the server runs ds-sim itself against a robot (--robot HOST), for users without
+// the NI DS. It never enables the robot: control stays with the DS's own API (and the demo).
+import { DriverStation, type DsOptions } from '@frc-sim/ds-sim';
+import type { Hub } from '../hub/hub.js';
+import { LinkObserver } from './link-observer.js';
+import type { Source } from './source.js';
+
+export class RobotSource implements Source {
+  readonly name: string;
+  readonly ds: DriverStation;
+  private timer: NodeJS.Timeout | null = null;
+
+  constructor(options: DsOptions, name = 'robot') {
+    this.name = name;
+    this.ds = new DriverStation(options);
+  }
+
+  async start(hub: Hub): Promise<void> {
+    const observer = new LinkObserver(hub, this.name);
+    this.ds.on('sent', (bytes) => observer.control(bytes));
+    this.ds.on('reply', (_reply, bytes) => observer.reply(bytes));
+    this.ds.on('frame', (frame) => observer.robotFrame(frame));
+    this.ds.on('tcp', (up) =>
+      hub.publish({
+        kind: 'source',
+        source: this.name,
+        up,
+        detail: up ? 'robot TCP connected' : 'robot TCP closed',
+      }),
+    );
+    await this.ds.start();
+    this.timer = setInterval(() => observer.tick(), 100);
+  }
+
+  async stop(): Promise<void> {
+    if (this.timer) clearInterval(this.timer);
+    await this.ds.close();
+  }
+}

@@ -1,0 +1,153 @@
+// Every WebSocket message, described once with zod; the dashboard imports these (`./wire`).
+// Imports only zod, so the browser can use it. Types are z.infer of the schemas.
+import { z } from 'zod';
+
+export const modeSchema = z.enum(['teleop', 'test', 'autonomous']);
+
+/** One robot sample, per DS reply (50 Hz): what the DS sees of the link and the robot. */
+export const sampleSchema = z.object({
+  kind: z.literal('sample'),
+  source: z.string(),
+  sequence: z.number().int(),
+  comms: z.boolean(),
+  robotCode: z.boolean(),
+  enabled: z.boolean(),
+  mode: modeSchema,
+  estop: z.boolean(),
+  brownout: z.boolean(),
+  codeInitializing: z.boolean(),
+  battery: z.number(),
+  tripMs: z.number().nullable(),
+  lostPercent: z.number(),
+});
+
+export const pdpSchema = z.object({
+  kind: z.literal('pdp'),
+  source: z.string(),
+  currents: z.array(z.number()),
+});
+export const diagnosticsSchema = z.object({
+  kind: z.literal('diagnostics'),
+  source: z.string(),
+  cpuPercent: z.number().optional(),
+  ramFreeBytes: z.number().optional(),
+  diskFreeBytes: z.number().optional(),
+  canUtilization: z.number().optional(),
+  canBusOff: z.number().optional(),
+  canTxFull: z.number().optional(),
+});
+export const consoleSchema = z.object({
+  kind: z.literal('console'),
+  source: z.string(),
+  level: z.enum(['stdout', 'warning', 'error', 'message']),
+  sequence: z.number().int().nullable(),
+  timestamp: z.number().nullable(),
+  message: z.string(),
+  code: z.number().optional(),
+  location: z.string().optional(),
+  callStack: z.string().optional(),
+});
+export const versionsSchema = z.object({
+  kind: z.literal('versions'),
+  source: z.string(),
+  versions: z.array(
+    z.object({ deviceType: z.number(), id: z.number(), name: z.string(), version: z.string() }),
+  ),
+});
+export const usageReportSchema = z.object({
+  kind: z.literal('usageReport'),
+  source: z.string(),
+  teamNumber: z.number(),
+  entries: z.array(
+    z.object({
+      code: z.string(),
+      resource: z.string(),
+      instance: z.number(),
+      context: z.number().optional(),
+      feature: z.string().optional(),
+      label: z.string().optional(),
+    }),
+  ),
+});
+export const faultsSchema = z.object({
+  kind: z.literal('faults'),
+  source: z.string(),
+  disable: z.object({ comms: z.number(), twelveVolt: z.number() }).nullable(),
+  rail: z
+    .object({ sixVolt: z.number(), fiveVolt: z.number(), threeThreeVolt: z.number() })
+    .nullable(),
+});
+export const matchSchema = z.object({
+  kind: z.literal('match'),
+  source: z.string(),
+  competition: z.string(),
+  matchType: z.string(),
+  matchNumber: z.number().optional(),
+  replay: z.number().optional(),
+});
+export const dsStatusSchema = z.object({
+  kind: z.literal('dsStatus'),
+  source: z.string(),
+  robotIp: z.number(),
+  fmsConnected: z.boolean(),
+  robotConnected: z.boolean(),
+  robotCode: z.boolean(),
+});
+export const sourceSchema = z.object({
+  kind: z.literal('source'),
+  source: z.string(),
+  up: z.boolean(),
+  detail: z.string(),
+});
+
+export const eventBodySchema = z.discriminatedUnion('kind', [
+  sampleSchema,
+  pdpSchema,
+  diagnosticsSchema,
+  consoleSchema,
+  versionsSchema,
+  usageReportSchema,
+  faultsSchema,
+  matchSchema,
+  dsStatusSchema,
+  sourceSchema,
+]);
+
+/** A hub event: numbered in order, stamped with Unix ms. */
+export const eventSchema = eventBodySchema.and(z.object({ n: z.number().int(), t: z.number() }));
+
+/** Columns of recent samples, oldest first (time in Unix ms). */
+export const historySchema = z.object({
+  time: z.array(z.number()),
+  battery: z.array(z.number()),
+  tripMs: z.array(z.number().nullable()),
+  lostPercent: z.array(z.number()),
+  enabled: z.array(z.boolean()),
+  mode: z.array(modeSchema),
+});
+
+export const snapshotSchema = z.object({
+  type: z.literal('snapshot'),
+  /** The number of the last event included; the stream continues at n + 1. */
+  n: z.number().int(),
+  latest: z.record(z.string(), eventSchema),
+  history: historySchema,
+  console: z.array(eventSchema),
+});
+
+export const serverMessageSchema = z.discriminatedUnion('type', [
+  snapshotSchema,
+  z.object({
+    type: z.literal('events'),
+    events: z.array(eventSchema),
+    coalesced: z.number().int().optional(),
+  }),
+]);
+
+export type EventBody = z.infer<typeof eventBodySchema>;
+export type HubEvent = z.infer<typeof eventSchema>;
+export type Sample = z.infer<typeof sampleSchema>;
+export type ConsoleLine = z.infer<typeof consoleSchema>;
+export type Snapshot = z.infer<typeof snapshotSchema>;
+export type ServerMessage = z.infer<typeof serverMessageSchema>;
+export type History = z.infer<typeof historySchema>;

@@ -48,6 +48,7 @@ export class DsPortsSource implements Source {
   }
 
   async start(hub: Hub): Promise<void> {
+    hub.metrics.source(NAME); // counters exist from the start, even at zero
     const observer = new LinkObserver(hub, NAME);
     const { host } = this.options;
     const control = await this.bindUdp(hub, this.options.controlPort, '--control-port', (b) =>

@@ -1,8 +1,8 @@
 // The live story: rio-sim + ds-sim (+ its dashboard mirror) + the server on loopback; a
 // WebSocket client sees the snapshot, then the numbered stream of what the DS and robot saw.
 import { DashboardMirror } from '@frc-sim/ds-sim';
-import { RobotSource } from '@frc-sim/server';
 import { startRobot } from '@frc-sim/rio-sim';
+import { RobotSource } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { startServer, wsClient } from './server-support.js';
 import { robotAndDs, sleep, waitFor } from './support.js';
@@ -19,7 +19,12 @@ describe('live: NI-DS-style dashboard ports', () => {
     const { robot, ds, close } = await robotAndDs();
     cleanups.push(close);
     const b = server.dsPorts.bound;
-    const mirror = new DashboardMirror(ds, { controlPort: b.control as number, statusPort: b.status as number, tcpPort: b.tcp as number, jsonPort: false });
+    const mirror = new DashboardMirror(ds, {
+      controlPort: b.control as number,
+      statusPort: b.status as number,
+      tcpPort: b.tcp as number,
+      jsonPort: false,
+    });
     await mirror.start();
     cleanups.push(() => mirror.close());
     await waitFor('robot code', () => ds.state.robotCode);
@@ -51,18 +56,29 @@ describe('live: NI-DS-style dashboard ports', () => {
     expect(Math.max(...volts)).toBeLessThan(13);
     expect(Math.min(...volts)).toBeLessThan(Math.max(...volts) - 1); // the sag under load shows
     // Enable and mode changes arrive in order.
-    const phases = samples.map((s) => (s.kind === 'sample' ? `${s.enabled ? 'on' : 'off'}:${s.mode}` : '')).filter((p, i, all) => p !== all[i - 1]);
+    const phases = samples
+      .map((s) => (s.kind === 'sample' ? `${s.enabled ? 'on' : 'off'}:${s.mode}` : ''))
+      .filter((p, i, all) => p !== all[i - 1]);
     // (Samples before the enable may be in the snapshot's history rather than the stream.)
-    expect(phases.filter((p, i) => !(i === 0 && p === 'off:teleop'))).toEqual(['on:teleop', 'on:autonomous', 'off:autonomous']);
+    expect(phases.filter((p, i) => !(i === 0 && p === 'off:teleop'))).toEqual([
+      'on:teleop',
+      'on:autonomous',
+      'off:autonomous',
+    ]);
     const pdp = events.filter((e) => e.kind === 'pdp');
     expect(pdp.length).toBeGreaterThan(5);
     expect(Math.max(...pdp.map((p) => (p.kind === 'pdp' ? p.currents[0] : 0)))).toBeGreaterThan(20);
     const error = events.find((e) => e.kind === 'console' && e.message.includes('Shooter stalled'));
-    expect(error).toMatchObject({ level: 'message', message: 'ERROR 12 Shooter stalled Shooter.java:3' });
+    expect(error).toMatchObject({
+      level: 'message',
+      message: 'ERROR 12 Shooter stalled Shooter.java:3',
+    });
     // Link metrics derived from the two copy streams match what ds-sim measured.
     const last = samples.at(-1)!;
     expect(last.kind === 'sample' && last.lostPercent).toBe(0);
-    const trips = samples.map((s) => (s.kind === 'sample' ? s.tripMs : null)).filter((t): t is number => t !== null);
+    const trips = samples
+      .map((s) => (s.kind === 'sample' ? s.tripMs : null))
+      .filter((t): t is number => t !== null);
     expect(trips.length).toBeGreaterThan(samples.length * 0.9);
     const median = trips.sort((a, b) => a - b)[trips.length >> 1];
     expect(Math.abs(median - ds.state.tripMs)).toBeLessThan(2);
@@ -74,27 +90,57 @@ describe('live: the server drives the robot itself (--robot)', () => {
   it('sees stdout, version info and the usage report the robot sent', async () => {
     const source = new RobotSource({ robot: '127.0.0.1', replyPort: 0 });
     await source.ds.bindReplies();
-    const robot = await startRobot({ udpPort: 0, fmsUdpPort: false, tcpPort: 0, replyPort: source.ds.replyPort, codeStartMs: 300 });
+    const robot = await startRobot({
+      udpPort: 0,
+      fmsUdpPort: false,
+      tcpPort: 0,
+      replyPort: source.ds.replyPort,
+      codeStartMs: 300,
+    });
     cleanups.push(() => robot.close());
     source.ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
     const server = await startServer([source]);
     cleanups.push(() => server.close());
     const client = await wsClient(server.url);
     cleanups.push(client.close);
-    const banner = await waitFor('stdout banner', () => client.events.find((e) => e.kind === 'console' && e.level === 'stdout'), 5000);
-    expect(banner).toMatchObject({ message: '********** Robot program starting **********\n', sequence: 1, source: 'robot' });
+    const banner = await waitFor(
+      'stdout banner',
+      () => client.events.find((e) => e.kind === 'console' && e.level === 'stdout'),
+      5000,
+    );
+    expect(banner).toMatchObject({
+      message: '********** Robot program starting **********\n',
+      sequence: 1,
+      source: 'robot',
+    });
     // Sent on connect, possibly before this client joined: then they are in its snapshot.
-    const seen = (kind: string) => client.events.find((e) => e.kind === kind) ?? (client.messages[0]?.type === 'snapshot' ? client.messages[0].latest[kind] : undefined);
+    const seen = (kind: string) =>
+      client.events.find((e) => e.kind === kind) ??
+      (client.messages[0]?.type === 'snapshot' ? client.messages[0].latest[kind] : undefined);
     const versions = await waitFor('versions', () => seen('versions'));
-    expect(versions.kind === 'versions' && versions.versions.map((v) => v.name)).toEqual(['roboRIO Image', 'FRC_Lib_Version', 'PDP']);
+    expect(versions.kind === 'versions' && versions.versions.map((v) => v.name)).toEqual([
+      'roboRIO Image',
+      'FRC_Lib_Version',
+      'PDP',
+    ]);
     const usage = await waitFor('usage report', () => seen('usageReport'));
-    expect(usage.kind === 'usageReport' && usage.entries[0]).toMatchObject({ resource: 'Language', label: 'Java' });
+    expect(usage.kind === 'usageReport' && usage.entries[0]).toMatchObject({
+      resource: 'Language',
+      label: 'Java',
+    });
     // A late client gets all of that in its snapshot.
     const late = await wsClient(server.url);
     cleanups.push(late.close);
     const snap = await waitFor('late snapshot', () => late.messages[0]);
-    expect(snap.type === 'snapshot' && Object.keys(snap.latest)).toEqual(expect.arrayContaining(['sample', 'versions', 'usageReport', 'faults']));
-    expect(snap.type === 'snapshot' && snap.console.some((c) => c.kind === 'console' && c.message.includes('Robot program starting'))).toBe(true);
+    expect(snap.type === 'snapshot' && Object.keys(snap.latest)).toEqual(
+      expect.arrayContaining(['sample', 'versions', 'usageReport', 'faults']),
+    );
+    expect(
+      snap.type === 'snapshot' &&
+        snap.console.some(
+          (c) => c.kind === 'console' && c.message.includes('Robot program starting'),
+        ),
+    ).toBe(true);
   });
 
   it('refuses a WebSocket from another origin, and serves health and metrics', async () => {

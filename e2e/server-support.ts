@@ -1,13 +1,33 @@
 // A server on free ports for e2e stories, and a WebSocket client that keeps every message.
-import { buildApp, DsPortsSource, Hub, type HubEvent, type ServerMessage, type Source, serverMessageSchema } from '@frc-sim/server';
+import {
+  buildApp,
+  DsPortsSource,
+  Hub,
+  type HubEvent,
+  type ServerMessage,
+  type Source,
+  serverMessageSchema,
+} from '@frc-sim/server';
 import WebSocket from 'ws';
 
-export async function startServer(extra: Source[] = [], hubOptions: ConstructorParameters<typeof Hub>[0] = {}) {
+export async function startServer(
+  extra: Source[] = [],
+  hubOptions: ConstructorParameters<typeof Hub>[0] = {},
+) {
   const hub = new Hub(hubOptions);
-  const dsPorts = new DsPortsSource({ controlPort: 0, statusPort: 0, tcpPort: 0, dsStatusPort: false });
+  const dsPorts = new DsPortsSource({
+    controlPort: 0,
+    statusPort: 0,
+    tcpPort: 0,
+    dsStatusPort: false,
+  });
   const sources: Source[] = [dsPorts, ...extra];
   for (const s of sources) await s.start(hub);
-  const app = await buildApp({ hub, sources: () => sources, allowedOrigins: new Set(['http://127.0.0.1']) });
+  const app = await buildApp({
+    hub,
+    sources: () => sources,
+    allowedOrigins: new Set(['http://127.0.0.1']),
+  });
   await app.listen({ host: '127.0.0.1', port: 0 });
   const port = (app.server.address() as { port: number }).port;
   return {

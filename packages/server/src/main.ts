@@ -6,6 +6,7 @@ import { FlagError, flagHelp, parseFlags } from '@frc-sim/proto/node';
 import { buildApp } from './app.js';
 import { Hub } from './hub/hub.js';
 import { serverFlags } from './options.js';
+import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
 import { RobotSource } from './sources/robot.js';
@@ -51,6 +52,8 @@ export async function main(argv: string[]): Promise<number> {
   const sources: Source[] = [dsPorts];
   if (v.robot) sources.push(new RobotSource({ robot: v.robot as string }));
   if (v.demo) sources.push(new DemoSource());
+  const recorder = v.record ? new Recorder(v.record as string) : null;
+  recorder?.start(hub);
   for (const s of sources) await s.start(hub);
   const port = v.port as number;
   const exposed = host !== '127.0.0.1' && host !== 'localhost';
@@ -92,7 +95,9 @@ export async function main(argv: string[]): Promise<number> {
   );
   if (v.robot) console.log(`frc-dashboard: driving robot ${v.robot} with a built-in DS`);
   if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
+  if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
   const stop = async () => {
+    recorder?.stop();
     await app.close();
     for (const s of sources) await s.stop();
     process.exit(0);

@@ -37,6 +37,12 @@ export const serverFlags: FlagSpec[] = [
     kind: 'string',
     help: 'a folder of .dslog/.dsevents for /api/logs',
   },
+  {
+    name: 'record',
+    env: 'FRC_DASHBOARD_RECORD',
+    kind: 'string',
+    help: 'write every live session as .dslog/.dsevents here',
+  },
   { name: 'history', kind: 'duration', default: 600_000, help: 'sample history kept' },
   { name: 'console-lines', kind: 'integer', default: 100_000, help: 'console lines kept' },
   {

@@ -1,0 +1,124 @@
+// The recorder: a live session written as .dslog/.dsevents reads back with the same values, and a
+// kill -9 of the server leaves readable files.
+import { spawn } from 'node:child_process';
+import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { readDsevents, readDslog } from '@frc-sim/proto';
+import { startRobot } from '@frc-sim/rio-sim';
+import { Recorder, RobotSource } from '@frc-sim/server';
+import { afterEach, describe, expect, it } from 'vitest';
+import { startServer } from './server-support.js';
+import { sleep, waitFor } from './support.js';
+
+const cleanups: (() => Promise<void> | void)[] = [];
+afterEach(async () => {
+  for (const c of cleanups.splice(0).reverse()) await c();
+});
+
+describe('recorder', () => {
+  it('writes the live session; it reads back with the same values, 50 entries a second', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'frc-record-'));
+    cleanups.push(() => rmSync(dir, { recursive: true, force: true }));
+    const source = new RobotSource({ robot: '127.0.0.1', replyPort: 0 });
+    await source.ds.bindReplies();
+    const robot = await startRobot({
+      udpPort: 0,
+      fmsUdpPort: false,
+      tcpPort: 0,
+      replyPort: source.ds.replyPort,
+      codeStartMs: 200,
+    });
+    cleanups.push(() => robot.close());
+    source.ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
+    const server = await startServer([source]);
+    cleanups.push(() => server.close());
+    const recorder = new Recorder(dir);
+    recorder.start(server.hub);
+    cleanups.push(() => recorder.stop());
+    const samples: number[] = [];
+    server.hub.subscribe((e) => {
+      if (e.kind === 'sample') samples.push(e.battery);
+    });
+    await waitFor('code', () => source.ds.state.robotCode);
+    source.ds.enable('teleop');
+    await sleep(1500);
+    robot.reportError('Recorded error', { code: 7, location: 'Robot.java:1' });
+    await sleep(300);
+    recorder.stop();
+    expect(recorder.sessions).toHaveLength(1);
+    const base = recorder.sessions[0];
+    expect(base).toMatch(/\d{4}_\d\d_\d\d \d\d_\d\d_\d\d (Sun|Mon|Tue|Wed|Thu|Fri|Sat)$/);
+    const log = readDslog(new Uint8Array(readFileSync(`${base}.dslog`)));
+    expect(log.problems).toEqual([]);
+    const seconds = (Date.parse(new Date().toISOString()) - Date.parse(log.startIso)) / 1000;
+    expect(Math.abs(log.count - seconds * 50)).toBeLessThan(15);
+    const batteries = new Set(samples);
+    const recorded = [...log.battery].filter((v) => !Number.isNaN(v));
+    expect(recorded.length).toBeGreaterThan(log.count * 0.9);
+    expect(recorded.every((v) => batteries.has(v))).toBe(true);
+    expect(log.flags.robotTeleop.some((v) => v === 1)).toBe(true);
+    expect(log.pdType.some((t) => t === 1)).toBe(true);
+    const events = readDsevents(new Uint8Array(readFileSync(`${base}.dsevents`)));
+    expect(events.start).toEqual(log.start);
+    const messages = events.records.flatMap((r) => r.messages);
+    expect(
+      messages.some((m) => m.kind === 'message' && m.message.includes('Robot program starting')),
+    ).toBe(true);
+    expect(messages.find((m) => m.kind === 'error')).toMatchObject({
+      details: 'Recorded error',
+      code: 7,
+      location: 'Robot.java:1',
+    });
+  });
+
+  it('a kill -9 of the server leaves a readable recording', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'frc-kill-'));
+    cleanups.push(() => rmSync(dir, { recursive: true, force: true }));
+    const bin = join(import.meta.dirname, '..', 'packages', 'server', 'dist', 'main.js');
+    const child = spawn(
+      process.execPath,
+      [
+        bin,
+        '--demo',
+        '--record',
+        dir,
+        '--port',
+        '0',
+        '--control-port',
+        '0',
+        '--status-port',
+        '0',
+        '--dashboard-tcp-port',
+        '0',
+        '--ds-status-port',
+        '1',
+      ],
+      { stdio: 'ignore' },
+    );
+    cleanups.push(() => {
+      child.kill('SIGKILL');
+    });
+    await waitFor(
+      'a recording with entries',
+      () => {
+        const f = readdirSync(dir).find((n) => n.endsWith('.dslog'));
+        return f && readDslog(new Uint8Array(readFileSync(join(dir, f)))).count > 100
+          ? f
+          : undefined;
+      },
+      15_000,
+    );
+    child.kill('SIGKILL');
+    await new Promise((r) => child.once('exit', r));
+    const name = readdirSync(dir).find((n) => n.endsWith('.dslog')) as string;
+    const log = readDslog(new Uint8Array(readFileSync(join(dir, name))));
+    expect(log.count).toBeGreaterThan(100);
+    // Whole entries only; at most a torn last one, reported, never garbage.
+    expect(log.problems.every((p) => p.reason.includes('partial entry'))).toBe(true);
+    const events = readDsevents(
+      new Uint8Array(readFileSync(join(dir, name.replace('.dslog', '.dsevents')))),
+    );
+    expect(events.problems.every((p) => p.reason.includes('partial record'))).toBe(true);
+  });
+});

@@ -24,6 +24,7 @@ export interface FmsLinkOptions {
   udpPort?: number;
   /** Our UDP port for FMS control packets; 0 = any. */
   controlPort?: number;
+  /** Our address for both links: the FMS answers the DS at its TCP peer address (WIRE-NOTES). */
   bindHost?: string;
   statusEveryMs?: number;
 }
@@ -79,7 +80,14 @@ export class FmsLink {
       bindHost: options.bindHost ?? (options.fms.startsWith('127.') ? '127.0.0.1' : '0.0.0.0'),
       statusEveryMs: options.statusEveryMs ?? 500,
     };
-    this.tcp = new ReconnectingTcpClient(this.options.fms, this.options.tcpPort, 'fms-to-ds-tcp');
+    const local = this.options.bindHost === '0.0.0.0' ? undefined : this.options.bindHost;
+    this.tcp = new ReconnectingTcpClient(
+      this.options.fms,
+      this.options.tcpPort,
+      'fms-to-ds-tcp',
+      'frames',
+      local,
+    );
   }
 
   get controlPort(): number {

@@ -30,6 +30,8 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
     readonly port: number,
     private readonly channel: string,
     private readonly framing: 'frames' | 'lines' = 'frames',
+    /** The local address to connect from (a DS with its own address on a shared host). */
+    private readonly localAddress?: string,
   ) {
     super();
   }
@@ -59,7 +61,11 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
 
   private dial(): void {
     if (this.stopped) return;
-    const socket = connect({ host: this.host, port: this.port });
+    const socket = connect({
+      host: this.host,
+      port: this.port,
+      ...(this.localAddress ? { localAddress: this.localAddress } : {}),
+    });
     this.socket = socket;
     const splitter = new FrameSplitter(this.channel);
     let text = '';

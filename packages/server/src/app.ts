@@ -3,9 +3,11 @@
 import websocket from '@fastify/websocket';
 import Fastify, { type FastifyInstance } from 'fastify';
 import { apiRoutes } from './http/api.js';
+import { fieldRoutes } from './http/field.js';
 import { pageRoutes } from './http/page.js';
 import type { Hub } from './hub/hub.js';
 import { websocketSink } from './sinks/websocket.js';
+import type { FmsSource } from './sources/fms.js';
 
 export interface AppOptions {
   hub: Hub;
@@ -13,6 +15,9 @@ export interface AppOptions {
   logsDir?: string | null;
   dashboardDir?: string;
   allowedOrigins: Set<string> | null;
+  field?: FmsSource | null;
+  /** Without it, no endpoint controls a robot or a match. */
+  allowControl?: boolean;
 }
 
 export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
@@ -24,6 +29,10 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
     sources: options.sources,
     logsDir: options.logsDir ?? null,
     startedAt: Date.now(),
+  });
+  await app.register(fieldRoutes, {
+    field: options.field ?? null,
+    allowControl: options.allowControl ?? false,
   });
   await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '' });
   return app;

@@ -7,6 +7,7 @@ export { serverFlags } from './options.js';
 export { logFileName, Recorder } from './sinks/recorder.js';
 export { DemoSource } from './sources/demo.js';
 export { type DsPortsOptions, DsPortsSource } from './sources/ds-ports.js';
+export { type FmsOptions, FmsSource, type MatchPhase } from './sources/fms.js';
 export { LinkObserver } from './sources/link-observer.js';
 export { RobotSource } from './sources/robot.js';
 export type { Source } from './sources/source.js';

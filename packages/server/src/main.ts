@@ -9,6 +9,7 @@ import { serverFlags } from './options.js';
 import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
+import { FmsSource } from './sources/fms.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
 
@@ -52,6 +53,15 @@ export async function main(argv: string[]): Promise<number> {
   const sources: Source[] = [dsPorts];
   if (v.robot) sources.push(new RobotSource({ robot: v.robot as string }));
   if (v.demo) sources.push(new DemoSource());
+  const field = v.field
+    ? new FmsSource({
+        host,
+        tcpPort: v['fms-tcp-port'] as number,
+        udpPort: v['fms-udp-port'] as number,
+        eventCode: v['event-code'] as string,
+      })
+    : null;
+  if (field) sources.push(field);
   const recorder = v.record ? new Recorder(v.record as string) : null;
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
@@ -73,6 +83,8 @@ export async function main(argv: string[]): Promise<number> {
     logsDir: (v.logs as string | undefined) ?? null,
     dashboardDir,
     allowedOrigins,
+    field,
+    allowControl: v['allow-control'] === true,
   });
   try {
     await app.listen({ host, port });
@@ -95,6 +107,10 @@ export async function main(argv: string[]): Promise<number> {
   );
   if (v.robot) console.log(`frc-dashboard: driving robot ${v.robot} with a built-in DS`);
   if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
+  if (field)
+    console.log(
+      `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; match control ${v['allow-control'] ? 'on (POST /api/field/start|pause|stop)' : 'off (--allow-control)'}`,
+    );
   if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
   const stop = async () => {
     recorder?.stop();

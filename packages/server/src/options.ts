@@ -32,6 +32,20 @@ export const serverFlags: FlagSpec[] = [
   },
   { name: 'demo', kind: 'boolean', help: 'a simulated robot and DS in-process: live data at once' },
   {
+    name: 'field',
+    kind: 'boolean',
+    help: 'run the FMS side for up to 6 stations (a practice field)',
+  },
+  { name: 'allow-control', kind: 'boolean', help: 'let the API start, pause and stop matches' },
+  { name: 'event-code', kind: 'string', default: 'PRACTICE', help: 'event code the field sends' },
+  { name: 'fms-tcp-port', kind: 'integer', default: ports.fmsTcp, help: 'FMS TCP port for DSes' },
+  {
+    name: 'fms-udp-port',
+    kind: 'integer',
+    default: ports.fmsUdp,
+    help: 'FMS UDP port for DS status',
+  },
+  {
     name: 'logs',
     env: 'FRC_DASHBOARD_LOGS',
     kind: 'string',

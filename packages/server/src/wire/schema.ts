@@ -100,6 +100,31 @@ export const sourceSchema = z.object({
   detail: z.string(),
 });
 
+/** One alliance station as the field sees it. */
+export const stationSchema = z.object({
+  station: z.string(),
+  teamNumber: z.number().nullable(),
+  dsConnected: z.boolean(),
+  robotComms: z.boolean(),
+  radioPing: z.boolean(),
+  rioPing: z.boolean(),
+  enabled: z.boolean(),
+  mode: modeSchema,
+  estop: z.boolean(),
+  battery: z.number(),
+  tripMs: z.number(),
+  lostPackets: z.number(),
+  sentPackets: z.number(),
+});
+export const fieldSchema = z.object({
+  kind: z.literal('field'),
+  source: z.string(),
+  phase: z.enum(['pre', 'auto', 'pause', 'teleop', 'post']),
+  remainingSeconds: z.number(),
+  matchNumber: z.number(),
+  stations: z.array(stationSchema),
+});
+
 export const eventBodySchema = z.discriminatedUnion('kind', [
   sampleSchema,
   pdpSchema,
@@ -111,6 +136,7 @@ export const eventBodySchema = z.discriminatedUnion('kind', [
   matchSchema,
   dsStatusSchema,
   sourceSchema,
+  fieldSchema,
 ]);
 
 /** A hub event: numbered in order, stamped with Unix ms. */
@@ -151,3 +177,5 @@ export type ConsoleLine = z.infer<typeof consoleSchema>;
 export type Snapshot = z.infer<typeof snapshotSchema>;
 export type ServerMessage = z.infer<typeof serverMessageSchema>;
 export type History = z.infer<typeof historySchema>;
+export type Station = z.infer<typeof stationSchema>;
+export type FieldEvent = z.infer<typeof fieldSchema>;

@@ -1,0 +1,130 @@
+// The field story: the server's FMS source runs a practice match for two DSes (ds-sim, each with
+// its own rio-sim); match control only with allowControl.
+import { createSocket } from 'node:dgram';
+import { FmsLink } from '@frc-sim/ds-sim';
+import { buildApp, type FieldEvent, FmsSource, Hub } from '@frc-sim/server';
+import { afterEach, describe, expect, it } from 'vitest';
+import { robotAndDs, waitFor } from './support.js';
+
+const cleanups: (() => Promise<void> | void)[] = [];
+afterEach(async () => {
+  for (const c of cleanups.splice(0).reverse()) await c();
+});
+
+async function freeUdpPort(): Promise<number> {
+  const s = createSocket('udp4');
+  await new Promise<void>((r) => s.bind(0, '127.0.0.1', () => r()));
+  const port = s.address().port;
+  await new Promise<void>((r) => s.close(() => r()));
+  return port;
+}
+
+async function field(allowControl: boolean, dsControlPort = 0) {
+  const hub = new Hub();
+  const fms = new FmsSource({
+    tcpPort: 0,
+    udpPort: 0,
+    dsControlPort,
+    teams: { 254: 'red1', 1503: 'blue2' },
+    gameData: 'LRL',
+    autoSeconds: 1,
+    pauseSeconds: 0.5,
+    teleopSeconds: 1,
+    controlEveryMs: 100,
+    eventCode: 'CC',
+  });
+  await fms.start(hub);
+  const app = await buildApp({
+    hub,
+    sources: () => [fms],
+    allowedOrigins: null,
+    field: fms,
+    allowControl,
+  });
+  cleanups.push(async () => {
+    await app.close();
+    await fms.stop();
+  });
+  return { hub, fms, app };
+}
+
+describe('field', () => {
+  it('runs a match: stations join, auto enables, pause, teleop with game data, post disables', async () => {
+    // Each DS has its own address (127.0.0.2, 127.0.0.3), as on a real field, and the FMS sends
+    // control to the same port on each.
+    const controlPort = await freeUdpPort();
+    const { hub, fms, app } = await field(true, controlPort);
+    const teams = [];
+    for (const [i, team] of [254, 1503].entries()) {
+      const pair = await robotAndDs({}, { teamNumber: team });
+      cleanups.push(pair.close);
+      // Each DS listens for control on its own port; the FMS sends to each DS's control port.
+      const link = new FmsLink(pair.ds, {
+        fms: '127.0.0.1',
+        tcpPort: fms.bound.tcp,
+        udpPort: fms.bound.udp,
+        controlPort,
+        bindHost: `127.0.0.${i + 2}`,
+        statusEveryMs: 100,
+      });
+      await link.start();
+      cleanups.push(() => link.close());
+      teams.push({ team, ...pair, link });
+    }
+    await waitFor('both stations good', () =>
+      teams.every((t) => t.link.state.stationStatus === 'good'),
+    );
+    expect(teams[0].ds.state.alliance).toEqual({ color: 'red', position: 1 });
+    expect(teams[1].ds.state.alliance).toEqual({ color: 'blue', position: 2 });
+    await waitFor(
+      'robot comms at the field',
+      () => fms.state().stations.filter((s) => s.robotComms).length === 2,
+      8000,
+    );
+    const red = teams[0];
+    const start = await app.inject({ method: 'POST', url: '/api/field/start' });
+    expect(start.statusCode).toBe(200);
+    await waitFor(
+      'auto enabled at the robot',
+      () => red.robot.state.enabled && red.robot.state.mode === 'autonomous',
+    );
+    expect(red.ds.state.fmsConnected).toBe(true);
+    await waitFor(
+      'teleop with game data',
+      () =>
+        red.robot.state.enabled &&
+        red.robot.state.mode === 'teleop' &&
+        red.robot.state.gameData === 'LRL',
+      5000,
+    );
+    await waitFor('post: disabled', () => fms.phase === 'post' && !red.robot.state.enabled, 5000);
+    const phases = new Set<string>();
+    hub.subscribe((e) => {
+      if (e.kind === 'field') phases.add(e.phase);
+    });
+    await waitFor('field events', () => phases.size > 0);
+    const stations = (fms.state() as FieldEvent).stations;
+    expect(stations.find((s) => s.station === 'red1')).toMatchObject({
+      teamNumber: 254,
+      dsConnected: true,
+      robotComms: true,
+    });
+    expect(stations.find((s) => s.station === 'blue2')).toMatchObject({
+      teamNumber: 1503,
+      dsConnected: true,
+    });
+    expect(stations.find((s) => s.station === 'red1')!.sentPackets).toBeGreaterThan(0);
+    expect(red.robot.state.matchInfo).toMatchObject({ competition: 'CC', matchType: 'practice' });
+  });
+
+  it('refuses match control without allowControl', async () => {
+    const { app } = await field(false);
+    const r = await app.inject({ method: 'POST', url: '/api/field/start' });
+    expect(r.statusCode).toBe(403);
+    expect(r.json()).toEqual({ error: 'match control is off: start with --allow-control' });
+    expect((await app.inject({ method: 'GET', url: '/api/field' })).json()).toMatchObject({
+      kind: 'field',
+      phase: 'pre',
+    });
+  });
+});

@@ -1,0 +1,386 @@
+// Source 'fms' (--field): the FMS side for up to 6 stations, as Cheesy Arena behaves (WIRE-NOTES
+// "FMS <-> DS"): TCP 1750 (team number -> station info, event code, game data), UDP 1160 in (DS
+// status and comms tags), UDP 1121 out (control every 500 ms). A match runs only through
+// startMatch()/pauseMatch()/stopMatch(), which the HTTP API exposes only with --allow-control.
+import { createSocket, type Socket as UdpSocket } from 'node:dgram';
+import { createServer, type Server, type Socket } from 'node:net';
+import {
+  type Alliance,
+  decodeDsToFms,
+  decodeDsToFmsFrame,
+  encodeFmsToDs,
+  encodeFmsToDsFrame,
+  type FmsToDs,
+  FrameSplitter,
+  ports,
+} from '@frc-sim/proto';
+import type { Hub } from '../hub/hub.js';
+import type { FieldEvent, Station } from '../wire/schema.js';
+import type { Source } from './source.js';
+
+export type MatchPhase = FieldEvent['phase'];
+
+export interface FmsOptions {
+  host?: string;
+  tcpPort?: number;
+  udpPort?: number;
+  /** The DS's control port (1121; 1120 for the offseason FMS). */
+  dsControlPort?: number;
+  eventCode?: string;
+  /** Team -> station ('red1'...'blue3'); teams not listed take the first free station. */
+  teams?: Record<number, string>;
+  gameData?: string;
+  /** Seconds per period. */
+  autoSeconds?: number;
+  pauseSeconds?: number;
+  teleopSeconds?: number;
+  controlEveryMs?: number;
+}
+
+const STATIONS = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
+const NAME = 'fms';
+const LINK_TIMEOUT_MS = 1000;
+
+function allianceOf(station: string): Alliance {
+  return {
+    color: station.startsWith('red') ? 'red' : 'blue',
+    position: Number(station.at(-1)) as 1 | 2 | 3,
+  };
+}
+
+interface StationState extends Station {
+  socket: Socket | null;
+  address: string | null;
+  lastStatusMs: number;
+}
+
+/** Control byte by phase (WIRE-NOTES): pre 0x02, auto 0x06, pause 0x00, teleop 0x04, post 0x00. */
+const phaseControl: Record<MatchPhase, { enabled: boolean; mode: 'autonomous' | 'teleop' }> = {
+  pre: { enabled: false, mode: 'autonomous' },
+  auto: { enabled: true, mode: 'autonomous' },
+  pause: { enabled: false, mode: 'teleop' },
+  teleop: { enabled: true, mode: 'teleop' },
+  post: { enabled: false, mode: 'teleop' },
+};
+
+export class FmsSource implements Source {
+  readonly name = NAME;
+  readonly bound = { tcp: 0, udp: 0 };
+  phase: MatchPhase = 'pre';
+  private readonly options: Required<FmsOptions>;
+  private readonly stations = new Map<string, StationState>();
+  private server: Server | null = null;
+  private udp: UdpSocket | null = null;
+  private timer: NodeJS.Timeout | null = null;
+  private hub: Hub | null = null;
+  private sequence = 0;
+  private phaseEndsMs = 0;
+  private pausedRemainingMs: number | null = null;
+  private matchNumber = 1;
+  private readonly estops = new Set<string>();
+
+  constructor(options: FmsOptions = {}) {
+    this.options = {
+      host: options.host ?? '127.0.0.1',
+      tcpPort: options.tcpPort ?? ports.fmsTcp,
+      udpPort: options.udpPort ?? ports.fmsUdp,
+      dsControlPort: options.dsControlPort ?? ports.dsFmsUdp,
+      eventCode: options.eventCode ?? 'PRACTICE',
+      teams: options.teams ?? {},
+      gameData: options.gameData ?? '',
+      autoSeconds: options.autoSeconds ?? 15,
+      pauseSeconds: options.pauseSeconds ?? 3,
+      teleopSeconds: options.teleopSeconds ?? 135,
+      controlEveryMs: options.controlEveryMs ?? 500,
+    };
+    for (const s of STATIONS) this.stations.set(s, this.emptyStation(s));
+  }
+
+  async start(hub: Hub): Promise<void> {
+    this.hub = hub;
+    hub.metrics.source(NAME);
+    const server = createServer((socket) => this.accept(socket));
+    await new Promise<void>((resolve, reject) => {
+      server.once('error', reject);
+      server.listen(this.options.tcpPort, this.options.host, () => {
+        server.removeListener('error', reject);
+        resolve();
+      });
+    });
+    this.server = server;
+    this.bound.tcp = (server.address() as { port: number }).port;
+    const udp = createSocket('udp4');
+    await new Promise<void>((resolve, reject) => {
+      udp.once('error', reject);
+      udp.bind(this.options.udpPort, this.options.host, () => {
+        udp.removeListener('error', reject);
+        resolve();
+      });
+    });
+    udp.on('error', () => {});
+    udp.on('message', (msg) => this.onStatus(new Uint8Array(msg)));
+    this.udp = udp;
+    this.bound.udp = udp.address().port;
+    this.timer = setInterval(() => this.tick(), this.options.controlEveryMs);
+  }
+
+  async stop(): Promise<void> {
+    if (this.timer) clearInterval(this.timer);
+    for (const s of this.stations.values()) s.socket?.destroy();
+    const server = this.server;
+    this.server = null;
+    if (server) await new Promise<void>((r) => server.close(() => r()));
+    const udp = this.udp;
+    this.udp = null;
+    if (udp) await new Promise<void>((r) => udp.close(() => r()));
+  }
+
+  // ---- match control (reached only through --allow-control) ----
+
+  /** Starts a match, or resumes a paused one. */
+  startMatch(): void {
+    if (this.pausedRemainingMs !== null) {
+      this.phaseEndsMs = Date.now() + this.pausedRemainingMs;
+      this.pausedRemainingMs = null;
+      this.send();
+      return;
+    }
+    this.estops.clear();
+    this.setPhase('auto', this.options.autoSeconds);
+  }
+
+  pauseMatch(): void {
+    if (this.phase !== 'auto' && this.phase !== 'teleop') return;
+    this.pausedRemainingMs = Math.max(0, this.phaseEndsMs - Date.now());
+    this.send();
+  }
+
+  stopMatch(): void {
+    this.pausedRemainingMs = null;
+    this.setPhase('post', 0);
+    this.matchNumber++;
+  }
+
+  /** E-stop one station until the match ends (WIRE-NOTES: 0x80 until the match ends). */
+  estopStation(station: string): void {
+    if (this.stations.has(station)) this.estops.add(station);
+    this.send();
+  }
+
+  state(): FieldEvent {
+    return {
+      kind: 'field',
+      source: NAME,
+      phase: this.phase,
+      remainingSeconds: this.remainingSeconds(),
+      matchNumber: this.matchNumber,
+      stations: [...this.stations.values()].map(
+        ({ socket: _s, address: _a, lastStatusMs: _l, ...station }) => station,
+      ),
+    };
+  }
+
+  // ---- internals ----
+
+  private emptyStation(station: string): StationState {
+    return {
+      station,
+      teamNumber: null,
+      dsConnected: false,
+      robotComms: false,
+      radioPing: false,
+      rioPing: false,
+      enabled: false,
+      mode: 'teleop',
+      estop: false,
+      battery: 0,
+      tripMs: 0,
+      lostPackets: 0,
+      sentPackets: 0,
+      socket: null,
+      address: null,
+      lastStatusMs: 0,
+    };
+  }
+
+  private setPhase(phase: MatchPhase, seconds: number): void {
+    this.phase = phase;
+    this.phaseEndsMs = Date.now() + seconds * 1000;
+    if (phase === 'teleop' && this.options.gameData) {
+      // Game data arrives as TCP 0x1c at teleop start (WIRE-NOTES).
+      for (const s of this.stations.values())
+        s.socket?.write(encodeFmsToDsFrame({ type: 'gameData', gameData: this.options.gameData }));
+    }
+    this.send();
+  }
+
+  private remainingSeconds(): number {
+    if (this.phase !== 'auto' && this.phase !== 'teleop') return 0;
+    const ms = this.pausedRemainingMs ?? this.phaseEndsMs - Date.now();
+    return Math.max(0, Math.ceil(ms / 1000));
+  }
+
+  private tick(): void {
+    if (
+      this.pausedRemainingMs === null &&
+      (this.phase === 'auto' || this.phase === 'teleop' || this.phase === 'pause') &&
+      Date.now() >= this.phaseEndsMs
+    ) {
+      if (this.phase === 'auto') this.setPhase('pause', this.options.pauseSeconds);
+      else if (this.phase === 'pause') this.setPhase('teleop', this.options.teleopSeconds);
+      else this.stopMatch();
+    }
+    const now = Date.now();
+    for (const s of this.stations.values()) {
+      if (s.robotComms && now - s.lastStatusMs > LINK_TIMEOUT_MS) s.robotComms = false;
+    }
+    this.send();
+    this.hub?.publish(this.state());
+  }
+
+  /** Control packets to every connected DS, at its TCP peer address (WIRE-NOTES). */
+  private send(): void {
+    if (!this.udp) return;
+    const paused = this.pausedRemainingMs !== null;
+    for (const s of this.stations.values()) {
+      if (!s.address) continue;
+      const c = phaseControl[this.phase];
+      const packet: FmsToDs = {
+        sequence: (this.sequence = (this.sequence + 1) & 0xffff),
+        commVersion: 0,
+        control: {
+          estop: this.estops.has(s.station),
+          astop: false,
+          enabled: c.enabled && !paused && !this.estops.has(s.station),
+          mode: c.mode,
+        },
+        request: 0,
+        alliance: allianceOf(s.station),
+        tournamentLevel: 'practice',
+        matchNumber: this.matchNumber,
+        playNumber: 1,
+        date: localDate(new Date()),
+        remainingSeconds: this.remainingSeconds(),
+        tags: [],
+      };
+      this.udp.send(encodeFmsToDs(packet), this.options.dsControlPort, s.address);
+    }
+  }
+
+  private accept(socket: Socket): void {
+    const metrics = this.hub!.metrics;
+    const splitter = new FrameSplitter('ds-to-fms-tcp');
+    let station: StationState | null = null;
+    socket.setNoDelay(true);
+    socket.on('data', (chunk) => {
+      metrics.packet(NAME, chunk.length);
+      try {
+        splitter.push(chunk, (bytes) => {
+          let frame: ReturnType<typeof decodeDsToFmsFrame>;
+          try {
+            frame = decodeDsToFmsFrame(bytes);
+          } catch (error) {
+            metrics.failure(NAME, 'decode-error', `ds-to-fms-tcp: ${(error as Error).message}`);
+            return;
+          }
+          if (frame.type === 'teamNumber' && !station) {
+            station = this.assign(frame.teamNumber, socket);
+            if (!station) {
+              // No free station: "waiting"; the DS redials (WIRE-NOTES).
+              socket.write(
+                encodeFmsToDsFrame({
+                  type: 'stationInfo',
+                  alliance: { color: 'red', position: 1 },
+                  stationStatus: 'waiting',
+                }),
+              );
+              return;
+            }
+            socket.write(
+              encodeFmsToDsFrame({
+                type: 'stationInfo',
+                alliance: allianceOf(station.station),
+                stationStatus: 'good',
+              }),
+            );
+            socket.write(
+              encodeFmsToDsFrame({ type: 'eventCode', eventCode: this.options.eventCode }),
+            );
+          }
+        });
+      } catch (error) {
+        metrics.failure(NAME, 'decode-error', `ds-to-fms-tcp: ${(error as Error).message}`);
+        socket.destroy();
+      }
+    });
+    socket.on('error', () => socket.destroy());
+    socket.on('close', () => {
+      const s = station as StationState | null;
+      if (s && s.socket === socket) Object.assign(s, this.emptyStation(s.station));
+    });
+  }
+
+  private assign(teamNumber: number, socket: Socket): StationState | null {
+    const wanted = this.options.teams[teamNumber];
+    const free = [...this.stations.values()].find((s) =>
+      wanted
+        ? s.station === wanted
+        : !s.socket && !Object.values(this.options.teams).includes(s.station),
+    );
+    if (!free || (free.socket && free.teamNumber !== teamNumber)) return null;
+    free.socket?.destroy();
+    Object.assign(free, {
+      teamNumber,
+      dsConnected: true,
+      socket,
+      address: socket.remoteAddress?.replace(/^::ffff:/, '') ?? null,
+    });
+    this.send();
+    return free;
+  }
+
+  /** DS status: matched by the team number inside it, whatever its source port (WIRE-NOTES). */
+  private onStatus(bytes: Uint8Array): void {
+    const metrics = this.hub!.metrics;
+    metrics.packet(NAME, bytes.length);
+    let status: ReturnType<typeof decodeDsToFms>;
+    try {
+      status = decodeDsToFms(bytes);
+    } catch (error) {
+      metrics.failure(NAME, 'decode-error', `ds-to-fms: ${(error as Error).message}`);
+      return;
+    }
+    const s = [...this.stations.values()].find((x) => x.teamNumber === status.teamNumber);
+    if (!s) return;
+    Object.assign(s, {
+      robotComms: status.status.robotComms,
+      radioPing: status.status.radioPing,
+      rioPing: status.status.rioPing,
+      enabled: status.status.enabled,
+      mode: status.status.mode,
+      estop: status.status.estop,
+      battery: status.battery,
+      lastStatusMs: Date.now(),
+    });
+    const comms = status.tags.find((t) => t.type === 'commsMetrics');
+    if (comms?.type === 'commsMetrics')
+      Object.assign(s, {
+        tripMs: comms.averageTripTime,
+        lostPackets: comms.lostPackets,
+        sentPackets: comms.sentPackets,
+      });
+  }
+}
+
+/** The FMS date is its local time with month 1-12 (WIRE-NOTES). */
+function localDate(d: Date) {
+  return {
+    microseconds: d.getMilliseconds() * 1000,
+    second: d.getSeconds(),
+    minute: d.getMinutes(),
+    hour: d.getHours(),
+    day: d.getDate(),
+    month: d.getMonth() + 1,
+    year: d.getFullYear(),
+  };
+}

@@ -4,6 +4,7 @@ import { runDsSimBench } from './ds-sim.js';
 import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
 import { runRioSimBench } from './rio-sim.js';
+import { runServerBench } from './server.js';
 
 const benches: Record<string, () => void | Promise<void>> = {
   codec: runCodecBench,
@@ -11,6 +12,7 @@ const benches: Record<string, () => void | Promise<void>> = {
   fpga: runFpgaBench,
   'rio-sim': runRioSimBench,
   'ds-sim': runDsSimBench,
+  server: runServerBench,
 };
 
 const filter = process.argv[2] ?? '';

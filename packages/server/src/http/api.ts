@@ -4,6 +4,7 @@ import { basename, join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import type { FastifyInstance } from 'fastify';
 import type { Hub } from '../hub/hub.js';
+import { logToEvents } from '../sources/replay.js';
 
 export interface ApiOptions {
   hub: Hub;
@@ -53,6 +54,23 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
       }
     }
     return { logs };
+  });
+
+  // The same events the live stream carries, for a log pair of the folder (by its base name).
+  app.get<{ Params: { base: string } }>('/api/replay/:base', async (request, reply) => {
+    if (!options.logsDir)
+      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
+    const base = request.params.base;
+    if (base !== basename(base)) return reply.code(400).send({ error: 'name a log of the folder' });
+    const dslog = await readFile(join(options.logsDir, `${base}.dslog`)).catch(() => null);
+    if (!dslog) return reply.code(404).send({ error: `no log named ${base}` });
+    const dsevents = await readFile(join(options.logsDir, `${base}.dsevents`)).catch(() => null);
+    const log = readDslog(new Uint8Array(dslog));
+    return {
+      start: log.startIso,
+      problems: log.problems,
+      events: logToEvents(log, dsevents ? readDsevents(new Uint8Array(dsevents)) : null),
+    };
   });
 
   app.get<{ Params: { name: string } }>('/api/logs/:name', async (request, reply) => {

@@ -1,5 +1,5 @@
 // Sink: WebSocket clients at /ws. A new client gets the snapshot, then the numbered event stream
-// in batches; a send never blocks the hub. A client past its buffer bound is coalesced (no events,
+// in bursts; a send never blocks the hub. A client past its buffer bound is coalesced (no events,
 // then a fresh snapshot once it drains) and dropped if it stays behind.
 import type { FastifyInstance } from 'fastify';
 import type { WebSocket } from 'ws';
@@ -15,7 +15,8 @@ export interface WebsocketOptions {
   /** Bytes buffered, or ms spent coalesced, before a client is dropped. */
   hardLimitBytes?: number;
   maxBehindMs?: number;
-  batchMs?: number;
+  /** How often a coalesced client is checked for catching up, ms. */
+  checkMs?: number;
 }
 
 const SOURCE = 'websocket';
@@ -28,7 +29,7 @@ export async function websocketSink(
   const soft = options.softLimitBytes ?? 1 << 20;
   const hard = options.hardLimitBytes ?? 8 << 20;
   const maxBehindMs = options.maxBehindMs ?? 10_000;
-  const batchMs = options.batchMs ?? 20;
+  const checkMs = options.checkMs ?? 50;
   const counters = hub.metrics.source(SOURCE);
 
   app.get('/ws', { websocket: true }, (socket: WebSocket, request) => {
@@ -52,11 +53,11 @@ export async function websocketSink(
       socket.send(text);
     };
     send(hub.snapshot());
-    const unsubscribe = hub.subscribe((event) => {
-      if (coalesced > 0) coalesced++;
-      else pending.push(event);
-    });
-    const flush = setInterval(() => {
+    // Events go out on the next turn of the event loop (one message per burst), so delivery adds
+    // well under a millisecond; the check timer resends the state to a client that caught up.
+    let scheduled = false;
+    const flush = () => {
+      scheduled = false;
       const buffered = socket.bufferedAmount;
       if (buffered > hard || (behindSince > 0 && Date.now() - behindSince > maxBehindMs)) {
         hub.metrics.failure(
@@ -84,9 +85,23 @@ export async function websocketSink(
         send({ type: 'events', events: pending });
         pending = [];
       }
-    }, batchMs);
+    };
+    const unsubscribe = hub.subscribe((event) => {
+      if (coalesced > 0) {
+        coalesced++;
+        return;
+      }
+      pending.push(event);
+      if (!scheduled) {
+        scheduled = true;
+        setImmediate(flush);
+      }
+    });
+    const check = setInterval(() => {
+      if (coalesced > 0 || socket.bufferedAmount > soft) flush();
+    }, checkMs);
     const close = () => {
-      clearInterval(flush);
+      clearInterval(check);
       unsubscribe();
       counters.clients--;
     };

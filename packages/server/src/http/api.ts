@@ -73,6 +73,30 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     };
   });
 
+  // An uploaded pair, as base64 in JSON ({ dslog, dsevents? }): the same events.
+  app.post<{ Body: { dslog?: unknown; dsevents?: unknown } }>(
+    '/api/replay',
+    { bodyLimit: 64 << 20 },
+    async (request, reply) => {
+      const { dslog, dsevents } = request.body ?? {};
+      if (typeof dslog !== 'string' || (dsevents !== undefined && typeof dsevents !== 'string')) {
+        return reply
+          .code(400)
+          .send({ error: 'send { "dslog": base64, "dsevents": base64 (optional) }' });
+      }
+      try {
+        const log = readDslog(new Uint8Array(Buffer.from(dslog, 'base64')));
+        const events =
+          typeof dsevents === 'string'
+            ? readDsevents(new Uint8Array(Buffer.from(dsevents, 'base64')))
+            : null;
+        return { start: log.startIso, problems: log.problems, events: logToEvents(log, events) };
+      } catch (error) {
+        return reply.code(400).send({ error: (error as Error).message });
+      }
+    },
+  );
+
   app.get<{ Params: { name: string } }>('/api/logs/:name', async (request, reply) => {
     if (!options.logsDir)
       return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });

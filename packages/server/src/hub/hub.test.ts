@@ -1,0 +1,70 @@
+// The hub: numbered events, bounded rings, snapshots a new client can start from.
+import { describe, expect, it } from 'vitest';
+import type { EventBody } from '../wire/schema.js';
+import { snapshotSchema } from '../wire/schema.js';
+import { Hub } from './hub.js';
+import { NumberRing, ObjectRing } from './ring.js';
+
+const sample = (battery: number): EventBody => ({
+  kind: 'sample',
+  source: 't',
+  sequence: 1,
+  comms: true,
+  robotCode: true,
+  enabled: false,
+  mode: 'teleop',
+  estop: false,
+  brownout: false,
+  codeInitializing: false,
+  battery,
+  tripMs: 1,
+  lostPercent: 0,
+});
+
+describe('hub', () => {
+  it('numbers events in order and hands them to subscribers', () => {
+    const hub = new Hub();
+    const seen: number[] = [];
+    hub.subscribe((e) => seen.push(e.n));
+    for (let i = 0; i < 5; i++) hub.publish(sample(12));
+    expect(seen).toEqual([1, 2, 3, 4, 5]);
+  });
+
+  it('keeps a fixed history: the oldest samples fall out, memory does not grow', () => {
+    const hub = new Hub({ historySeconds: 1, snapshotSeconds: 10, consoleLines: 3 });
+    for (let i = 0; i < 120; i++) hub.publish(sample(10 + i / 100), 1000 + i * 20);
+    expect(hub.historyLength).toBe(50);
+    for (let i = 0; i < 5; i++)
+      hub.publish({
+        kind: 'console',
+        source: 't',
+        level: 'stdout',
+        sequence: i,
+        timestamp: 0,
+        message: `line ${i}`,
+      });
+    const snap = snapshotSchema.parse(hub.snapshot());
+    expect(snap.history.battery).toHaveLength(50);
+    expect(snap.history.battery[0]).toBeCloseTo(10.7);
+    expect(snap.history.time[49]).toBe(1000 + 119 * 20);
+    expect(snap.console.map((c) => (c.kind === 'console' ? c.message : ''))).toEqual([
+      'line 2',
+      'line 3',
+      'line 4',
+    ]);
+    expect(snap.n).toBe(125);
+    expect(snap.latest.sample).toMatchObject({ n: 120 });
+  });
+
+  it('rings wrap and return the newest values oldest first', () => {
+    const r = new NumberRing(3);
+    for (const v of [1, 2, 3, 4, 5]) r.push(v);
+    expect(r.tail(10)).toEqual([3, 4, 5]);
+    const o = new ObjectRing<string>(2);
+    o.push('a');
+    expect(o.tail(5)).toEqual(['a']);
+    o.push('b');
+    o.push('c');
+    expect(o.tail(5)).toEqual(['b', 'c']);
+  });
+});

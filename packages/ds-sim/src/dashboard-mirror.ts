@@ -33,7 +33,10 @@ export class DashboardMirror {
   private readonly tcp: ReconnectingTcpClient;
   private server: Server | null = null;
   private readonly jsonClients = new Set<TcpSocket>();
+  /** What was last sent, so each goes out only when it changes. */
   private lastStatus = '';
+  private lastMatchInfo = '';
+  private lastFaults = '';
   private readonly options: Required<MirrorOptions>;
   private readonly detach: (() => void)[] = [];
 
@@ -136,7 +139,6 @@ export class DashboardMirror {
     this.sendFaults();
   }
 
-  private lastMatchInfo = '';
   private sendMatchInfo(): void {
     const key = JSON.stringify(this.ds.state.matchInfo);
     if (key === this.lastMatchInfo || !this.tcp.connected) return;
@@ -144,7 +146,6 @@ export class DashboardMirror {
     this.sendTcp({ type: 'matchInfo', ...this.ds.state.matchInfo });
   }
 
-  private lastFaults = '';
   private sendFaults(): void {
     const { disableFaults, railFaults } = this.ds.state;
     const key = JSON.stringify([disableFaults, railFaults]);

@@ -1,7 +1,13 @@
 // The simulated robot program: what it commands the four drive motors to do in each mode.
 // Arcade drive from joystick 0 in teleop (left stick Y forward, right stick X turn), a slow
 // drive forward in autonomous, nothing in test; a scenario may force a drive cycle.
-import type { JoystickTag, Mode } from '@frc-sim/proto';
+import {
+  type JoystickTag,
+  type Mode,
+  type RioToDsFrame,
+  type UsageEntry,
+  usageEntry,
+} from '@frc-sim/proto';
 import type { Scenario } from './scenarios.js';
 
 /** Left front, left rear, right front, right rear: PWM 0-3 (and PDP channels 0, 1, 14, 15). */
@@ -28,4 +34,37 @@ export function motorCommands(
   const left = clamp(forward + turn);
   const right = clamp(forward - turn);
   return [left, left, right, right];
+}
+
+/** Version list the robot reports (frcture 1.2.2 0x0a), ended by the empty entry (WIRE-NOTES). */
+export const robotVersions: readonly RioToDsFrame[] = [
+  {
+    type: 'versionInfo',
+    deviceType: 0,
+    id: 0,
+    name: 'roboRIO Image',
+    version: 'FRC_roboRIO_2026_v2.0 (frc-sim)',
+  },
+  {
+    type: 'versionInfo',
+    deviceType: 0,
+    id: 0,
+    name: 'FRC_Lib_Version',
+    version: 'Java 2026.2.2 (frc-sim)',
+  },
+  { type: 'versionInfo', deviceType: 8, id: 0, name: 'PDP', version: '1.40' },
+  { type: 'versionInfo', deviceType: 0, id: 0, name: '', version: '' },
+];
+
+/** What this robot program uses, as its usage report says (frcture 1.7). */
+export function robotUsage(): UsageEntry[] {
+  return [
+    usageEntry('C', 3), // Java
+    usageEntry('W', 1), // iterative framework
+    usageEntry('Y', 0),
+    usageEntry('Y', 1),
+    ...[0, 1, 2, 3].map((ch) => usageEntry('d', ch)), // PWM motors
+    usageEntry('f', 4, 1), // RobotDrive: 4 motors, arcade
+    usageEntry('>H', 0), // PDP
+  ];
 }

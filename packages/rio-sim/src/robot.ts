@@ -3,7 +3,7 @@
 // watchdog (WIRE-NOTES "DS -> roboRIO", "roboRIO -> DS"; frcture 1.1-1.2, 2.2).
 import type { Socket as UdpSocket } from 'node:dgram';
 import { EventEmitter } from 'node:events';
-import type { Server, Socket as TcpSocket } from 'node:net';
+import type { Server } from 'node:net';
 import { createRandom, Fpga, pwmFromSpeed, speedFromPwm, WatchdogFeeder } from '@frc-sim/fpga-sim';
 import {
   type DateFields,
@@ -11,8 +11,6 @@ import {
   decodeDsToRio,
   decodeDsToRioFrame,
   encodeRioToDs,
-  encodeRioToDsFrame,
-  FrameSplitter,
   isDecodeError,
   type JoystickDescriptorFrame,
   type JoystickTag,
@@ -22,12 +20,12 @@ import {
   ports,
   type RioToDsFrame,
   type RioToDsTag,
-  usageEntry,
 } from '@frc-sim/proto';
 import { bindUdp, listenTcp } from './bind.js';
 import { RobotModel } from './model.js';
-import { motorCommands } from './robot-program.js';
+import { motorCommands, robotUsage, robotVersions } from './robot-program.js';
 import { type Scenario, type ScenarioName, scenarios } from './scenarios.js';
+import { TcpSessions } from './tcp-sessions.js';
 
 export interface RobotOptions {
   /** Address to bind; 127.0.0.1 by default, 0.0.0.0 to let a DS on another machine in. */
@@ -108,26 +106,6 @@ const TICK_MS = 20;
 const VERSION_REQUEST_DEBOUNCE_MS = 1000;
 const DS_PRESENT = 0x10;
 
-/** Version list the robot reports (frcture 1.2.2 0x0a), ended by the empty entry. */
-const versions: RioToDsFrame[] = [
-  {
-    type: 'versionInfo',
-    deviceType: 0,
-    id: 0,
-    name: 'roboRIO Image',
-    version: 'FRC_roboRIO_2026_v2.0 (frc-sim)',
-  },
-  {
-    type: 'versionInfo',
-    deviceType: 0,
-    id: 0,
-    name: 'FRC_Lib_Version',
-    version: 'Java 2026.2.2 (frc-sim)',
-  },
-  { type: 'versionInfo', deviceType: 8, id: 0, name: 'PDP', version: '1.40' },
-  { type: 'versionInfo', deviceType: 0, id: 0, name: '', version: '' },
-];
-
 export class Robot extends EventEmitter<RobotEvents> {
   readonly state: RobotState;
   readonly fpga: Fpga;
@@ -141,7 +119,19 @@ export class Robot extends EventEmitter<RobotEvents> {
   private readonly feeder: WatchdogFeeder;
   private sockets: UdpSocket[] = [];
   private server: Server | null = null;
-  private readonly sessions = new Set<TcpSocket>();
+  private readonly tcp = new TcpSessions({
+    open: (send, address) => this.welcome(send, address),
+    frame: (bytes) => this.onFrame(bytes),
+    garbage: (reason) => {
+      this.state.counts.tcpGarbage++;
+      this.emit('garbage', { transport: 'tcp', reason });
+    },
+    count: (n) => {
+      const was = this.state.tcpClients;
+      this.state.tcpClients = n;
+      if (n < was) this.emit('dsDisconnected');
+    },
+  });
   private readonly timers = new Set<NodeJS.Timeout>();
   private ticker: NodeJS.Timeout | null = null;
   private lastPacketMs = 0;
@@ -225,7 +215,7 @@ export class Robot extends EventEmitter<RobotEvents> {
       this.server = await listenTcp(
         host,
         this.options.tcpPort,
-        (s) => this.accept(s),
+        (s) => this.tcp.accept(s),
         holders,
         '--tcp-port',
       );
@@ -243,11 +233,11 @@ export class Robot extends EventEmitter<RobotEvents> {
 
   /** A reboot request: silent for rebootMs, then boots again and asks for the date. */
   reboot(): void {
-    if (this.state.phase === 'booting' && this.phaseSinceMs > 0) return;
+    if (this.state.phase === 'booting') return;
     this.emit('reboot');
     this.setPhase('booting');
     this.disable();
-    for (const s of this.sessions) s.destroy();
+    this.tcp.destroyAll();
     this.later(this.options.rebootMs, () => this.boot());
   }
 
@@ -294,7 +284,7 @@ export class Robot extends EventEmitter<RobotEvents> {
     if (this.ticker) clearInterval(this.ticker);
     for (const t of this.timers) clearTimeout(t);
     this.timers.clear();
-    for (const s of this.sessions) s.destroy();
+    this.tcp.destroyAll();
     await Promise.all(this.sockets.map((s) => new Promise<void>((r) => s.close(() => r()))));
     this.sockets = [];
     const server = this.server;
@@ -450,7 +440,7 @@ export class Robot extends EventEmitter<RobotEvents> {
       performance.now() - this.lastVersionsMs > VERSION_REQUEST_DEBOUNCE_MS
     ) {
       this.lastVersionsMs = performance.now();
-      for (const v of versions) this.send(v);
+      for (const v of robotVersions) this.tcp.broadcast(v);
     }
   }
 
@@ -564,43 +554,6 @@ export class Robot extends EventEmitter<RobotEvents> {
 
   // ---- TCP ----
 
-  private accept(socket: TcpSocket): void {
-    if (this.state.phase === 'booting' || this.closed) {
-      socket.destroy();
-      return;
-    }
-    socket.setNoDelay(true);
-    this.sessions.add(socket);
-    this.state.tcpClients = this.sessions.size;
-    this.emit('dsConnected', socket.remoteAddress ?? '');
-    const splitter = new FrameSplitter('ds-to-rio-tcp');
-    socket.on('data', (chunk) => {
-      try {
-        splitter.push(chunk, (frame) => this.onFrame(frame));
-      } catch (error) {
-        // A frame over the limit: the stream cannot resync, so drop the connection.
-        this.state.counts.tcpGarbage++;
-        this.emit('garbage', { transport: 'tcp', reason: (error as Error).message });
-        socket.destroy();
-      }
-    });
-    socket.on('error', () => socket.destroy());
-    socket.on('close', () => {
-      this.sessions.delete(socket);
-      this.state.tcpClients = this.sessions.size;
-      this.emit('dsDisconnected');
-    });
-    // A fresh session: versions, the usage report, the 0x0d frame seen on real robots, faults.
-    for (const v of versions) this.sendTo(socket, v);
-    this.sendTo(socket, {
-      type: 'usageReport',
-      teamNumber: this.options.teamNumber,
-      entries: this.usageEntries(),
-    });
-    this.sendTo(socket, { type: 'unknown', id: 0x0d, data: '0000040404' });
-    this.sendFaults(socket);
-  }
-
   private onFrame(frame: Uint8Array): void {
     const s = this.state;
     let decoded: ReturnType<typeof decodeDsToRioFrame>;
@@ -624,39 +577,26 @@ export class Robot extends EventEmitter<RobotEvents> {
     }
   }
 
-  /** What this robot uses, as its usage report says (frcture 1.7). */
-  private usageEntries() {
-    return [
-      usageEntry('C', 3), // Java
-      usageEntry('W', 1), // iterative framework
-      usageEntry('Y', 0),
-      usageEntry('Y', 1),
-      ...[0, 1, 2, 3].map((ch) => usageEntry('d', ch)), // PWM motors
-      usageEntry('f', 4, 1), // RobotDrive: 4 motors, arcade
-      usageEntry('>H', 0), // PDP
-    ];
-  }
-
-  private sendFaults(to?: TcpSocket): void {
+  private sendFaults(send: (frame: RioToDsFrame) => void = (f) => this.tcp.broadcast(f)): void {
     const { disableFaults, railFaults } = this.state;
-    const frames: RioToDsFrame[] = [
-      { type: 'disableFaults', ...disableFaults },
-      { type: 'railFaults', ...railFaults },
-    ];
-    for (const f of frames) to ? this.sendTo(to, f) : this.send(f);
+    send({ type: 'disableFaults', ...disableFaults });
+    send({ type: 'railFaults', ...railFaults });
   }
 
   private console(frame: RioToDsFrame): void {
     this.emit('console', frame);
-    this.send(frame);
+    this.tcp.broadcast(frame);
   }
 
-  private send(frame: RioToDsFrame): void {
-    for (const s of this.sessions) this.sendTo(s, frame);
-  }
-
-  private sendTo(socket: TcpSocket, frame: RioToDsFrame): void {
-    if (!socket.destroyed) socket.write(encodeRioToDsFrame(frame));
+  /** A fresh session: versions, the usage report, the 0x0d frame seen on real robots, faults. */
+  private welcome(send: (frame: RioToDsFrame) => void, remoteAddress: string): boolean {
+    if (this.state.phase === 'booting' || this.closed) return false;
+    this.emit('dsConnected', remoteAddress);
+    for (const v of robotVersions) send(v);
+    send({ type: 'usageReport', teamNumber: this.options.teamNumber, entries: robotUsage() });
+    send({ type: 'unknown', id: 0x0d, data: '0000040404' });
+    this.sendFaults(send);
+    return true;
   }
 
   /** Stdout and error frames share one sequence counter (WIRE-NOTES). */

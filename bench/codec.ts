@@ -1,6 +1,5 @@
 // bench/codec: decode and encode throughput per message kind, 1x/10x/100x, peak memory.
 import {
-  type DsToRio,
   decodeDsToRio,
   decodeRioToDs,
   decodeRioToDsFrame,
@@ -8,7 +7,8 @@ import {
   encodeRioToDs,
   encodeRioToDsFrame,
   FrameSplitter,
-  type RioToDs,
+  makeDsToRio,
+  makeRioToDs,
 } from '@frc-sim/proto';
 import { fmt, peakMemory, printTable, type Row, scaled, time } from './harness.js';
 
@@ -22,40 +22,15 @@ export function runCodecBench(): void {
     buttons: new Array(16).fill(false),
     povs: [-1],
   };
-  const sixJoysticks: DsToRio = {
+  const sixJoysticks = makeDsToRio({
     sequence: 1,
-    commVersion: 1,
-    control: { estop: false, fmsConnected: false, enabled: true, mode: 'teleop' },
-    request: {
-      dsPresent: true,
-      rebootRoborio: false,
-      restartCode: false,
-      versionInfo: false,
-      raw: 0x10,
-    },
+    enabled: true,
     alliance: { color: 'blue', position: 2 },
     tags: new Array(6).fill(joystick),
-  };
-  const cpuCan: RioToDs = {
+  });
+  const cpuCan = makeRioToDs({
     sequence: 1,
-    commVersion: 1,
-    status: {
-      estop: false,
-      brownout: false,
-      codeInitializing: false,
-      enabled: true,
-      mode: 'teleop',
-    },
-    trace: {
-      robotCode: true,
-      isRoborio: true,
-      test: false,
-      autonomous: false,
-      teleop: true,
-      disabled: false,
-    },
-    battery: 12.5,
-    requestDate: false,
+    enabled: true,
     tags: [
       {
         type: 'cpu',
@@ -66,7 +41,7 @@ export function runCodecBench(): void {
       },
       { type: 'can', utilization: 0.4, busOff: 0, txFull: 1, rxErrors: 0, txErrors: 128 },
     ],
-  };
+  });
   const dsBytes = encodeDsToRio(sixJoysticks);
   const rioBytes = encodeRioToDs(cpuCan);
 

@@ -3,33 +3,19 @@
 import { spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { join } from 'node:path';
-import { encodeDsToRio } from '@frc-sim/proto';
+import { encodeDsToRio, makeDsToRio } from '@frc-sim/proto';
 import { printTable, type Row } from './harness.js';
 
 const bin = join(import.meta.dirname, '..', 'packages', 'rio-sim', 'dist', 'node', 'cli.js');
 
 function packet(sequence: number): Uint8Array {
-  return encodeDsToRio({
-    sequence,
-    commVersion: 1,
-    control: { estop: false, fmsConnected: false, enabled: false, mode: 'teleop' },
-    request: {
-      dsPresent: true,
-      rebootRoborio: false,
-      restartCode: false,
-      versionInfo: false,
-      raw: 0x10,
-    },
-    alliance: { color: 'red', position: 1 },
-    tags: [
-      {
-        type: 'joystick',
-        axes: [0, 0, 0, 0, 0, 0],
-        buttons: new Array(16).fill(false),
-        povs: [-1],
-      },
-    ],
-  });
+  const joystick = {
+    type: 'joystick' as const,
+    axes: [0, 0, 0, 0, 0, 0],
+    buttons: new Array(16).fill(false),
+    povs: [-1],
+  };
+  return encodeDsToRio(makeDsToRio({ sequence, tags: [joystick] }));
 }
 
 const quantile = (sorted: number[], q: number) =>

@@ -6,7 +6,7 @@ import { spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { encodeRioToDs } from '@frc-sim/proto';
+import { encodeRioToDs, makeRioToDs } from '@frc-sim/proto';
 import WebSocket from 'ws';
 import { printTable, type Row } from './harness.js';
 
@@ -15,28 +15,7 @@ const quantile = (sorted: number[], q: number) =>
   sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;
 
 function reply(sequence: number): Uint8Array {
-  return encodeRioToDs({
-    sequence,
-    commVersion: 1,
-    status: {
-      estop: false,
-      brownout: false,
-      codeInitializing: false,
-      enabled: true,
-      mode: 'teleop',
-    },
-    trace: {
-      robotCode: true,
-      isRoborio: true,
-      test: false,
-      autonomous: false,
-      teleop: true,
-      disabled: false,
-    },
-    battery: 12.5,
-    requestDate: false,
-    tags: [],
-  });
+  return encodeRioToDs(makeRioToDs({ sequence, enabled: true }));
 }
 
 const rssMiB = (pid: number) =>

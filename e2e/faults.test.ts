@@ -157,7 +157,9 @@ describe('faults', () => {
     const elastic = createServer();
     await new Promise<void>((r) => elastic.listen(0, '127.0.0.1', () => r()));
     const port = (elastic.address() as { port: number }).port;
-    cleanups.push(() => elastic.close());
+    cleanups.push(() => {
+      elastic.close();
+    });
     const lines: string[] = [];
     const { Metrics } = await import('@frc-sim/server');
     const hub = new Hub({ metrics: new Metrics((l) => lines.push(l)) });

@@ -54,7 +54,7 @@ describe('field', () => {
     // control to the same port on each.
     const controlPort = await freeUdpPort();
     const { hub, fms, app } = await field(true, controlPort);
-    const teams = [];
+    const teams: (Awaited<ReturnType<typeof robotAndDs>> & { team: number; link: FmsLink })[] = [];
     for (const [i, team] of [254, 1503].entries()) {
       const pair = await robotAndDs({}, { teamNumber: team });
       cleanups.push(pair.close);

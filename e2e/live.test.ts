@@ -151,7 +151,9 @@ describe('live: the server drives the robot itself (--robot)', () => {
     expect(code).toBe(1008);
     const health = await (await fetch(`${server.http}/api/health`)).json();
     expect(health).toMatchObject({ ok: true, sources: ['ds-ports'] });
-    const metrics = await (await fetch(`${server.http}/api/metrics`)).json();
+    const metrics = (await (await fetch(`${server.http}/api/metrics`)).json()) as {
+      sources: Record<string, unknown>;
+    };
     expect(metrics.sources['ds-ports']).toMatchObject({ packets: 0, decodeErrors: 0 });
   });
 });

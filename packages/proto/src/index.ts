@@ -8,7 +8,13 @@ export {
 } from './channels/ds-to-dashboard-tcp.js';
 export { decodeDsToFms, dsToFmsTags, encodeDsToFms } from './channels/ds-to-fms.js';
 export { decodeDsToFmsFrame, dsToFmsFrames, encodeDsToFmsFrame } from './channels/ds-to-fms-tcp.js';
-export { decodeDsToRio, dsToRioTags, encodeDsToRio, encodeRequest } from './channels/ds-to-rio.js';
+export {
+  decodeDsToRio,
+  decodeRequest,
+  dsToRioTags,
+  encodeDsToRio,
+  encodeRequest,
+} from './channels/ds-to-rio.js';
 export { decodeDsToRioFrame, dsToRioFrames, encodeDsToRioFrame } from './channels/ds-to-rio-tcp.js';
 export { decodeFmsToDs, encodeFmsToDs, tournamentLevels } from './channels/fms-to-ds.js';
 export {
@@ -35,6 +41,7 @@ export {
   parseDsStatus,
   u32ToIp,
 } from './ds-status.js';
+export { type DsToRioFields, makeDsToRio, makeRioToDs, type RioToDsFields } from './examples.js';
 export {
   type Dsevents,
   DseventsFollower,

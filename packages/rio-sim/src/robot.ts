@@ -16,6 +16,7 @@ import {
   type JoystickTag,
   type MatchInfoFrame,
   type Mode,
+  makeRioToDs,
   pdpVoltage,
   ports,
   type RioToDsFrame,
@@ -488,29 +489,20 @@ export class Robot extends EventEmitter<RobotEvents> {
 
   private reply(packet: DsToRio, address: string): void {
     const s = this.state;
-    const code = s.phase === 'running';
-    const bytes = encodeRioToDs({
-      sequence: packet.sequence,
-      commVersion: 1,
-      status: {
+    const bytes = encodeRioToDs(
+      makeRioToDs({
+        sequence: packet.sequence,
+        enabled: s.enabled,
+        mode: s.mode,
         estop: s.estop,
         brownout: s.brownout,
         codeInitializing: s.phase === 'codeStarting',
-        enabled: s.enabled,
-        mode: s.mode,
-      },
-      trace: {
-        robotCode: code,
-        isRoborio: true,
-        test: code && s.enabled && s.mode === 'test',
-        autonomous: code && s.enabled && s.mode === 'autonomous',
-        teleop: code && s.enabled && s.mode === 'teleop',
-        disabled: code && !s.enabled,
-      },
-      battery: s.battery,
-      requestDate: s.requestDate,
-      tags: this.diagnosticTags(),
-    });
+        robotCode: s.phase === 'running',
+        battery: s.battery,
+        requestDate: s.requestDate,
+        tags: this.diagnosticTags(),
+      }),
+    );
     const socket = this.sockets[0];
     const send = () => {
       if (this.closed) return;

@@ -20,7 +20,8 @@ const control = defineModeFlags({ estop: 0x80, fmsConnected: 0x08, enabled: 0x04
 const requestBits = { dsPresent: 0x10, rebootRoborio: 0x08, restartCode: 0x04, versionInfo: 0x01 };
 const requestNamed = 0x10 | 0x08 | 0x04 | 0x01;
 
-function decodeRequest(byte: number): DsRequest {
+/** The request byte as named bits (and the whole byte in `raw`). */
+export function decodeRequest(byte: number): DsRequest {
   return {
     dsPresent: (byte & requestBits.dsPresent) !== 0,
     rebootRoborio: (byte & requestBits.rebootRoborio) !== 0,

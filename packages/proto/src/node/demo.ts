@@ -2,50 +2,24 @@
 import { decodeDsToRio, encodeDsToRio } from '../channels/ds-to-rio.js';
 import { decodeRioToDs, encodeRioToDs } from '../channels/rio-to-ds.js';
 import { decodeRioToDsFrame, encodeRioToDsFrame } from '../channels/rio-to-ds-tcp.js';
-import type { DsToRio, RioToDs } from '../types.js';
+import { makeDsToRio, makeRioToDs } from '../examples.js';
 import { toHex } from '../wire/hex.js';
 
 const spaced = (bytes: Uint8Array): string => toHex(bytes).replace(/(..)(?!$)/g, '$1 ');
 
 export function runDemo(out: (line: string) => void): void {
-  const control: DsToRio = {
+  const control = makeDsToRio({
     sequence: 1,
-    commVersion: 1,
-    control: { estop: false, fmsConnected: false, enabled: true, mode: 'teleop' },
-    request: {
-      dsPresent: true,
-      rebootRoborio: false,
-      restartCode: false,
-      versionInfo: false,
-      raw: 0x10,
-    },
-    alliance: { color: 'red', position: 1 },
+    enabled: true,
     tags: [
       { type: 'joystick', axes: [0, -64, 127], buttons: [true, false, false, true], povs: [-1] },
     ],
-  };
-  const reply: RioToDs = {
+  });
+  const reply = makeRioToDs({
     sequence: 1,
-    commVersion: 1,
-    status: {
-      estop: false,
-      brownout: false,
-      codeInitializing: false,
-      enabled: true,
-      mode: 'teleop',
-    },
-    trace: {
-      robotCode: true,
-      isRoborio: true,
-      test: false,
-      autonomous: false,
-      teleop: true,
-      disabled: false,
-    },
-    battery: 12.5,
-    requestDate: false,
+    enabled: true,
     tags: [{ type: 'can', utilization: 0.25, busOff: 0, txFull: 0, rxErrors: 0, txErrors: 0 }],
-  };
+  });
   const stdout = {
     type: 'stdout' as const,
     timestamp: 1.5,

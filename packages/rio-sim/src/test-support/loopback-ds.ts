@@ -4,46 +4,21 @@ import { createSocket, type Socket } from 'node:dgram';
 import { connect, type Socket as TcpSocket } from 'node:net';
 import {
   type DsToRio,
-  type DsToRioTag,
+  type DsToRioFields,
   decodeRioToDs,
   decodeRioToDsFrame,
   encodeDsToRio,
   FrameSplitter,
-  type Mode,
+  makeDsToRio,
   type RioToDs,
   type RioToDsFrame,
 } from '@frc-sim/proto';
 
 export function controlPacket(
   sequence: number,
-  options: {
-    enabled?: boolean;
-    mode?: Mode;
-    estop?: boolean;
-    request?: number;
-    tags?: DsToRioTag[];
-  } = {},
+  options: Omit<DsToRioFields, 'sequence'> = {},
 ): DsToRio {
-  const raw = options.request ?? 0x10;
-  return {
-    sequence,
-    commVersion: 1,
-    control: {
-      estop: options.estop ?? false,
-      fmsConnected: false,
-      enabled: options.enabled ?? false,
-      mode: options.mode ?? 'teleop',
-    },
-    request: {
-      dsPresent: (raw & 0x10) !== 0,
-      rebootRoborio: (raw & 0x08) !== 0,
-      restartCode: (raw & 0x04) !== 0,
-      versionInfo: (raw & 0x01) !== 0,
-      raw,
-    },
-    alliance: { color: 'red', position: 1 },
-    tags: options.tags ?? [],
-  };
+  return makeDsToRio({ ...options, sequence });
 }
 
 export async function waitFor<T>(

@@ -7,13 +7,39 @@ import { bytes } from './test-support/fixtures.js';
 
 describe('packet builders', () => {
   it('build the capture golden packets from a few fields', () => {
-    expect(encodeDsToRio(makeDsToRio({ sequence: 0x0c8c, enabled: true, alliance: { color: 'blue', position: 2 } }))).toEqual(bytes('0c 8c 01 04 10 04'));
-    expect(encodeRioToDs(makeRioToDs({ sequence: 0x0b51, battery: 12.21875 }))).toEqual(bytes('0b 51 01 00 31 0c 38 00'));
-    expect(encodeDsToRio(makeDsToRio({ sequence: 0x0e0f, request: 0x18, alliance: { color: 'blue', position: 2 } }))).toEqual(bytes('0e 0f 01 00 18 04'));
+    expect(
+      encodeDsToRio(
+        makeDsToRio({ sequence: 0x0c8c, enabled: true, alliance: { color: 'blue', position: 2 } }),
+      ),
+    ).toEqual(bytes('0c 8c 01 04 10 04'));
+    expect(encodeRioToDs(makeRioToDs({ sequence: 0x0b51, battery: 12.21875 }))).toEqual(
+      bytes('0b 51 01 00 31 0c 38 00'),
+    );
+    expect(
+      encodeDsToRio(
+        makeDsToRio({ sequence: 0x0e0f, request: 0x18, alliance: { color: 'blue', position: 2 } }),
+      ),
+    ).toEqual(bytes('0e 0f 01 00 18 04'));
   });
 
   it('a reply without robot code has no code or mode trace', () => {
-    expect(makeRioToDs({ robotCode: false, codeInitializing: true }).trace).toEqual({ robotCode: false, isRoborio: true, test: false, autonomous: false, teleop: false, disabled: false });
-    expect(encodeRioToDs(makeRioToDs({ sequence: 0x1426, robotCode: false, codeInitializing: true, battery: 12.21875 }))).toEqual(bytes('14 26 01 08 10 0c 38 00'));
+    expect(makeRioToDs({ robotCode: false, codeInitializing: true }).trace).toEqual({
+      robotCode: false,
+      isRoborio: true,
+      test: false,
+      autonomous: false,
+      teleop: false,
+      disabled: false,
+    });
+    expect(
+      encodeRioToDs(
+        makeRioToDs({
+          sequence: 0x1426,
+          robotCode: false,
+          codeInitializing: true,
+          battery: 12.21875,
+        }),
+      ),
+    ).toEqual(bytes('14 26 01 08 10 0c 38 00'));
   });
 });

@@ -3,10 +3,13 @@
 // dashboard frames (TCP 1741). Link metrics come from the two copy streams by sequence number.
 import { LinkMetrics } from '@frc-sim/ds-sim';
 import {
+  type DisableCountsFrame,
+  type DisableFaultsFrame,
   type DsToDashboardFrame,
   type DsToRio,
   decodeDsToRio,
   decodeRioToDs,
+  type RailFaultsFrame,
   type RioToDs,
   type RioToDsFrame,
 } from '@frc-sim/proto';
@@ -183,26 +186,8 @@ export class LinkObserver {
         teamNumber: frame.teamNumber,
         entries: frame.entries,
       });
-    } else if (frame.type === 'disableFaults') {
-      this.disable = { comms: frame.comms, twelveVolt: frame.twelveVolt };
-      this.hub.publish({
-        kind: 'faults',
-        source: this.source,
-        disable: this.disable,
-        rail: this.rail,
-      });
-    } else if (frame.type === 'railFaults') {
-      this.rail = {
-        sixVolt: frame.sixVolt,
-        fiveVolt: frame.fiveVolt,
-        threeThreeVolt: frame.threeThreeVolt,
-      };
-      this.hub.publish({
-        kind: 'faults',
-        source: this.source,
-        disable: this.disable,
-        rail: this.rail,
-      });
+    } else if (frame.type === 'disableFaults' || frame.type === 'railFaults') {
+      this.faults(frame);
     }
   }
 
@@ -217,29 +202,30 @@ export class LinkObserver {
         timestamp: null,
         message: frame.message,
       });
-    } else if (frame.type === 'disableCounts') {
-      this.disable = { comms: frame.comms, twelveVolt: frame.twelveVolt };
-      this.hub.publish({
-        kind: 'faults',
-        source: this.source,
-        disable: this.disable,
-        rail: this.rail,
-      });
-    } else if (frame.type === 'railFaults') {
+    } else if (frame.type === 'disableCounts' || frame.type === 'railFaults') {
+      this.faults(frame);
+    } else if (frame.type === 'matchInfo') {
+      const { type: _t, ...info } = frame;
+      this.hub.publish({ kind: 'match', source: this.source, ...info });
+    }
+  }
+
+  /** Disable counts and rail faults arrive one at a time; the event carries both. */
+  private faults(frame: DisableFaultsFrame | DisableCountsFrame | RailFaultsFrame): void {
+    if (frame.type === 'railFaults') {
       this.rail = {
         sixVolt: frame.sixVolt,
         fiveVolt: frame.fiveVolt,
         threeThreeVolt: frame.threeThreeVolt,
       };
-      this.hub.publish({
-        kind: 'faults',
-        source: this.source,
-        disable: this.disable,
-        rail: this.rail,
-      });
-    } else if (frame.type === 'matchInfo') {
-      const { type: _t, ...info } = frame;
-      this.hub.publish({ kind: 'match', source: this.source, ...info });
+    } else {
+      this.disable = { comms: frame.comms, twelveVolt: frame.twelveVolt };
     }
+    this.hub.publish({
+      kind: 'faults',
+      source: this.source,
+      disable: this.disable,
+      rail: this.rail,
+    });
   }
 }

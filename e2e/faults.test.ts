@@ -88,8 +88,10 @@ describe('faults', () => {
     );
     const udpCounted = server.hub.metrics.source('ds-ports').decodeErrors - errorsBefore;
     const udpDropped = kernelUdpDrops() - dropsBefore;
-    // Every datagram is either counted as a decode error or was dropped by the kernel's buffer.
-    expect(udpCounted + udpDropped).toBe(100_000);
+    // Every datagram is either counted as a decode error or was dropped by the kernel's buffer
+    // (the kernel's counter is machine-wide, so other traffic may add to it), none twice.
+    expect(udpCounted).toBeLessThanOrEqual(100_000);
+    expect(udpCounted + udpDropped).toBeGreaterThanOrEqual(100_000);
     expect(udpCounted).toBeGreaterThan(90_000);
     // 1 MiB of garbage on the dashboard TCP port from a fake DS.
     const bytesBefore = server.hub.metrics.source('ds-ports').bytes;

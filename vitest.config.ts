@@ -11,6 +11,7 @@ export default defineConfig({
     alias: [
       { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/flags.ts') },
       { find: /^@frc-sim\/server\/wire$/, replacement: file('server/src/wire/schema.ts') },
+      { find: /^@frc-sim\/server\/replay$/, replacement: file('server/src/sources/replay.ts') },
       ...packages.map((pkg) => ({
         find: new RegExp(`^@frc-sim/${pkg}$`),
         replacement: file(`${pkg}/src/index.ts`),
@@ -18,7 +19,7 @@ export default defineConfig({
     ],
   },
   test: {
-    include: ['packages/*/src/**/*.test.ts', 'e2e/**/*.test.ts'],
+    include: ['packages/*/src/**/*.test.ts', 'packages/*/src/**/*.test.tsx', 'e2e/**/*.test.ts'],
     reporters: ['default', 'json'],
     outputFile: { json: '.test-results/vitest.json' },
     testTimeout: 60_000,

@@ -1,7 +1,6 @@
 // Faults: garbage on every DS port while live data flows, a WebSocket client that stops reading,
 // and a dashboard port already taken (Elastic's 1741).
 import { spawn } from 'node:child_process';
-import { createSocket } from 'node:dgram';
 import { readFileSync } from 'node:fs';
 import { connect, createServer } from 'node:net';
 import { DashboardMirror } from '@frc-sim/ds-sim';

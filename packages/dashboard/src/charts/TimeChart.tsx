@@ -1,0 +1,85 @@
+// The one uPlot wrapper: columnar data prepared outside React, setData once per frame tick.
+import { useEffect, useRef } from 'react';
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+export interface TimeChartProps {
+  title: string;
+  /** Series labels and colours, in the order data() returns the columns. */
+  series: { label: string; stroke: string }[];
+  /** [time seconds, ...columns]; called once per frame. */
+  data: () => uPlot.AlignedData;
+  /** Frame subscription: call the callback once per frame. */
+  onFrame: (draw: () => void) => () => void;
+  height?: number;
+  yRange?: [number, number];
+  /** Mode bands and markers drawn behind the lines. */
+  bands?: () => { from: number; to: number; color: string }[];
+  markers?: () => number[];
+  sync?: string;
+}
+
+export function TimeChart(props: TimeChartProps) {
+  const host = useRef<HTMLDivElement>(null);
+  // The chart is built once; it reads the latest props (data, bands) through this ref each frame.
+  const latest = useRef(props);
+  latest.current = props;
+  useEffect(() => {
+    const props = latest.current;
+    const el = host.current;
+    // No 2D canvas (a DOM without one, as in component tests): no chart, nothing to update.
+    if (!el || !document.createElement('canvas').getContext('2d')) return;
+    const bandsPlugin: uPlot.Plugin = {
+      hooks: {
+        drawClear: (u) => {
+          const ctx = u.ctx;
+          for (const b of latest.current.bands?.() ?? []) {
+            const x0 = u.valToPos(b.from, 'x', true);
+            const x1 = u.valToPos(b.to, 'x', true);
+            ctx.fillStyle = b.color;
+            ctx.fillRect(x0, u.bbox.top, Math.max(1, x1 - x0), u.bbox.height);
+          }
+          for (const t of latest.current.markers?.() ?? []) {
+            const x = u.valToPos(t, 'x', true);
+            ctx.fillStyle = 'rgba(220, 40, 40, 0.8)';
+            ctx.fillRect(x, u.bbox.top, 2, u.bbox.height);
+          }
+        },
+      },
+    };
+    const plot = new uPlot(
+      {
+        title: props.title,
+        width: el.clientWidth || 600,
+        height: props.height ?? 160,
+        cursor: props.sync ? { sync: { key: props.sync } } : {},
+        scales: { x: { time: true }, y: props.yRange ? { range: props.yRange } : {} },
+        series: [
+          {},
+          ...props.series.map((s) => ({
+            label: s.label,
+            stroke: s.stroke,
+            width: 1.5,
+            spanGaps: false,
+          })),
+        ],
+        axes: [{}, { size: 50 }],
+        plugins: [bandsPlugin],
+        legend: { live: true },
+      },
+      props.data(),
+      el,
+    );
+    const resize = new ResizeObserver(() =>
+      plot.setSize({ width: el.clientWidth || 600, height: props.height ?? 160 }),
+    );
+    resize.observe(el);
+    const stop = props.onFrame(() => plot.setData(latest.current.data()));
+    return () => {
+      stop();
+      resize.disconnect();
+      plot.destroy();
+    };
+  }, []);
+  return <div className="chart" ref={host} />;
+}

@@ -1,0 +1,94 @@
+// Columnar time series in fixed-size typed arrays (uPlot's [time, ...series] data format),
+// filled outside React and read once per frame.
+
+export class Series {
+  readonly names: readonly string[];
+  private readonly time: Float64Array;
+  private readonly columns: Float64Array[];
+  private start = 0;
+  length = 0;
+
+  constructor(
+    readonly capacity: number,
+    names: readonly string[],
+  ) {
+    this.names = names;
+    this.time = new Float64Array(capacity);
+    this.columns = names.map(() => new Float64Array(capacity));
+  }
+
+  /** Appends one row: time in Unix ms, then one value per column (NaN for a gap). */
+  push(t: number, values: ArrayLike<number>): void {
+    const at = (this.start + this.length) % this.capacity;
+    this.time[at] = t / 1000; // uPlot wants seconds
+    for (let c = 0; c < this.columns.length; c++) this.columns[c][at] = values[c] ?? Number.NaN;
+    if (this.length < this.capacity) this.length++;
+    else this.start = (this.start + 1) % this.capacity;
+  }
+
+  clear(): void {
+    this.start = 0;
+    this.length = 0;
+  }
+
+  get lastTime(): number {
+    return this.length === 0
+      ? Number.NaN
+      : this.time[(this.start + this.length - 1) % this.capacity] * 1000;
+  }
+
+  /**
+   * Rows whose time is within `seconds` of the newest (all rows for Infinity), as uPlot data.
+   * With `maxPoints`, long windows are decimated to min/max pairs per bucket, so a spike survives.
+   */
+  window(seconds: number, maxPoints = Number.POSITIVE_INFINITY): [Float64Array, ...Float64Array[]] {
+    const n = this.length;
+    if (n === 0) return [new Float64Array(0), ...this.columns.map(() => new Float64Array(0))];
+    const last = this.time[(this.start + n - 1) % this.capacity];
+    let first = 0;
+    if (Number.isFinite(seconds)) {
+      let lo = 0;
+      let hi = n - 1;
+      while (lo < hi) {
+        const mid = (lo + hi) >> 1;
+        if (this.time[(this.start + mid) % this.capacity] < last - seconds) lo = mid + 1;
+        else hi = mid;
+      }
+      first = lo;
+    }
+    const count = n - first;
+    const at = (i: number) => (this.start + first + i) % this.capacity;
+    if (count <= maxPoints) {
+      const time = new Float64Array(count);
+      const cols = this.columns.map(() => new Float64Array(count));
+      for (let i = 0; i < count; i++) {
+        const k = at(i);
+        time[i] = this.time[k];
+        for (let c = 0; c < cols.length; c++) cols[c][i] = this.columns[c][k];
+      }
+      return [time, ...cols];
+    }
+    // Min/max decimation: two points per bucket, each column keeps its own extremes.
+    const buckets = Math.max(1, Math.floor(maxPoints / 2));
+    const time = new Float64Array(buckets * 2);
+    const cols = this.columns.map(() => new Float64Array(buckets * 2));
+    for (let b = 0; b < buckets; b++) {
+      const from = Math.floor((b * count) / buckets);
+      const to = Math.max(from + 1, Math.floor(((b + 1) * count) / buckets));
+      time[2 * b] = this.time[at(from)];
+      time[2 * b + 1] = this.time[at(to - 1)];
+      for (let c = 0; c < cols.length; c++) {
+        let min = Number.POSITIVE_INFINITY;
+        let max = Number.NEGATIVE_INFINITY;
+        for (let i = from; i < to; i++) {
+          const v = this.columns[c][at(i)];
+          if (v < min) min = v;
+          if (v > max) max = v;
+        }
+        cols[c][2 * b] = Number.isFinite(min) ? min : Number.NaN;
+        cols[c][2 * b + 1] = Number.isFinite(max) ? max : Number.NaN;
+      }
+    }
+    return [time, ...cols];
+  }
+}

@@ -1,0 +1,106 @@
+// Open a log pair by drag-and-drop or from the server's --logs folder; the same views play it.
+import { useEffect, useState } from 'react';
+import { useStoreObject } from '../../react/use-store.js';
+import { linkColumns } from '../../store/store.js';
+import { importLogFiles, toCsv } from './import-logs.js';
+
+interface ListedLog {
+  name: string;
+  start?: string;
+  seconds?: number;
+  robot?: boolean;
+  match?: { matchType: string; matchNumber: number } | null;
+}
+
+export function Logs({ onOpened }: { onOpened: () => void }) {
+  const store = useStoreObject();
+  const [listed, setListed] = useState<ListedLog[] | null>(null);
+  const [status, setStatus] = useState('');
+  useEffect(() => {
+    fetch('/api/logs')
+      .then((r) => (r.ok ? r.json() : { logs: [] }))
+      .then((j) => setListed(j.logs))
+      .catch(() => setListed([]));
+  }, []);
+  const open = (events: Parameters<typeof store.loadReplay>[0], label: string) => {
+    store.loadReplay(events);
+    setStatus(label);
+    onOpened();
+  };
+  const onDrop = async (e: React.DragEvent) => {
+    e.preventDefault();
+    try {
+      const files = await Promise.all(
+        [...e.dataTransfer.files].map(async (f) => ({
+          name: f.name,
+          bytes: new Uint8Array(await f.arrayBuffer()),
+        })),
+      );
+      const log = importLogFiles(files);
+      open(
+        log.events,
+        `${log.name}: ${log.entries} entries from ${log.start}${log.problems.length ? `; ${log.problems.join('; ')}` : ''}`,
+      );
+    } catch (error) {
+      setStatus((error as Error).message);
+    }
+  };
+  const exportCsv = () => {
+    const blob = new Blob([toCsv(store.link.window(Number.POSITIVE_INFINITY), linkColumns)], {
+      type: 'text/csv',
+    });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = 'dslog.csv';
+    a.click();
+  };
+  return (
+    <section className="logs">
+      <div
+        className="dropzone"
+        data-testid="dropzone"
+        onDragOver={(e) => e.preventDefault()}
+        onDrop={onDrop}
+      >
+        Drop a .dslog and its .dsevents here
+      </div>
+      <p data-testid="log-status">{status}</p>
+      <button type="button" onClick={exportCsv}>
+        export CSV
+      </button>
+      <h2>Server log folder</h2>
+      {listed === null ? (
+        <p>loading...</p>
+      ) : listed.length === 0 ? (
+        <p>No folder (start frc-dashboard with --logs DIR).</p>
+      ) : (
+        <table>
+          <tbody>
+            {listed.map((l) => (
+              <tr key={l.name}>
+                <td>{l.start}</td>
+                <td>{l.seconds} s</td>
+                <td>{l.match ? `${l.match.matchType} ${l.match.matchNumber}` : '-'}</td>
+                <td>{l.robot ? 'robot' : 'no robot'}</td>
+                <td>
+                  <button
+                    type="button"
+                    onClick={async () =>
+                      open(
+                        (await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json())
+                          .events,
+                        l.name,
+                      )
+                    }
+                  >
+                    open {l.name}
+                  </button>
+                </td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      )}
+    </section>
+  );
+}

@@ -1,0 +1,81 @@
+// Battery, round trip, lost packets, CPU and CAN, cursor-synced, with mode bands behind them;
+// 12 s / 1 min / 5 min / all windows and a follow-live lock.
+import { useState } from 'react';
+import { TimeChart } from '../../charts/TimeChart.js';
+import { onFrame, useStoreObject } from '../../react/use-store.js';
+
+export const windows = {
+  '12 s': 12,
+  '1 min': 60,
+  '5 min': 300,
+  all: Number.POSITIVE_INFINITY,
+} as const;
+const bandColors: Record<string, string> = {
+  autonomous: 'rgba(255, 170, 0, 0.12)',
+  teleop: 'rgba(0, 150, 255, 0.10)',
+  test: 'rgba(150, 0, 255, 0.10)',
+  disabled: 'rgba(0, 0, 0, 0)',
+};
+const charts = [
+  { title: 'Battery (V)', column: 1, stroke: '#2a9d3a', yRange: [0, 14] as [number, number] },
+  { title: 'Round trip (ms)', column: 2, stroke: '#1f6feb' },
+  { title: 'Lost packets (%)', column: 3, stroke: '#d1242f', yRange: [0, 100] as [number, number] },
+  { title: 'CPU (%)', column: 4, stroke: '#8250df', yRange: [0, 100] as [number, number] },
+  { title: 'CAN (%)', column: 5, stroke: '#bf8700', yRange: [0, 100] as [number, number] },
+];
+
+export function Overview() {
+  const store = useStoreObject();
+  const [win, setWin] = useState<keyof typeof windows>('1 min');
+  const [follow, setFollow] = useState(true);
+  const seconds = windows[win];
+  // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
+  const data = (column: number) => () => {
+    const all = store.link.window(follow ? seconds : Number.POSITIVE_INFINITY, 1000);
+    return [all[0], all[column]] as [Float64Array, Float64Array];
+  };
+  const bands = () => {
+    const b = store.state.modeBands;
+    const end = store.link.lastTime / 1000;
+    return b.map(([t, mode], i) => ({
+      from: t / 1000,
+      to: (b[i + 1]?.[0] ?? end * 1000) / 1000,
+      color: bandColors[mode] ?? 'transparent',
+    }));
+  };
+  const markers = () => store.state.brownouts.map((t) => t / 1000);
+  return (
+    <section className="overview">
+      <div className="toolbar">
+        {Object.keys(windows).map((w) => (
+          <button
+            key={w}
+            type="button"
+            className={w === win ? 'active' : ''}
+            onClick={() => setWin(w as keyof typeof windows)}
+          >
+            {w}
+          </button>
+        ))}
+        <label>
+          <input type="checkbox" checked={follow} onChange={(e) => setFollow(e.target.checked)} />{' '}
+          follow live
+        </label>
+      </div>
+      {charts.map((c) => (
+        <TimeChart
+          key={`${c.title}-${win}-${follow}`}
+          title={c.title}
+          series={[{ label: c.title, stroke: c.stroke }]}
+          data={data(c.column)}
+          onFrame={onFrame}
+          yRange={c.yRange}
+          bands={bands}
+          markers={markers}
+          sync="overview"
+          height={140}
+        />
+      ))}
+    </section>
+  );
+}

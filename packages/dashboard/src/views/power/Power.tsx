@@ -1,0 +1,60 @@
+// Every PDP/PDH channel (16 or 24, from the data) as a live bar, the total, a history chart, and
+// channel names kept in localStorage.
+import { useState } from 'react';
+import { TimeChart } from '../../charts/TimeChart.js';
+import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
+import { loadChannelNames, saveChannelNames } from './channels.js';
+
+export function Power() {
+  const store = useStoreObject();
+  const { pdp, channels } = useStore((s) => ({ pdp: s.pdp, channels: s.channels }));
+  const [names, setNames] = useState(loadChannelNames);
+  const currents = pdp?.currents ?? [];
+  const count = channels || 16;
+  const total = currents.reduce((a, b) => a + b, 0);
+  const rename = (i: number, name: string) => {
+    const next = [...names];
+    next[i] = name;
+    setNames(next);
+    saveChannelNames(next);
+  };
+  const totalData = () => {
+    const [t, ...cols] = store.currents.window(60, 1000);
+    const sum = new Float64Array(t.length);
+    for (let c = 0; c < count; c++)
+      for (let i = 0; i < t.length; i++) sum[i] += Number.isNaN(cols[c][i]) ? 0 : cols[c][i];
+    return [t, sum] as [Float64Array, Float64Array];
+  };
+  return (
+    <section className="power">
+      <h2>
+        Power distribution: {count} channels,{' '}
+        <span data-testid="total-current">{total.toFixed(1)} A</span> total
+      </h2>
+      <div className="channels">
+        {Array.from({ length: count }, (_, i) => (
+          <div className="channel" key={`ch${i}`}>
+            <input
+              aria-label={`channel ${i} name`}
+              value={names[i] ?? ''}
+              placeholder={`ch ${i}`}
+              onChange={(e) => rename(i, e.target.value)}
+            />
+            <div
+              className="bar"
+              style={{ width: `${Math.min(100, ((currents[i] ?? 0) / 40) * 100)}%` }}
+            />
+            <span className="amps">{(currents[i] ?? 0).toFixed(2)} A</span>
+          </div>
+        ))}
+      </div>
+      <TimeChart
+        title="Total current (A), last minute"
+        series={[{ label: 'total', stroke: '#d1242f' }]}
+        data={totalData}
+        onFrame={onFrame}
+        markers={() => store.state.brownouts.map((t) => t / 1000)}
+      />
+    </section>
+  );
+}

@@ -1,0 +1,59 @@
+// Version info, the usage report, disable and rail fault counters, CAN metrics.
+import { useStore } from '../../react/use-store.js';
+import { usageRows } from './usage-rows.js';
+
+export function Robot() {
+  const s = useStore((st) => ({
+    versions: st.versions,
+    usage: st.usageReport,
+    faults: st.faults,
+    can: [st.canUtilization, st.canBusOff, st.canTxFull],
+    dsStatus: st.dsStatus,
+  }));
+  return (
+    <section className="robot">
+      <h2>Versions</h2>
+      <table>
+        <tbody>
+          {(s.versions?.versions ?? []).map((v) => (
+            <tr key={`${v.deviceType}-${v.id}-${v.name}`}>
+              <td>{v.name}</td>
+              <td>{v.version}</td>
+            </tr>
+          ))}
+        </tbody>
+      </table>
+      <h2>Usage report{s.usage ? ` (team ${s.usage.teamNumber})` : ''}</h2>
+      <table className="usage" data-testid="usage">
+        <thead>
+          <tr>
+            <th>resource</th>
+            <th>instance</th>
+            <th>context</th>
+            <th>what it means</th>
+          </tr>
+        </thead>
+        <tbody>
+          {usageRows(s.usage?.entries ?? []).map((r, i) => (
+            <tr key={`${r.code}-${i}`}>
+              <td>{r.resource}</td>
+              <td>{r.instance}</td>
+              <td>{r.context}</td>
+              <td>{r.meaning}</td>
+            </tr>
+          ))}
+        </tbody>
+      </table>
+      <h2>Faults</h2>
+      <p>
+        Disable: comms {s.faults?.disable?.comms ?? '-'}, 12 V{' '}
+        {s.faults?.disable?.twelveVolt ?? '-'}; rails: 6 V {s.faults?.rail?.sixVolt ?? '-'}, 5 V{' '}
+        {s.faults?.rail?.fiveVolt ?? '-'}, 3.3 V {s.faults?.rail?.threeThreeVolt ?? '-'}
+      </p>
+      <h2>CAN</h2>
+      <p>
+        Utilization {s.can[0] ?? '-'} %, bus-off {s.can[1] ?? '-'}, TX full {s.can[2] ?? '-'}
+      </p>
+    </section>
+  );
+}

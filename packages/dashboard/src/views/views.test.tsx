@@ -1,0 +1,215 @@
+// @vitest-environment happy-dom
+// Component tests: the console's filters and search, the usage-report table, channel detection,
+// and importing the real .dslog/.dsevents files into the same store the live views read.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { act } from 'react';
+import { createRoot, type Root } from 'react-dom/client';
+import { afterEach, describe, expect, it } from 'vitest';
+import { StoreContext } from '../react/use-store.js';
+import { highlight, matchesFilter, parseFilter } from '../store/console-filter.js';
+import { Store } from '../store/store.js';
+import { Console } from './console/Console.js';
+import { importLogFiles } from './logs/import-logs.js';
+import {
+  breakerTrips,
+  detectChannels,
+  loadChannelNames,
+  saveChannelNames,
+} from './power/channels.js';
+import { Power } from './power/Power.js';
+import { Robot } from './robot/Robot.js';
+import { usageRows } from './robot/usage-rows.js';
+
+(globalThis as { IS_REACT_ACT_ENVIRONMENT?: boolean }).IS_REACT_ACT_ENVIRONMENT = true;
+const logs = join(import.meta.dirname, '../../../../../shared/fixtures/real-logs');
+const file = (name: string) => ({ name, bytes: new Uint8Array(readFileSync(join(logs, name))) });
+
+let root: Root | null = null;
+let host: HTMLElement | null = null;
+afterEach(() => {
+  act(() => root?.unmount());
+  host?.remove();
+});
+function render(store: Store, node: React.ReactNode): HTMLElement {
+  host = document.createElement('div');
+  document.body.append(host);
+  root = createRoot(host);
+  act(() => root?.render(<StoreContext.Provider value={store}>{node}</StoreContext.Provider>));
+  return host;
+}
+function type(input: HTMLInputElement, value: string) {
+  const setter = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, 'value')?.set;
+  act(() => {
+    setter?.call(input, value);
+    input.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+}
+let n = 0;
+const line = (level: 'stdout' | 'warning' | 'error', message: string) => ({
+  kind: 'console' as const,
+  source: 't',
+  level,
+  sequence: ++n,
+  timestamp: n / 10,
+  message,
+  n,
+  t: 1000 + n,
+});
+
+describe('console filters', () => {
+  it('includes words, excludes !words, case-insensitive', () => {
+    const f = parseFilter('Shooter !overrun');
+    expect(f).toEqual({ include: ['shooter'], exclude: ['overrun'] });
+    expect(matchesFilter('shooter spun up', f)).toBe(true);
+    expect(matchesFilter('SHOOTER loop overrun', f)).toBe(false);
+    expect(matchesFilter('intake', f)).toBe(false);
+    expect(highlight('Loop time overrun, loop', 'loop')).toEqual([
+      ['Loop', true],
+      [' time overrun, ', false],
+      ['loop', true],
+    ]);
+  });
+
+  it('renders only the visible rows of 100,000 lines, and filters them', () => {
+    const store = new Store(10);
+    const events = Array.from({ length: 100_000 }, (_, i) =>
+      line(
+        i % 10 === 0 ? 'warning' : 'stdout',
+        i % 10 === 0 ? `Loop time overrun ${i}` : `tick ${i}`,
+      ),
+    );
+    store.applyEvents(events);
+    const el = render(store, <Console />);
+    expect(el.querySelector('[data-testid=console-count]')?.textContent).toBe('100000 lines');
+    expect(el.querySelectorAll('.line').length).toBeLessThan(40);
+    type(el.querySelector('input[aria-label=filter]') as HTMLInputElement, 'overrun !99990');
+    expect(el.querySelector('[data-testid=console-count]')?.textContent).toBe('9999 lines');
+    type(el.querySelector('input[aria-label=search]') as HTMLInputElement, 'overrun');
+    expect(el.querySelectorAll('.line mark').length).toBeGreaterThan(0);
+    expect([...el.querySelectorAll('.line')].every((r) => r.classList.contains('warning'))).toBe(
+      true,
+    );
+  });
+});
+
+describe('usage report table', () => {
+  it("turns the spec's entries into resource, instance, context and meaning", () => {
+    const rows = usageRows([
+      { code: 'C', resource: 'Language', instance: 3, label: 'Java' },
+      { code: 'f', resource: 'RobotDrive', instance: 2, context: 1, label: 'ArcadeStandard' },
+      { code: '>A', resource: 'CANTalonSRX', instance: 31 },
+    ]);
+    expect(rows).toEqual([
+      {
+        code: 'C',
+        resource: 'Language',
+        instance: 'Language type 3',
+        context: '',
+        meaning: 'Java',
+      },
+      {
+        code: 'f',
+        resource: 'RobotDrive',
+        instance: 'Motor count 2',
+        context: 'Drive type 1',
+        meaning: 'ArcadeStandard',
+      },
+      {
+        code: '>A',
+        resource: 'CANTalonSRX',
+        instance: 'Device ID + 1 31',
+        context: '',
+        meaning: 'CANTalonSRX in use',
+      },
+    ]);
+    const store = new Store(10);
+    store.applyEvents([
+      {
+        kind: 'usageReport',
+        source: 't',
+        teamNumber: 6443,
+        entries: [{ code: 'W', resource: 'Framework', instance: 1, label: 'Iterative' }],
+        n: 1,
+        t: 1,
+      },
+    ]);
+    const el = render(store, <Robot />);
+    expect(el.querySelector('[data-testid=usage] tbody')?.textContent).toBe(
+      'FrameworkFramework type 1Iterative',
+    );
+  });
+});
+
+describe('power channels', () => {
+  it('detects 16 or 24 channels from the data and keeps names', () => {
+    expect(detectChannels([new Array(16).fill(0)])).toBe(16);
+    expect(detectChannels([new Array(16).fill(0), new Array(24).fill(0)])).toBe(24);
+    const mem = new Map<string, string>();
+    const storage = {
+      getItem: (k: string) => mem.get(k) ?? null,
+      setItem: (k: string, v: string) => void mem.set(k, v),
+    };
+    saveChannelNames(['left drive', '', 'shooter'], storage);
+    expect(loadChannelNames(storage)).toEqual(['left drive', '', 'shooter']);
+    expect(breakerTrips([10, 45, 0.1, 0.1, 42, 0], 40)).toBe(2);
+  });
+
+  it('shows 24 bars for a REV PDH log (Sun) and 16 for a CTRE one (Fri)', () => {
+    for (const [day, channels] of [
+      ['2022_02_27 15_17_59 Sun', 24],
+      ['2022_02_25 21_25_39 Fri', 16],
+    ] as const) {
+      const store = new Store(600);
+      store.loadReplay(importLogFiles([file(`${day}.dslog`)]).events);
+      const el = render(store, <Power />);
+      expect(el.querySelectorAll('.channel')).toHaveLength(channels);
+      act(() => root?.unmount());
+      host?.remove();
+      root = null;
+    }
+  });
+});
+
+describe('log import', () => {
+  it('imports the real Fri pair: every entry a sample, its console records, in the live store', () => {
+    const log = importLogFiles([
+      file('2022_02_25 21_25_39 Fri.dslog'),
+      file('2022_02_25 21_25_39 Fri.dsevents'),
+    ]);
+    expect(log).toMatchObject({
+      name: '2022_02_25 21_25_39 Fri',
+      start: '2022-02-26T02:25:39.855001Z',
+      entries: 12738,
+      problems: [],
+    });
+    const store = new Store(600);
+    store.loadReplay(log.events);
+    expect(store.state.connection).toBe('replay');
+    expect(store.link.length).toBe(12738);
+    const [time, battery] = store.link.window(Number.POSITIVE_INFINITY);
+    expect(battery[0]).toBe(12.0859375);
+    expect(time[1] - time[0]).toBeCloseTo(0.02, 6);
+    expect(store.state.channels).toBe(16);
+    expect(store.console.some((c) => c.message.includes('Robot program starting'))).toBe(true);
+    // Long windows are decimated to min/max pairs: a spike survives.
+    const [t2, b2] = store.link.window(Number.POSITIVE_INFINITY, 1000);
+    expect(t2.length).toBe(1000);
+    expect(Math.min(...b2)).toBe(Math.min(...battery.filter((v) => !Number.isNaN(v))));
+  });
+
+  it('imports every real .dslog, including the Mon file with no robot and the Sat type change', () => {
+    for (const day of [
+      '2022_02_27 15_17_59 Sun',
+      '2022_02_28 21_49_43 Mon',
+      '2022_03_19 12_55_56 Sat',
+    ]) {
+      const log = importLogFiles([file(`${day}.dslog`)]);
+      expect(log.problems).toEqual([]);
+      expect(log.events.filter((e) => e.kind === 'sample')).toHaveLength(log.entries);
+    }
+    expect(() => importLogFiles([file('2022_02_25 21_25_39 Fri.dsevents')])).toThrow(
+      /drop a .dslog/,
+    );
+  });
+});

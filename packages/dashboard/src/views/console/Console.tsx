@@ -22,7 +22,7 @@ export function formatLine(e: ConsoleEntry): string {
 
 export function Console() {
   const store = useStoreObject();
-  const count = useStore((s) => s.consoleCount + s.version * 0);
+  const count = useStore((s) => s.consoleCount);
   const [filterText, setFilterText] = useState('');
   const [search, setSearch] = useState('');
   const [levels, setLevels] = useState({ stdout: true, warning: true, error: true, message: true });
@@ -33,7 +33,7 @@ export function Console() {
   const list = useRef<HTMLDivElement>(null);
   const filter = useMemo(() => parseFilter(filterText), [filterText]);
   const lines = useMemo(() => {
-    const upTo = paused ?? store.console.length;
+    const upTo = paused ?? count;
     return store.console
       .slice(0, upTo)
       .filter((e) => levels[e.level] && matchesFilter(`${e.message} ${e.location ?? ''}`, filter));
@@ -109,13 +109,12 @@ export function Console() {
       >
         <div style={{ height: lines.length * ROW_PX }}>
           {lines.slice(first, last).map((e, i) => (
-            <div
+            <button
+              type="button"
               key={e.n}
               className={`line ${e.level}`}
               style={{ position: 'absolute', top: (first + i) * ROW_PX, height: ROW_PX }}
               onClick={() => setOpen(e)}
-              onKeyDown={() => setOpen(e)}
-              role="row"
             >
               {highlight(formatLine(e), search).map(([piece, hit], k) =>
                 hit ? (
@@ -124,7 +123,7 @@ export function Console() {
                   <span key={`${e.n}-${k}`}>{piece}</span>
                 ),
               )}
-            </div>
+            </button>
           ))}
         </div>
       </div>

@@ -245,8 +245,9 @@ export class FmsSource implements Source {
     for (const s of this.stations.values()) {
       if (!s.address) continue;
       const c = phaseControl[this.phase];
+      this.sequence = (this.sequence + 1) & 0xffff;
       const packet: FmsToDs = {
-        sequence: (this.sequence = (this.sequence + 1) & 0xffff),
+        sequence: this.sequence,
         commVersion: 0,
         control: {
           estop: this.estops.has(s.station),

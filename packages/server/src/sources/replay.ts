@@ -90,6 +90,6 @@ export function logToEvents(log: Dslog, events: Dsevents | null = null): HubEven
   }
   // Stable by time: records interleave with entries.
   stamped.sort((a, b) => a.t - b.t);
-  stamped.forEach(({ t, body }, k) => out.push({ ...body, n: k + 1, t } as HubEvent));
+  for (const [k, { t, body }] of stamped.entries()) out.push({ ...body, n: k + 1, t } as HubEvent);
   return out;
 }

@@ -116,13 +116,7 @@ export function Console() {
               style={{ position: 'absolute', top: (first + i) * ROW_PX, height: ROW_PX }}
               onClick={() => setOpen(e)}
             >
-              {highlight(formatLine(e), search).map(([piece, hit], k) =>
-                hit ? (
-                  <mark key={`${e.n}-${k}`}>{piece}</mark>
-                ) : (
-                  <span key={`${e.n}-${k}`}>{piece}</span>
-                ),
-              )}
+              <Highlighted text={formatLine(e)} term={search} />
             </button>
           ))}
         </div>
@@ -140,5 +134,19 @@ export function Console() {
         </div>
       )}
     </section>
+  );
+}
+
+/** Search matches marked; keys are the pieces' offsets in the text. */
+function Highlighted({ text, term }: { text: string; term: string }) {
+  let at = 0;
+  return (
+    <>
+      {highlight(text, term).map(([piece, hit]) => {
+        const key = at;
+        at += piece.length;
+        return hit ? <mark key={key}>{piece}</mark> : <span key={key}>{piece}</span>;
+      })}
+    </>
   );
 }

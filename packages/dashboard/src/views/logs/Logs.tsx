@@ -27,11 +27,10 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
     setStatus(label);
     onOpened();
   };
-  const onDrop = async (e: React.DragEvent) => {
-    e.preventDefault();
+  const openFiles = async (list: FileList | null) => {
     try {
       const files = await Promise.all(
-        [...e.dataTransfer.files].map(async (f) => ({
+        [...(list ?? [])].map(async (f) => ({
           name: f.name,
           bytes: new Uint8Array(await f.arrayBuffer()),
         })),
@@ -56,14 +55,24 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
   };
   return (
     <section className="logs">
-      <div
+      <label
         className="dropzone"
         data-testid="dropzone"
         onDragOver={(e) => e.preventDefault()}
-        onDrop={onDrop}
+        onDrop={(e) => {
+          e.preventDefault();
+          void openFiles(e.dataTransfer.files);
+        }}
       >
-        Drop a .dslog and its .dsevents here
-      </div>
+        Drop a .dslog and its .dsevents here, or pick them:{' '}
+        <input
+          type="file"
+          multiple
+          accept=".dslog,.dsevents"
+          data-testid="log-files"
+          onChange={(e) => void openFiles(e.target.files)}
+        />
+      </label>
       <p data-testid="log-status">{status}</p>
       <button type="button" onClick={exportCsv}>
         export CSV

@@ -33,6 +33,7 @@ export function Power() {
       </h2>
       <div className="channels">
         {Array.from({ length: count }, (_, i) => (
+          // biome-ignore lint/suspicious/noArrayIndexKey: the index is the channel number, its identity
           <div className="channel" key={`ch${i}`}>
             <input
               aria-label={`channel ${i} name`}

@@ -35,6 +35,7 @@ export function Robot() {
         </thead>
         <tbody>
           {usageRows(s.usage?.entries ?? []).map((r, i) => (
+            // biome-ignore lint/suspicious/noArrayIndexKey: entries may repeat; their place in the report is their identity
             <tr key={`${r.code}-${i}`}>
               <td>{r.resource}</td>
               <td>{r.instance}</td>

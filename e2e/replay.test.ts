@@ -80,7 +80,7 @@ describe('replay', () => {
     for (let i = 0; i < 1500; i++) {
       udp.send(control[i].payload, b.control as number, '127.0.0.1');
       udp.send(replies[i].payload, b.status as number, '127.0.0.1');
-      if (i % 50 === 49) await sleep(2);
+      if (i % 10 === 9) await sleep(2);
     }
     // The DS -> roboRIO TCP stream (descriptors, match info, game data, keepalives) on 1741.
     const stream = capture.tcp.find((s) => s.dstPort === 1740 && s.data.length > 100) as {

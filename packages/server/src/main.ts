@@ -100,6 +100,7 @@ export async function main(argv: string[]): Promise<number> {
   }
   const address = app.server.address();
   const httpPort = typeof address === 'object' && address ? address.port : port;
+  allowedOrigins?.add(`http://127.0.0.1:${httpPort}`).add(`http://localhost:${httpPort}`);
   console.log(`frc-dashboard: http://${host}:${httpPort} (WebSocket /ws)`);
   const b = dsPorts.bound;
   console.log(

@@ -17,6 +17,7 @@ export function connect(store: Store, url = defaultUrl()): () => void {
       store.setConnection('open');
     };
     socket.onmessage = (event) => {
+      if (store.replaying) return; // a log is open: live data waits until the user goes back
       const parsed = serverMessageSchema.safeParse(JSON.parse(String(event.data)));
       if (!parsed.success) {
         console.warn(

@@ -98,8 +98,15 @@ export class Store {
 
   getState = (): StoreState => this.state;
 
+  /** The live connection's state; ignored while a log is open (replay owns the views then). */
   setConnection(connection: StoreState['connection']): void {
+    if (this.replaying) return;
     this.update({ connection });
+  }
+
+  /** True once a log was opened: live messages no longer reach the views. */
+  get replaying(): boolean {
+    return this.state.connection === 'replay';
   }
 
   /** Starts over from a snapshot (a new connection, or a client that fell behind). */

@@ -28,9 +28,9 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     events: hub.lastEventNumber,
   }));
 
-  app.get('/api/logs', async (_request, reply) => {
-    if (!options.logsDir)
-      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
+  app.get('/api/logs', async () => {
+    // No folder is an empty list, not an error: the dashboard's Logs view says how to set one.
+    if (!options.logsDir) return { folder: null, logs: [] };
     const names = (await readdir(options.logsDir)).filter((n) => n.endsWith('.dslog')).sort();
     const logs = [];
     for (const name of names) {
@@ -53,7 +53,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
         logs.push({ name: base, error: (error as Error).message });
       }
     }
-    return { logs };
+    return { folder: options.logsDir, logs };
   });
 
   // The same events the live stream carries, for a log pair of the folder (by its base name).

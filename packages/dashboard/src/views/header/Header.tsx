@@ -46,6 +46,11 @@ export function Header() {
       )}
       {remaining !== undefined && <span className="remaining">{remaining} s</span>}
       <span className={`connection ${s.connection}`}>{s.connection}</span>
+      {s.connection === 'replay' && (
+        <button type="button" onClick={() => location.reload()}>
+          back to live
+        </button>
+      )}
     </header>
   );
 }

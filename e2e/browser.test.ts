@@ -1,0 +1,268 @@
+// The dashboard in a real browser: Debian's Chromium, headless, driven over the DevTools protocol
+// (no Playwright, no downloaded browser), against frc-dashboard --demo. The page loads without
+// console errors, shows the robot's battery and mode, the console shows its stdout, a dropped
+// .dslog renders its charts; a screenshot of each view goes to e2e/artifacts/.
+import { type ChildProcess, spawn } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { readDslog } from '@frc-sim/proto';
+import { afterAll, describe, expect, it } from 'vitest';
+import WebSocket from 'ws';
+import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
+import { sleep, waitFor } from './support.js';
+
+const root = join(import.meta.dirname, '..');
+const chromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) => existsSync(p));
+const artifacts = join(root, 'e2e', 'artifacts');
+const children: ChildProcess[] = [];
+const dirs: string[] = [];
+afterAll(async () => {
+  // Chromium's helpers are in its process group: kill the group, then remove its profile.
+  for (const c of children) {
+    try {
+      process.kill(-(c.pid as number), 'SIGKILL');
+    } catch {
+      c.kill('SIGKILL');
+    }
+  }
+  await Promise.all(
+    children.map((c) =>
+      c.exitCode === null && c.signalCode === null ? new Promise((r) => c.once('exit', r)) : null,
+    ),
+  );
+  await sleep(300);
+  for (const d of dirs) rmSync(d, { recursive: true, force: true, maxRetries: 5, retryDelay: 200 });
+});
+
+/** A minimal DevTools protocol client: commands by id, events by name. */
+class Cdp {
+  private id = 0;
+  private readonly pending = new Map<
+    number,
+    (v: { result?: unknown; error?: { message: string } }) => void
+  >();
+  readonly events: { method: string; params: Record<string, unknown> }[] = [];
+  constructor(private readonly ws: WebSocket) {
+    ws.on('message', (data) => {
+      const m = JSON.parse(String(data));
+      if (m.id !== undefined) this.pending.get(m.id)?.(m);
+      else this.events.push(m);
+    });
+  }
+  static async open(url: string): Promise<Cdp> {
+    const ws = new WebSocket(url);
+    await new Promise<void>((r, j) => {
+      ws.once('open', () => r());
+      ws.once('error', j);
+    });
+    return new Cdp(ws);
+  }
+  send<T = Record<string, unknown>>(
+    method: string,
+    params: Record<string, unknown> = {},
+  ): Promise<T> {
+    const id = ++this.id;
+    this.ws.send(JSON.stringify({ id, method, params }));
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, (m) =>
+        m.error ? reject(new Error(`${method}: ${m.error.message}`)) : resolve(m.result as T),
+      );
+    });
+  }
+  async evaluate<T>(expression: string): Promise<T> {
+    const r = await this.send<{ result: { value: T } }>('Runtime.evaluate', {
+      expression,
+      returnByValue: true,
+      awaitPromise: true,
+    });
+    return r.result.value;
+  }
+  close(): void {
+    this.ws.close();
+  }
+}
+
+async function startDashboard(): Promise<{ url: string }> {
+  const bin = join(root, 'packages', 'server', 'dist', 'main.js');
+  const child = spawn(
+    process.execPath,
+    [
+      bin,
+      '--demo',
+      '--port',
+      '0',
+      '--control-port',
+      '0',
+      '--status-port',
+      '0',
+      '--dashboard-tcp-port',
+      '0',
+      '--ds-status-port',
+      '1',
+    ],
+    { stdio: ['ignore', 'pipe', 'inherit'], detached: true },
+  );
+  children.push(child);
+  let out = '';
+  child.stdout?.on('data', (d) => {
+    out += d;
+  });
+  const port = await waitFor(
+    'frc-dashboard listening',
+    () => /127\.0\.0\.1:(\d+) \(WebSocket/.exec(out)?.[1],
+    15_000,
+  );
+  return { url: `http://127.0.0.1:${port}` };
+}
+
+async function startChromium(): Promise<Cdp> {
+  const profile = mkdtempSync(join(tmpdir(), 'frc-chromium-'));
+  dirs.push(profile);
+  const child = spawn(
+    chromium as string,
+    [
+      '--headless',
+      '--no-sandbox',
+      '--disable-gpu',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+      '--disable-quic',
+      '--no-first-run',
+      `--user-data-dir=${profile}`,
+      '--remote-debugging-port=0',
+      '--window-size=1280,900',
+      'about:blank',
+    ],
+    { stdio: 'ignore', detached: true },
+  );
+  children.push(child);
+  const active = join(profile, 'DevToolsActivePort');
+  const [port] = await waitFor(
+    'DevToolsActivePort',
+    () => existsSync(active) && readFileSync(active, 'utf8').split('\n').filter(Boolean),
+    20_000,
+  );
+  const list = (await (await fetch(`http://127.0.0.1:${port}/json/list`)).json()) as {
+    type: string;
+    webSocketDebuggerUrl: string;
+  }[];
+  const page = list.find((t) => t.type === 'page') as { webSocketDebuggerUrl: string };
+  return Cdp.open(page.webSocketDebuggerUrl);
+}
+
+describe('dashboard in headless Chromium', () => {
+  it('shows live battery and mode, the robot console, a dropped .dslog; no console errors; screenshots', async () => {
+    expect(
+      chromium,
+      'Chromium is missing: apt-get install -y chromium chromium-driver (.ci/run does)',
+    ).toBeDefined();
+    const { url } = await startDashboard();
+    const cdp = await startChromium();
+    await cdp.send('Runtime.enable');
+    await cdp.send('Log.enable');
+    await cdp.send('Page.enable');
+    await cdp.send('DOM.enable');
+    await cdp.send('Page.navigate', { url });
+    mkdirSync(artifacts, { recursive: true });
+    const shot = async (name: string) => {
+      await sleep(400);
+      const { data } = await cdp.send<{ data: string }>('Page.captureScreenshot', {
+        format: 'png',
+      });
+      writeFileSync(join(artifacts, `${name}.png`), Buffer.from(data, 'base64'));
+    };
+    const text = (selector: string) =>
+      cdp.evaluate<string | null>(
+        `document.querySelector(${JSON.stringify(selector)})?.textContent ?? null`,
+      );
+    const clickView = (name: string) =>
+      cdp.evaluate(
+        `[...document.querySelectorAll('nav button')].find((b) => b.textContent === ${JSON.stringify(name)}).click()`,
+      );
+
+    // Live battery and mode, as the robot reports them (the server's latest sample).
+    let shown = '';
+    const deadline = Date.now() + 20_000;
+    while (Date.now() < deadline) {
+      shown = (await text('[data-testid=battery]')) ?? '';
+      if (/^\d+\.\d\d V$/.test(shown)) break;
+      await sleep(200);
+    }
+    expect(shown).toMatch(/^\d+\.\d\d V$/);
+    const health = (await (await fetch(`${url}/api/health`)).json()) as { events: number };
+    expect(health.events).toBeGreaterThan(10);
+    const serverState = await new Promise<{ battery: number; mode: string; enabled: boolean }>(
+      (resolve) => {
+        const ws = new WebSocket(`${url.replace('http', 'ws')}/ws`);
+        ws.once('message', (data) => {
+          const snap = JSON.parse(String(data));
+          resolve(snap.latest.sample);
+          ws.close();
+        });
+      },
+    );
+    expect(Math.abs(Number.parseFloat(shown) - serverState.battery)).toBeLessThan(1.5);
+    const mode = (await text('[data-testid=mode]')) ?? '';
+    expect(mode).toMatch(/^(teleop|autonomous) (enabled|disabled)$/);
+    await shot('overview');
+
+    // The console shows the robot's stdout.
+    await clickView('console');
+    let consoleText = '';
+    for (let i = 0; i < 50 && !consoleText.includes('Robot program starting'); i++) {
+      consoleText = (await text('.lines')) ?? '';
+      await sleep(200);
+    }
+    expect(consoleText).toContain('Robot program starting');
+    await shot('console');
+    for (const view of ['power', 'robot', 'field']) {
+      await clickView(view);
+      await shot(view);
+    }
+
+    // A dropped (picked) .dslog + .dsevents renders its charts.
+    await clickView('logs');
+    await sleep(300);
+    const { root: doc } = await cdp.send<{ root: { nodeId: number } }>('DOM.getDocument');
+    const { nodeId } = await cdp.send<{ nodeId: number }>('DOM.querySelector', {
+      nodeId: doc.nodeId,
+      selector: '[data-testid=log-files]',
+    });
+    await cdp.send('DOM.setFileInputFiles', {
+      nodeId,
+      files: [
+        join(realLogs, '2022_02_25 21_25_39 Fri.dslog'),
+        join(realLogs, '2022_02_25 21_25_39 Fri.dsevents'),
+      ],
+    });
+    let replay = '';
+    for (let i = 0; i < 50 && replay !== 'replay'; i++) {
+      replay = (await text('.connection')) ?? '';
+      await sleep(200);
+    }
+    expect(replay).toBe('replay');
+    // The views now show the log, not the live robot: the header's battery is the log's last one.
+    const fri = readDslog(
+      new Uint8Array(readFileSync(join(realLogs, '2022_02_25 21_25_39 Fri.dslog'))),
+    );
+    const lastBattery = [...fri.battery].filter((v) => !Number.isNaN(v)).at(-1) as number;
+    await sleep(1500);
+    expect(await text('[data-testid=battery]')).toBe(`${lastBattery.toFixed(2)} V`);
+    const canvases = await cdp.evaluate<number>(
+      "document.querySelectorAll('.chart canvas').length",
+    );
+    expect(canvases).toBeGreaterThanOrEqual(5);
+    await shot('logs-replay');
+
+    const errors = cdp.events.filter(
+      (e) =>
+        e.method === 'Runtime.exceptionThrown' ||
+        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error') ||
+        (e.method === 'Log.entryAdded' && (e.params.entry as { level: string }).level === 'error'),
+    );
+    expect(errors.map((e) => JSON.stringify(e.params).slice(0, 300))).toEqual([]);
+    cdp.close();
+  }, 90_000);
+});

@@ -1,5 +1,6 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
 import { runCodecBench } from './codec.js';
+import { runDashboardBench } from './dashboard.js';
 import { runDsSimBench } from './ds-sim.js';
 import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
@@ -13,6 +14,7 @@ const benches: Record<string, () => void | Promise<void>> = {
   'rio-sim': runRioSimBench,
   'ds-sim': runDsSimBench,
   server: runServerBench,
+  dashboard: runDashboardBench,
 };
 
 const filter = process.argv[2] ?? '';

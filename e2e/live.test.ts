@@ -1,6 +1,7 @@
 // The live story: rio-sim + ds-sim (+ its dashboard mirror) + the server on loopback; a
 // WebSocket client sees the snapshot, then the numbered stream of what the DS and robot saw.
 import { DashboardMirror } from '@frc-sim/ds-sim';
+import { decodeDsToRio, fromHex } from '@frc-sim/proto';
 import { startRobot } from '@frc-sim/rio-sim';
 import { RobotSource } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
@@ -83,6 +84,18 @@ describe('live: NI-DS-style dashboard ports', () => {
     const median = trips.sort((a, b) => a - b)[trips.length >> 1];
     expect(Math.abs(median - ds.state.tripMs)).toBeLessThan(2);
     expect(server.hub.metrics.source('ds-ports').decodeErrors).toBe(0);
+    // The DS's joysticks, from its control copies, and the last raw packets for the Packets view.
+    const sticks = events.find((e) => e.kind === 'joysticks' && e.sticks.length === 1);
+    expect(sticks).toMatchObject({ sticks: [{ axes: [0, -128, 0, 0, 0, 0], povs: [-1] }] });
+    const packets = (await (await fetch(`${server.http}/api/packets`)).json()) as Record<
+      string,
+      { control: { hex: string; decoded: { sequence: number } }[]; reply: { hex: string }[] }
+    >;
+    const recent = packets['ds-ports'];
+    expect(recent.control.length).toBe(100);
+    expect(recent.reply.length).toBe(100);
+    const newest = recent.control.at(-1)!;
+    expect(decodeDsToRio(fromHex(newest.hex)).sequence).toBe(newest.decoded.sequence);
   });
 });
 

@@ -5,10 +5,11 @@ import { Field } from './views/field/Field.js';
 import { Header } from './views/header/Header.js';
 import { Logs } from './views/logs/Logs.js';
 import { Overview } from './views/overview/Overview.js';
+import { Packets } from './views/packets/Packets.js';
 import { Power } from './views/power/Power.js';
 import { Robot } from './views/robot/Robot.js';
 
-export const views = ['overview', 'power', 'console', 'robot', 'logs', 'field'] as const;
+export const views = ['overview', 'power', 'console', 'robot', 'logs', 'field', 'packets'] as const;
 type View = (typeof views)[number];
 
 export function App() {
@@ -65,6 +66,7 @@ export function App() {
         {view === 'robot' && <Robot />}
         {view === 'logs' && <Logs onOpened={() => setView('overview')} />}
         {view === 'field' && <Field />}
+        {view === 'packets' && <Packets />}
       </main>
     </div>
   );

@@ -11,7 +11,7 @@ import type { FmsSource } from './sources/fms.js';
 
 export interface AppOptions {
   hub: Hub;
-  sources: () => { name: string }[];
+  sources: () => { name: string; observer?: { recent: unknown } }[];
   logsDir?: string | null;
   dashboardDir?: string;
   allowedOrigins: Set<string> | null;

@@ -41,9 +41,18 @@ export class Series {
    * Rows whose time is within `seconds` of the newest (all rows for Infinity), as uPlot data.
    * With `maxPoints`, long windows are decimated to min/max pairs per bucket, so a spike survives.
    */
-  window(seconds: number, maxPoints = Number.POSITIVE_INFINITY): [Float64Array, ...Float64Array[]] {
-    const n = this.length;
+  window(
+    seconds: number,
+    maxPoints = Number.POSITIVE_INFINITY,
+    endOffsetSeconds = 0,
+  ): [Float64Array, ...Float64Array[]] {
+    let n = this.length;
     if (n === 0) return [new Float64Array(0), ...this.columns.map(() => new Float64Array(0))];
+    // Panned back: the window ends endOffsetSeconds before the newest row.
+    if (endOffsetSeconds > 0) {
+      const end = this.time[(this.start + n - 1) % this.capacity] - endOffsetSeconds;
+      while (n > 1 && this.time[(this.start + n - 1) % this.capacity] > end) n--;
+    }
     const last = this.time[(this.start + n - 1) % this.capacity];
     let first = 0;
     if (Number.isFinite(seconds)) {

@@ -35,6 +35,7 @@ export interface StoreState {
   match: Latest<'match'>;
   dsStatus: Latest<'dsStatus'>;
   field: Latest<'field'>;
+  joysticks: Latest<'joysticks'>;
   /** Mode changes, for the bands behind the charts: [time ms, 'disabled' | 'autonomous' | 'teleop' | 'test']. */
   modeBands: [number, string][];
   /** Times of brownout starts, for markers. */
@@ -85,6 +86,7 @@ export class Store {
       match: null,
       dsStatus: null,
       field: null,
+      joysticks: null,
       modeBands: [],
       brownouts: [],
       consoleCount: 0,
@@ -192,6 +194,7 @@ export class Store {
         case 'match':
         case 'dsStatus':
         case 'field':
+        case 'joysticks':
           (changes as Record<string, unknown>)[e.kind] = e;
           break;
         case 'source':

@@ -12,7 +12,7 @@ import { Store } from '../store/store.js';
 import { Console } from './console/Console.js';
 import { importLogFiles } from './logs/import-logs.js';
 import {
-  breakerTrips,
+  breakerTripTimes,
   detectChannels,
   loadChannelNames,
   saveChannelNames,
@@ -152,7 +152,7 @@ describe('power channels', () => {
     };
     saveChannelNames(['left drive', '', 'shooter'], storage);
     expect(loadChannelNames(storage)).toEqual(['left drive', '', 'shooter']);
-    expect(breakerTrips([10, 45, 0.1, 0.1, 42, 0], 40)).toBe(2);
+    expect(breakerTripTimes([0, 1, 2, 3, 4, 5], [10, 45, 0.1, 0.1, 42, 0], 40)).toEqual([2, 5]);
   });
 
   it('shows 24 bars for a REV PDH log (Sun) and 16 for a CTRE one (Fri)', () => {

@@ -8,7 +8,7 @@ import { logToEvents } from '../sources/replay.js';
 
 export interface ApiOptions {
   hub: Hub;
-  sources: () => { name: string }[];
+  sources: () => { name: string; observer?: { recent: unknown } }[];
   logsDir: string | null;
   startedAt: number;
 }
@@ -21,6 +21,16 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     sources: options.sources().map((s) => s.name),
     events: hub.lastEventNumber,
   }));
+
+  // The last 100 control packets and replies of each DS-traffic source, hex and decoded.
+  app.get('/api/packets', async () =>
+    Object.fromEntries(
+      options
+        .sources()
+        .filter((s) => s.observer)
+        .map((s) => [s.name, s.observer?.recent]),
+    ),
+  );
 
   app.get('/api/metrics', async () => ({
     sources: hub.metrics.toJSON(),

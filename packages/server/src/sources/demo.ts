@@ -12,6 +12,10 @@ export class DemoSource implements Source {
   readonly name = 'demo';
   private robot: Robot | null = null;
   private driver: RobotSource | null = null;
+
+  get observer() {
+    return this.driver?.observer;
+  }
   private timer: NodeJS.Timeout | null = null;
 
   async start(hub: Hub): Promise<void> {

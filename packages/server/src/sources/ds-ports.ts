@@ -23,6 +23,7 @@ export interface DsPortsOptions {
 const NAME = 'ds-ports';
 
 export class DsPortsSource implements Source {
+  observer: LinkObserver | undefined;
   readonly name = NAME;
   readonly bound: { control: number | null; status: number | null; tcp: number | null } = {
     control: null,
@@ -50,6 +51,7 @@ export class DsPortsSource implements Source {
   async start(hub: Hub): Promise<void> {
     hub.metrics.source(NAME); // counters exist from the start, even at zero
     const observer = new LinkObserver(hub, NAME);
+    this.observer = observer;
     const { host } = this.options;
     const control = await this.bindUdp(hub, this.options.controlPort, '--control-port', (b) =>
       observer.control(b),

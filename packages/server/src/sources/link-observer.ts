@@ -12,10 +12,24 @@ import {
   type RailFaultsFrame,
   type RioToDs,
   type RioToDsFrame,
+  toHex,
 } from '@frc-sim/proto';
 import type { Hub } from '../hub/hub.js';
 
 const COMMS_TIMEOUT_MS = 500;
+const RECENT_PACKETS = 100;
+
+export interface RecentPacket {
+  t: number;
+  hex: string;
+  decoded: unknown;
+}
+
+/** Keeps the last RECENT_PACKETS of a stream. */
+function remember(list: RecentPacket[], bytes: Uint8Array, decoded: unknown): void {
+  list.push({ t: Date.now(), hex: toHex(bytes), decoded });
+  if (list.length > RECENT_PACKETS) list.shift();
+}
 
 export class LinkObserver {
   private readonly metrics = new LinkMetrics();
@@ -25,6 +39,9 @@ export class LinkObserver {
   private disable: { comms: number; twelveVolt: number } | null = null;
   private rail: { sixVolt: number; fiveVolt: number; threeThreeVolt: number } | null = null;
   private comms = false;
+  private joysticksKey = '';
+  /** The last packets of each stream, raw and decoded, for the Packets view (GET /api/packets). */
+  readonly recent: { control: RecentPacket[]; reply: RecentPacket[] } = { control: [], reply: [] };
 
   constructor(
     private readonly hub: Hub,
@@ -61,6 +78,7 @@ export class LinkObserver {
       );
       return;
     }
+    remember(this.recent.reply, bytes, reply);
     const now = performance.now();
     const trip = this.metrics.onReply(reply.sequence, now);
     this.lastReplyMs = now;

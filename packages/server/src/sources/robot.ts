@@ -6,6 +6,7 @@ import { LinkObserver } from './link-observer.js';
 import type { Source } from './source.js';
 
 export class RobotSource implements Source {
+  observer: LinkObserver | undefined;
   readonly name: string;
   readonly ds: DriverStation;
   private timer: NodeJS.Timeout | null = null;
@@ -17,6 +18,7 @@ export class RobotSource implements Source {
 
   async start(hub: Hub): Promise<void> {
     const observer = new LinkObserver(hub, this.name);
+    this.observer = observer;
     this.ds.on('sent', (bytes) => observer.control(bytes));
     this.ds.on('reply', (_reply, bytes) => observer.reply(bytes));
     this.ds.on('frame', (frame) => observer.robotFrame(frame));

@@ -100,6 +100,19 @@ export const sourceSchema = z.object({
   detail: z.string(),
 });
 
+/** The DS's joysticks as its control packets carry them (one per slot, in slot order). */
+export const joysticksSchema = z.object({
+  kind: z.literal('joysticks'),
+  source: z.string(),
+  sticks: z.array(
+    z.object({
+      axes: z.array(z.number()),
+      buttons: z.array(z.boolean()),
+      povs: z.array(z.number()),
+    }),
+  ),
+});
+
 /** One alliance station as the field sees it. */
 export const stationSchema = z.object({
   station: z.string(),
@@ -137,6 +150,7 @@ export const eventBodySchema = z.discriminatedUnion('kind', [
   dsStatusSchema,
   sourceSchema,
   fieldSchema,
+  joysticksSchema,
 ]);
 
 /** A hub event: numbered in order, stamped with Unix ms. */

@@ -28,10 +28,13 @@ export function Overview() {
   const store = useStoreObject();
   const [win, setWin] = useState<keyof typeof windows>('1 min');
   const [follow, setFollow] = useState(true);
+  // Panning: how far back the window ends (only while not following live).
+  const [offset, setOffset] = useState(0);
   const seconds = windows[win];
+  const step = Number.isFinite(seconds) ? seconds / 2 : 0;
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
   const data = (column: number) => () => {
-    const all = store.link.window(follow ? seconds : Number.POSITIVE_INFINITY, 1000);
+    const all = store.link.window(seconds, 1000, follow ? 0 : offset);
     return [all[0], all[column]] as [Float64Array, Float64Array];
   };
   const bands = () => {
@@ -43,7 +46,15 @@ export function Overview() {
       color: bandColors[mode] ?? 'transparent',
     }));
   };
-  const markers = () => store.state.brownouts.map((t) => t / 1000);
+  // Brownouts, and in a replay the DS's error and warning events, as markers.
+  const markers = () => [
+    ...store.state.brownouts.map((t) => t / 1000),
+    ...(store.replaying
+      ? store.console
+          .filter((c) => c.level === 'error' || c.level === 'warning')
+          .map((c) => c.t / 1000)
+      : []),
+  ];
   return (
     <section className="overview">
       <div className="toolbar">
@@ -64,7 +75,7 @@ export function Overview() {
       </div>
       {charts.map((c) => (
         <TimeChart
-          key={`${c.title}-${win}-${follow}`}
+          key={`${c.title}-${win}`}
           title={c.title}
           series={[{ label: c.title, stroke: c.stroke }]}
           data={data(c.column)}

@@ -3,7 +3,10 @@
 import { useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
-import { loadChannelNames, saveChannelNames } from './channels.js';
+import { breakerTripTimes, loadChannelNames, saveChannelNames } from './channels.js';
+
+/** A trip is a channel above this falling to about zero (a 40 A breaker, the common size). */
+const BREAKER_AMPS = 40;
 
 export function Power() {
   const store = useStoreObject();

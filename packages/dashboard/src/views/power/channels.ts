@@ -23,10 +23,14 @@ export function saveChannelNames(
   storage.setItem(KEY, JSON.stringify(names));
 }
 
-/** A breaker trip: a channel's current falling from above its rating to about zero. */
-export function breakerTrips(history: readonly number[], ratingAmps: number): number {
-  let trips = 0;
-  for (let i = 1; i < history.length; i++)
-    if (history[i - 1] > ratingAmps && history[i] < 0.5) trips++;
-  return trips;
+/** Times (as given) where a channel fell from above its rating to about zero: breaker markers. */
+export function breakerTripTimes(
+  time: ArrayLike<number>,
+  amps: ArrayLike<number>,
+  ratingAmps: number,
+): number[] {
+  const out: number[] = [];
+  for (let i = 1; i < amps.length; i++)
+    if (amps[i - 1] > ratingAmps && amps[i] < 0.5) out.push(time[i]);
+  return out;
 }

@@ -1,5 +1,7 @@
 // Version info, the usage report, disable and rail fault counters, CAN metrics.
+import { u32ToIp } from '@frc-sim/proto';
 import { useStore } from '../../react/use-store.js';
+import { Joysticks } from '../joysticks/Joysticks.js';
 import { usageRows } from './usage-rows.js';
 
 export function Robot() {
@@ -51,6 +53,14 @@ export function Robot() {
         {s.faults?.disable?.twelveVolt ?? '-'}; rails: 6 V {s.faults?.rail?.sixVolt ?? '-'}, 5 V{' '}
         {s.faults?.rail?.fiveVolt ?? '-'}, 3.3 V {s.faults?.rail?.threeThreeVolt ?? '-'}
       </p>
+      <h2>Driver Station</h2>
+      <p data-testid="ds-status">
+        {s.dsStatus
+          ? `robot IP ${u32ToIp(s.dsStatus.robotIp)}, robot ${s.dsStatus.robotConnected ? 'connected' : 'not connected'}, code ${s.dsStatus.robotCode ? 'yes' : 'no'}, FMS ${s.dsStatus.fmsConnected ? 'connected' : 'no'}`
+          : 'no status line from the DS (TCP 1742)'}
+      </p>
+      <h2>Joysticks</h2>
+      <Joysticks />
       <h2>CAN</h2>
       <p>
         Utilization {s.can[0] ?? '-'} %, bus-off {s.can[1] ?? '-'}, TX full {s.can[2] ?? '-'}

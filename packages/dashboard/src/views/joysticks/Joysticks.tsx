@@ -1,0 +1,23 @@
+// The DS's joysticks as its control packets carry them: live axes, buttons and POVs per slot.
+import { useStore } from '../../react/use-store.js';
+
+export function Joysticks() {
+  const joysticks = useStore((s) => s.joysticks);
+  if (!joysticks || joysticks.sticks.length === 0) return <p>No joysticks in the DS's packets.</p>;
+  return (
+    <div className="joysticks">
+      {joysticks.sticks.map((j, slot) => (
+        // biome-ignore lint/suspicious/noArrayIndexKey: the index is the joystick slot, its identity
+        <div key={`slot${slot}`} className="joystick">
+          <strong>slot {slot}</strong> axes {j.axes.map((a) => (a / 128).toFixed(2)).join(' ')} |
+          buttons{' '}
+          {j.buttons
+            .map((b, i) => (b ? i + 1 : null))
+            .filter(Boolean)
+            .join(' ') || 'none'}{' '}
+          | POV {j.povs.join(' ') || '-'}
+        </div>
+      ))}
+    </div>
+  );
+}

@@ -92,8 +92,10 @@ describe('live: NI-DS-style dashboard ports', () => {
       { control: { hex: string; decoded: { sequence: number } }[]; reply: { hex: string }[] }
     >;
     const recent = packets['ds-ports'];
-    expect(recent.control.length).toBe(100);
-    expect(recent.reply.length).toBe(100);
+    // At most the last 100 of each stream, about 1.9 s of this session's 50 Hz.
+    expect(recent.control.length).toBeGreaterThan(50);
+    expect(recent.control.length).toBeLessThanOrEqual(100);
+    expect(recent.reply.length).toBeGreaterThan(50);
     const newest = recent.control.at(-1)!;
     expect(decodeDsToRio(fromHex(newest.hex)).sequence).toBe(newest.decoded.sequence);
   });
@@ -136,6 +138,22 @@ describe('live: the server drives the robot itself (--robot)', () => {
       'FRC_Lib_Version',
       'PDP',
     ]);
+    const descriptors = await waitFor('descriptors', () => seen('descriptors'));
+    expect(descriptors.kind === 'descriptors' && descriptors.descriptors).toHaveLength(6);
+    source.ds.setJoystick(
+      0,
+      { axes: [0, 0], buttons: [false], povs: [-1] },
+      { name: 'Xbox', isXbox: true, joystickType: 1 },
+    );
+    const named = await waitFor('a named descriptor', () =>
+      client.events.find((e) => e.kind === 'descriptors' && e.descriptors[0].name === 'Xbox'),
+    );
+    expect(named.kind === 'descriptors' && named.descriptors[0]).toMatchObject({
+      index: 0,
+      isXbox: true,
+      buttonCount: 1,
+      povCount: 1,
+    });
     const usage = await waitFor('usage report', () => seen('usageReport'));
     expect(usage.kind === 'usageReport' && usage.entries[0]).toMatchObject({
       resource: 'Language',

@@ -87,6 +87,8 @@ export interface DsEvents {
   /** Stdout and error/warning frames, in arrival order. */
   console: [RioToDsFrame];
   versions: [VersionInfoFrame[]];
+  /** The six joystick descriptors, on start and whenever one changes. */
+  descriptors: [JoystickDescriptorFrame[]];
   change: [];
 }
 
@@ -211,6 +213,11 @@ export class DriverStation extends EventEmitter<DsEvents> {
     );
   }
 
+  /** The six joystick descriptors the DS sends the robot (slot order). */
+  get joystickDescriptors(): readonly JoystickDescriptorFrame[] {
+    return this.descriptors;
+  }
+
   /** The local UDP port replies arrive on. */
   get replyPort(): number {
     return this.socket?.address().port ?? 0;
@@ -272,6 +279,7 @@ export class DriverStation extends EventEmitter<DsEvents> {
     if (JSON.stringify(next) !== JSON.stringify(this.descriptors[slot])) {
       this.descriptors[slot] = next;
       this.tcp.write(encodeDsToRioFrame(next));
+      this.emit('descriptors', [...this.descriptors]);
     }
   }
 

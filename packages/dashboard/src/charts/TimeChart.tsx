@@ -17,7 +17,12 @@ export interface TimeChartProps {
   bands?: () => { from: number; to: number; color: string }[];
   markers?: () => number[];
   sync?: string;
+  /** Changes when the data does; an unchanged chart is not redrawn (a paused or replayed log costs nothing). */
+  version?: () => number;
 }
+
+/** Charts redraw at most this often: 20 Hz reads as live and leaves the main thread mostly idle. */
+const REDRAW_MS = 50;
 
 export function TimeChart(props: TimeChartProps) {
   const host = useRef<HTMLDivElement>(null);
@@ -74,7 +79,16 @@ export function TimeChart(props: TimeChartProps) {
       plot.setSize({ width: el.clientWidth || 600, height: props.height ?? 160 }),
     );
     resize.observe(el);
-    const stop = props.onFrame(() => plot.setData(latest.current.data()));
+    let drawnAt = 0;
+    let drawnVersion = Number.NaN;
+    const stop = props.onFrame(() => {
+      const now = performance.now();
+      const version = latest.current.version?.() ?? now;
+      if (now - drawnAt < REDRAW_MS || version === drawnVersion) return;
+      drawnAt = now;
+      drawnVersion = version;
+      plot.setData(latest.current.data());
+    });
     return () => {
       stop();
       resize.disconnect();

@@ -36,6 +36,7 @@ export interface StoreState {
   dsStatus: Latest<'dsStatus'>;
   field: Latest<'field'>;
   joysticks: Latest<'joysticks'>;
+  descriptors: Latest<'descriptors'>;
   /** Mode changes, for the bands behind the charts: [time ms, 'disabled' | 'autonomous' | 'teleop' | 'test']. */
   modeBands: [number, string][];
   /** Times of brownout starts, for markers. */
@@ -59,6 +60,8 @@ export class Store {
   readonly link: Series;
   readonly currents: Series;
   readonly console: ConsoleEntry[] = [];
+  /** The Overview's window (seconds, and how far back it ends), for "export the visible range". */
+  view = { seconds: 60, endOffsetSeconds: 0 };
   private readonly listeners = new Set<() => void>();
 
   constructor(historySeconds = HISTORY_SECONDS) {
@@ -87,6 +90,7 @@ export class Store {
       dsStatus: null,
       field: null,
       joysticks: null,
+      descriptors: null,
       modeBands: [],
       brownouts: [],
       consoleCount: 0,
@@ -195,6 +199,7 @@ export class Store {
         case 'dsStatus':
         case 'field':
         case 'joysticks':
+        case 'descriptors':
           (changes as Record<string, unknown>)[e.kind] = e;
           break;
         case 'source':

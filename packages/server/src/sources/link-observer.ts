@@ -61,7 +61,16 @@ export class LinkObserver {
       );
       return;
     }
+    remember(this.recent.control, bytes, this.lastControl);
     this.metrics.onSend(this.lastControl.sequence, performance.now());
+    const sticks = this.lastControl.tags.flatMap((t) =>
+      t.type === 'joystick' ? [{ axes: t.axes, buttons: t.buttons, povs: t.povs }] : [],
+    );
+    const key = JSON.stringify(sticks);
+    if (key !== this.joysticksKey) {
+      this.joysticksKey = key;
+      this.hub.publish({ kind: 'joysticks', source: this.source, sticks });
+    }
   }
 
   /** A roboRIO -> DS reply. */

@@ -22,6 +22,25 @@ export class RobotSource implements Source {
     this.ds.on('sent', (bytes) => observer.control(bytes));
     this.ds.on('reply', (_reply, bytes) => observer.reply(bytes));
     this.ds.on('frame', (frame) => observer.robotFrame(frame));
+    const descriptors = (
+      list: readonly {
+        type: string;
+        index: number;
+        isXbox: boolean;
+        joystickType: number;
+        name: string;
+        axisTypes: number[];
+        buttonCount: number;
+        povCount: number;
+      }[],
+    ) =>
+      hub.publish({
+        kind: 'descriptors',
+        source: this.name,
+        descriptors: list.map(({ type: _t, ...d }) => d),
+      });
+    this.ds.on('descriptors', descriptors);
+    descriptors(this.ds.joystickDescriptors);
     this.ds.on('tcp', (up) =>
       hub.publish({
         kind: 'source',

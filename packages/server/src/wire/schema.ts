@@ -113,6 +113,23 @@ export const joysticksSchema = z.object({
   ),
 });
 
+/** The joystick descriptors (name, type, counts) a DS in this server sends its robot. */
+export const descriptorsSchema = z.object({
+  kind: z.literal('descriptors'),
+  source: z.string(),
+  descriptors: z.array(
+    z.object({
+      index: z.number(),
+      isXbox: z.boolean(),
+      joystickType: z.number(),
+      name: z.string(),
+      axisTypes: z.array(z.number()),
+      buttonCount: z.number(),
+      povCount: z.number(),
+    }),
+  ),
+});
+
 /** One alliance station as the field sees it. */
 export const stationSchema = z.object({
   station: z.string(),
@@ -151,6 +168,7 @@ export const eventBodySchema = z.discriminatedUnion('kind', [
   sourceSchema,
   fieldSchema,
   joysticksSchema,
+  descriptorsSchema,
 ]);
 
 /** A hub event: numbered in order, stamped with Unix ms. */

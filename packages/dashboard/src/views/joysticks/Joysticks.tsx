@@ -3,14 +3,15 @@ import { useStore } from '../../react/use-store.js';
 
 export function Joysticks() {
   const joysticks = useStore((s) => s.joysticks);
+  const descriptors = useStore((s) => s.descriptors?.descriptors ?? []);
   if (!joysticks || joysticks.sticks.length === 0) return <p>No joysticks in the DS's packets.</p>;
   return (
     <div className="joysticks">
       {joysticks.sticks.map((j, slot) => (
         // biome-ignore lint/suspicious/noArrayIndexKey: the index is the joystick slot, its identity
         <div key={`slot${slot}`} className="joystick">
-          <strong>slot {slot}</strong> axes {j.axes.map((a) => (a / 128).toFixed(2)).join(' ')} |
-          buttons{' '}
+          <strong>slot {slot}</strong> {descriptorText(descriptors[slot])} axes{' '}
+          {j.axes.map((a) => (a / 128).toFixed(2)).join(' ')} | buttons{' '}
           {j.buttons
             .map((b, i) => (b ? i + 1 : null))
             .filter(Boolean)
@@ -20,4 +21,14 @@ export function Joysticks() {
       ))}
     </div>
   );
+}
+
+/** 'Controller (Xbox One For Windows), Xbox, 6 axes / 16 buttons / 1 POV', when the DS sent one. */
+function descriptorText(
+  d:
+    | { name: string; isXbox: boolean; axisTypes: number[]; buttonCount: number; povCount: number }
+    | undefined,
+): string {
+  if (!d || d.name === '') return '';
+  return `${d.name}${d.isXbox ? ', Xbox' : ''}, ${d.axisTypes.length} axes / ${d.buttonCount} buttons / ${d.povCount} POV |`;
 }

@@ -45,9 +45,21 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
     }
   };
   const exportCsv = () => {
-    const blob = new Blob([toCsv(store.link.window(Number.POSITIVE_INFINITY), linkColumns)], {
-      type: 'text/csv',
-    });
+    const blob = new Blob(
+      [
+        toCsv(
+          store.link.window(
+            store.view.seconds,
+            Number.POSITIVE_INFINITY,
+            store.view.endOffsetSeconds,
+          ),
+          linkColumns,
+        ),
+      ],
+      {
+        type: 'text/csv',
+      },
+    );
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
     a.download = 'dslog.csv';

@@ -32,6 +32,7 @@ export function Overview() {
   const [offset, setOffset] = useState(0);
   const seconds = windows[win];
   const step = Number.isFinite(seconds) ? seconds / 2 : 0;
+  store.view = { seconds, endOffsetSeconds: follow ? 0 : offset };
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
   const data = (column: number) => () => {
     const all = store.link.window(seconds, 1000, follow ? 0 : offset);
@@ -84,6 +85,7 @@ export function Overview() {
           bands={bands}
           markers={markers}
           sync="overview"
+          version={() => store.link.lastTime + offset + (follow ? 0 : 0.5)}
           height={140}
         />
       ))}

@@ -10,6 +10,7 @@ import {
   parseDsStatus,
   toHex,
 } from '@frc-sim/proto';
+import { DsPortsSource, Hub } from '@frc-sim/server';
 import { describe, expect, it } from 'vitest';
 import { robotAndDs, sleep, waitFor } from './support.js';
 
@@ -109,6 +110,27 @@ describe('dashboard mirror', () => {
         first.robotCode === last.robotCode && first.robotConnected === last.robotConnected,
       ).toBe(lines.length === 1);
       json.destroy();
+      // The server's ds-ports source reads the same JSON line as a DS status event.
+      const hub = new Hub();
+      const reader = new DsPortsSource({
+        controlPort: 0,
+        statusPort: 0,
+        tcpPort: 0,
+        dsStatusPort: mirror.jsonPort,
+      });
+      await reader.start(hub);
+      try {
+        const status = await waitFor('dsStatus from 1742', () => hub.snapshot().latest.dsStatus);
+        expect(status).toMatchObject({
+          kind: 'dsStatus',
+          robotIp: 0x7f000001,
+          robotConnected: true,
+          robotCode: true,
+          fmsConnected: false,
+        });
+      } finally {
+        await reader.stop();
+      }
     } finally {
       await mirror.close();
       await close();

@@ -147,6 +147,12 @@ export class DsPortsSource implements Source {
       return null;
     }
     socket.on('error', () => {});
+    // Room for bursts (a DS reconnecting, a flood of junk), so live copies are not dropped behind them.
+    try {
+      socket.setRecvBufferSize(4 << 20);
+    } catch {
+      // The OS cap (net.core.rmem_max) applies; the default buffer still works.
+    }
     socket.on('message', (msg) =>
       onPacket(new Uint8Array(msg.buffer, msg.byteOffset, msg.byteLength)),
     );

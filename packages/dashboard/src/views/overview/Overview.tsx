@@ -69,10 +69,37 @@ export function Overview() {
             {w}
           </button>
         ))}
+        <button
+          type="button"
+          aria-label="pan back"
+          disabled={!step}
+          onClick={() => {
+            setFollow(false);
+            setOffset(offset + step);
+          }}
+        >
+          ◀
+        </button>
+        <button
+          type="button"
+          aria-label="pan forward"
+          disabled={!step || follow}
+          onClick={() => setOffset(Math.max(0, offset - step))}
+        >
+          ▶
+        </button>
         <label>
-          <input type="checkbox" checked={follow} onChange={(e) => setFollow(e.target.checked)} />{' '}
+          <input
+            type="checkbox"
+            checked={follow}
+            onChange={(e) => {
+              setFollow(e.target.checked);
+              setOffset(0);
+            }}
+          />{' '}
           follow live
         </label>
+        <span className="hint">drag on a chart to zoom, double-click to reset</span>
       </div>
       {charts.map((c) => (
         <TimeChart

@@ -53,10 +53,30 @@ export function Power() {
         ))}
       </div>
       <TimeChart
+        key={`channels-${count}`}
+        title="Channel currents (A), last minute"
+        series={Array.from({ length: count }, (_, i) => ({
+          label: names[i] || `ch ${i}`,
+          stroke: `hsl(${(i * 360) / count}, 70%, 45%)`,
+        }))}
+        data={() =>
+          store.currents.window(60, 1000).slice(0, count + 1) as [Float64Array, ...Float64Array[]]
+        }
+        onFrame={onFrame}
+        version={() => store.currents.lastTime}
+        height={220}
+        markers={() => {
+          // Breaker trips: a channel above its rating falling to about zero.
+          const [t, ...cols] = store.currents.window(60);
+          return cols.slice(0, count).flatMap((c) => breakerTripTimes(t, c, BREAKER_AMPS));
+        }}
+      />
+      <TimeChart
         title="Total current (A), last minute"
         series={[{ label: 'total', stroke: '#d1242f' }]}
         data={totalData}
         onFrame={onFrame}
+        version={() => store.currents.lastTime}
         markers={() => store.state.brownouts.map((t) => t / 1000)}
       />
     </section>

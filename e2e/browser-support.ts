@@ -5,6 +5,7 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
+import { freeDsPortFlags } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
 const root = join(import.meta.dirname, '..');
@@ -85,25 +86,10 @@ export class Cdp {
 
 export async function startDashboard(extra: string[] = []): Promise<{ url: string; pid: number }> {
   const bin = join(root, 'packages', 'server', 'dist', 'main.js');
-  const child = spawn(
-    process.execPath,
-    [
-      bin,
-      '--demo',
-      ...extra,
-      '--port',
-      '0',
-      '--control-port',
-      '0',
-      '--status-port',
-      '0',
-      '--dashboard-tcp-port',
-      '0',
-      '--ds-status-port',
-      '1',
-    ],
-    { stdio: ['ignore', 'pipe', 'inherit'], detached: true },
-  );
+  const child = spawn(process.execPath, [bin, '--demo', ...extra, ...freeDsPortFlags], {
+    stdio: ['ignore', 'pipe', 'inherit'],
+    detached: true,
+  });
   children.push(child);
   let out = '';
   child.stdout?.on('data', (d) => {

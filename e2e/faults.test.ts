@@ -3,11 +3,10 @@
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { connect, createServer } from 'node:net';
-import { DashboardMirror } from '@frc-sim/ds-sim';
 import { DsPortsSource, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import WebSocket from 'ws';
-import { startServer, wsClient } from './server-support.js';
+import { mirrorInto, startServer, wsClient } from './server-support.js';
 import { robotAndDs, sleep, waitFor } from './support.js';
 
 /** A child process that sends 100,000 undecodable datagrams, paced at ~50 per ms, and prints the count. */
@@ -45,13 +44,7 @@ describe('faults', () => {
     const { ds, close } = await robotAndDs();
     cleanups.push(close);
     const b = server.dsPorts.bound;
-    const mirror = new DashboardMirror(ds, {
-      controlPort: b.control as number,
-      statusPort: b.status as number,
-      tcpPort: b.tcp as number,
-      jsonPort: false,
-    });
-    await mirror.start();
+    const mirror = await mirrorInto(ds, server);
     cleanups.push(() => mirror.close());
     await waitFor('live samples', () => server.hub.metrics.source('ds-ports').packets > 20);
     let samples = 0;

@@ -1,11 +1,8 @@
 // The live story: rio-sim + ds-sim (+ its dashboard mirror) + the server on loopback; a
 // WebSocket client sees the snapshot, then the numbered stream of what the DS and robot saw.
-import { DashboardMirror } from '@frc-sim/ds-sim';
 import { decodeDsToRio, fromHex } from '@frc-sim/proto';
-import { startRobot } from '@frc-sim/rio-sim';
-import { RobotSource } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
-import { startServer, wsClient } from './server-support.js';
+import { mirrorInto, robotSourceWithRobot, startServer, wsClient } from './server-support.js';
 import { robotAndDs, sleep, waitFor } from './support.js';
 
 const cleanups: (() => Promise<void> | void)[] = [];
@@ -19,14 +16,7 @@ describe('live: NI-DS-style dashboard ports', () => {
     cleanups.push(() => server.close());
     const { robot, ds, close } = await robotAndDs();
     cleanups.push(close);
-    const b = server.dsPorts.bound;
-    const mirror = new DashboardMirror(ds, {
-      controlPort: b.control as number,
-      statusPort: b.status as number,
-      tcpPort: b.tcp as number,
-      jsonPort: false,
-    });
-    await mirror.start();
+    const mirror = await mirrorInto(ds, server);
     cleanups.push(() => mirror.close());
     await waitFor('robot code', () => ds.state.robotCode);
     const client = await wsClient(server.url);
@@ -103,17 +93,8 @@ describe('live: NI-DS-style dashboard ports', () => {
 
 describe('live: the server drives the robot itself (--robot)', () => {
   it('sees stdout, version info and the usage report the robot sent', async () => {
-    const source = new RobotSource({ robot: '127.0.0.1', replyPort: 0 });
-    await source.ds.bindReplies();
-    const robot = await startRobot({
-      udpPort: 0,
-      fmsUdpPort: false,
-      tcpPort: 0,
-      replyPort: source.ds.replyPort,
-      codeStartMs: 300,
-    });
+    const { source, robot } = await robotSourceWithRobot(300);
     cleanups.push(() => robot.close());
-    source.ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
     const server = await startServer([source]);
     cleanups.push(() => server.close());
     const client = await wsClient(server.url);

@@ -5,10 +5,9 @@ import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
-import { startRobot } from '@frc-sim/rio-sim';
-import { Recorder, RobotSource } from '@frc-sim/server';
+import { Recorder } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
-import { startServer } from './server-support.js';
+import { freeDsPortFlags, robotSourceWithRobot, startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
 const cleanups: (() => Promise<void> | void)[] = [];
@@ -20,17 +19,8 @@ describe('recorder', () => {
   it('writes the live session; it reads back with the same values, 50 entries a second', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'frc-record-'));
     cleanups.push(() => rmSync(dir, { recursive: true, force: true }));
-    const source = new RobotSource({ robot: '127.0.0.1', replyPort: 0 });
-    await source.ds.bindReplies();
-    const robot = await startRobot({
-      udpPort: 0,
-      fmsUdpPort: false,
-      tcpPort: 0,
-      replyPort: source.ds.replyPort,
-      codeStartMs: 200,
-    });
+    const { source, robot } = await robotSourceWithRobot(200);
     cleanups.push(() => robot.close());
-    source.ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
     const server = await startServer([source]);
     cleanups.push(() => server.close());
     const recorder = new Recorder(dir);
@@ -76,26 +66,9 @@ describe('recorder', () => {
     const dir = mkdtempSync(join(tmpdir(), 'frc-kill-'));
     cleanups.push(() => rmSync(dir, { recursive: true, force: true }));
     const bin = join(import.meta.dirname, '..', 'packages', 'server', 'dist', 'main.js');
-    const child = spawn(
-      process.execPath,
-      [
-        bin,
-        '--demo',
-        '--record',
-        dir,
-        '--port',
-        '0',
-        '--control-port',
-        '0',
-        '--status-port',
-        '0',
-        '--dashboard-tcp-port',
-        '0',
-        '--ds-status-port',
-        '1',
-      ],
-      { stdio: 'ignore' },
-    );
+    const child = spawn(process.execPath, [bin, '--demo', '--record', dir, ...freeDsPortFlags], {
+      stdio: 'ignore',
+    });
     cleanups.push(() => {
       child.kill('SIGKILL');
     });

@@ -1,9 +1,12 @@
 // A server on free ports for e2e stories, and a WebSocket client that keeps every message.
+import { DashboardMirror, type DriverStation } from '@frc-sim/ds-sim';
+import { type Robot, startRobot } from '@frc-sim/rio-sim';
 import {
   buildApp,
   DsPortsSource,
   Hub,
   type HubEvent,
+  RobotSource,
   type ServerMessage,
   type Source,
   serverMessageSchema,
@@ -58,4 +61,51 @@ export async function wsClient(url: string, headers: Record<string, string> = {}
     ws.once('error', reject);
   });
   return { ws, messages, events, close: () => ws.close() };
+}
+
+/** frc-dashboard's flags that put every DS port on a free one (and no 1742 client). */
+export const freeDsPortFlags = [
+  '--port',
+  '0',
+  '--control-port',
+  '0',
+  '--status-port',
+  '0',
+  '--dashboard-tcp-port',
+  '0',
+  '--ds-status-port',
+  '1',
+];
+
+/** A DS's dashboard mirror pointed at a server's DS ports. */
+export async function mirrorInto(
+  ds: DriverStation,
+  server: { dsPorts: DsPortsSource },
+): Promise<DashboardMirror> {
+  const b = server.dsPorts.bound;
+  const mirror = new DashboardMirror(ds, {
+    controlPort: b.control as number,
+    statusPort: b.status as number,
+    tcpPort: b.tcp as number,
+    jsonPort: false,
+  });
+  await mirror.start();
+  return mirror;
+}
+
+/** The server's own DS (the `--robot` source) driving a fresh rio-sim on free ports. */
+export async function robotSourceWithRobot(
+  codeStartMs = 300,
+): Promise<{ source: RobotSource; robot: Robot }> {
+  const source = new RobotSource({ robot: '127.0.0.1', replyPort: 0 });
+  await source.ds.bindReplies();
+  const robot = await startRobot({
+    udpPort: 0,
+    fmsUdpPort: false,
+    tcpPort: 0,
+    replyPort: source.ds.replyPort,
+    codeStartMs,
+  });
+  source.ds.setRobot('127.0.0.1', robot.ports.udp, robot.ports.tcp);
+  return { source, robot };
 }

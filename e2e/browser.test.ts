@@ -54,19 +54,28 @@ describe('dashboard in headless Chromium', () => {
     expect(shown).toMatch(/^\d+\.\d\d V$/);
     const health = (await (await fetch(`${url}/api/health`)).json()) as { events: number };
     expect(health.events).toBeGreaterThan(10);
-    const serverState = await new Promise<{ battery: number; mode: string; enabled: boolean }>(
-      (resolve) => {
+    // What the robot reports, through the server: the page must show the same mode and battery.
+    const robotSays = () =>
+      new Promise<{ battery: number; mode: string; enabled: boolean }>((resolve) => {
         const ws = new WebSocket(`${url.replace('http', 'ws')}/ws`);
         ws.once('message', (data) => {
-          const snap = JSON.parse(String(data));
-          resolve(snap.latest.sample);
+          resolve(JSON.parse(String(data)).latest.sample);
           ws.close();
         });
-      },
-    );
-    expect(Math.abs(Number.parseFloat(shown) - serverState.battery)).toBeLessThan(1.5);
-    const mode = (await text('[data-testid=mode]')) ?? '';
-    expect(mode).toMatch(/^(teleop|autonomous) (enabled|disabled)$/);
+      });
+    let agreed = false;
+    for (let i = 0; i < 25 && !agreed; i++) {
+      const [robot, pageMode, pageBattery] = [
+        await robotSays(),
+        await text('[data-testid=mode]'),
+        await text('[data-testid=battery]'),
+      ];
+      agreed =
+        pageMode === `${robot.mode} ${robot.enabled ? 'enabled' : 'disabled'}` &&
+        Math.abs(Number.parseFloat(pageBattery ?? '') - robot.battery) < 0.5;
+      if (!agreed) await sleep(200);
+    }
+    expect(agreed, 'the page shows the mode and battery the robot reports').toBe(true);
     await shot('overview');
 
     // The console shows the robot's stdout.

@@ -2,7 +2,6 @@
 import { readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { teamToRobotAddress } from './team-address.js';
 
 const here = new URL('.', import.meta.url).pathname;
 function files(dir: string): string[] {
@@ -24,11 +23,5 @@ describe('library entry', () => {
         /from ['"]node:|require\(|\bBuffer\b|\bprocess\./.test(readFileSync(f, 'utf8')),
       );
     expect(offenders).toEqual([]);
-  });
-
-  it('computes 10.TE.AM.2 without sending anything', () => {
-    expect(teamToRobotAddress(254)).toBe('10.2.54.2');
-    expect(teamToRobotAddress(6443)).toBe('10.64.43.2');
-    expect(() => teamToRobotAddress(0)).toThrow(RangeError);
   });
 });

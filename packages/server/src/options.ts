@@ -1,8 +1,8 @@
 // Every frc-dashboard flag with its env var and default, as one table.
 import { ports } from '@frc-sim/proto';
-import type { FlagSpec } from '@frc-sim/proto/node';
+import { type FlagSpec, withEnv } from '@frc-sim/proto/node';
 
-export const serverFlags: FlagSpec[] = [
+export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   {
     name: 'host',
     env: 'FRC_DASHBOARD_HOST',
@@ -83,4 +83,4 @@ export const serverFlags: FlagSpec[] = [
     default: ports.dsStatusTcp,
     help: "the DS's JSON status port",
   },
-];
+]);

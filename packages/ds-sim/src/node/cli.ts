@@ -2,13 +2,13 @@
 // frc-ds: a Driver Station on the command line (issue: ds-sim CLI).
 import type { Alliance, Mode } from '@frc-sim/proto';
 import { ports, teamToRobotAddress } from '@frc-sim/proto';
-import { FlagError, type FlagSpec, flagHelp, parseFlags } from '@frc-sim/proto/node';
+import { FlagError, type FlagSpec, flagHelp, parseFlags, withEnv } from '@frc-sim/proto/node';
 import { DashboardMirror } from '../dashboard-mirror.js';
 import { connect, type DriverStation } from '../driver-station.js';
 import { FmsLink } from '../fms-link.js';
 
 const modes = ['teleop', 'autonomous', 'test'] as const;
-const flags: FlagSpec[] = [
+const flags: FlagSpec[] = withEnv('FRC_DS', [
   {
     name: 'robot',
     env: 'FRC_DS_ROBOT',
@@ -104,7 +104,7 @@ const flags: FlagSpec[] = [
     help: 'local UDP port for FMS control',
   },
   { name: 'quiet', kind: 'boolean', help: 'no status line' },
-];
+]);
 
 const usage = `frc-ds: a Driver Station client for a roboRIO (real or frc-sim)
 

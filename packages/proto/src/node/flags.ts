@@ -37,6 +37,17 @@ function convert(spec: FlagSpec, raw: string): string | number | boolean {
   return raw;
 }
 
+/**
+ * Gives every flag an env var (DESIGN: every port is a flag and an env var): `PREFIX_FLAG_NAME`,
+ * e.g. withEnv('FRC_SIM', ...) makes --udp-port read FRC_SIM_UDP_PORT. An explicit env wins.
+ */
+export function withEnv(prefix: string, specs: readonly FlagSpec[]): FlagSpec[] {
+  return specs.map((s) => ({
+    ...s,
+    env: s.env ?? `${prefix}_${s.name.toUpperCase().replace(/-/g, '_')}`,
+  }));
+}
+
 /** Flags from argv, then env, then defaults. Unknown flags are a FlagError. */
 export function parseFlags(
   specs: readonly FlagSpec[],

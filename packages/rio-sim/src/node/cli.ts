@@ -1,12 +1,12 @@
 #!/usr/bin/env node
 // frc-sim: a simulated roboRIO a Driver Station can drive (issue: rio-sim CLI).
 import { ports } from '@frc-sim/proto';
-import { FlagError, type FlagSpec, flagHelp, parseFlags } from '@frc-sim/proto/node';
+import { FlagError, type FlagSpec, flagHelp, parseFlags, withEnv } from '@frc-sim/proto/node';
 import { PortInUseError } from '../bind.js';
 import { startRobot } from '../robot.js';
 import { type ScenarioName, scenarioNames, scenarios } from '../scenarios.js';
 
-const flags: FlagSpec[] = [
+const flags: FlagSpec[] = withEnv('FRC_SIM', [
   {
     name: 'team',
     env: 'FRC_SIM_TEAM',
@@ -72,7 +72,7 @@ const flags: FlagSpec[] = [
     help: 'time a reboot keeps the roboRIO silent',
   },
   { name: 'quiet', kind: 'boolean', help: 'no status line' },
-];
+]);
 
 const usage = `frc-sim: a simulated roboRIO that a Driver Station (the NI DS, frc-ds, any DS library) can drive
 

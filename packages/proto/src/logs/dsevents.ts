@@ -3,12 +3,12 @@
 // A record holds several messages, newest first: `<TagVersion>1 <time> T <message> M ` or, for
 // errors and warnings, `... <count> C <flags> F <Code> X <details> D <location> L <stack> S `;
 // DS lines (`Info ...`, `FMS Connected: ...`) come untagged before them.
-import { DecodeError } from '../decode-error.js';
 import type { LabviewTime } from '../types.js';
 import { ByteWriter } from '../wire/byte-writer.js';
 import { labviewToUnixMs } from '../wire/labview-time.js';
 import { decodeLogText, encodeWindows1252 } from '../wire/text.js';
 import type { LogProblem } from './dslog.js';
+import { LogFollower, type Taken } from './log-follower.js';
 import { HEADER_BYTES, type LogHeader, readLogHeader, writeLogHeader } from './log-header.js';
 
 export const DSEVENTS = 'dsevents';
@@ -246,35 +246,26 @@ export function readDsevents(bytes: Uint8Array): Dsevents {
 }
 
 /** Follows a .dsevents still being written: push bytes, get the new whole records. */
-export class DseventsFollower {
-  header: LogHeader | null = null;
+export class DseventsFollower extends LogFollower<DseventsRecord[]> {
   count = 0;
-  problem: LogProblem | null = null;
-  private buffer = new Uint8Array(0);
-  private bufferOffset = 0;
 
-  push(chunk: Uint8Array): DseventsRecord[] {
-    if (this.problem) throw new DecodeError(DSEVENTS, this.problem.offset, this.problem.reason);
-    const joined = new Uint8Array(this.buffer.length + chunk.length);
-    joined.set(this.buffer);
-    joined.set(chunk, this.buffer.length);
-    this.buffer = joined;
-    let at = 0;
-    if (this.header === null) {
-      if (this.buffer.length < HEADER_BYTES) return [];
-      this.header = readLogHeader(this.buffer, DSEVENTS, DSEVENTS_VERSIONS);
-      at = HEADER_BYTES;
-    }
-    const scan = scanRecords(this.buffer, at, this.header.start, this.bufferOffset);
-    if (scan.problem) this.problem = scan.problem;
-    this.count += scan.records.length;
-    this.bufferOffset += scan.end;
-    this.buffer = this.buffer.slice(scan.end);
-    return scan.records;
+  constructor() {
+    super(DSEVENTS, DSEVENTS_VERSIONS);
   }
 
-  get pendingBytes(): number {
-    return this.buffer.length;
+  protected none(): DseventsRecord[] {
+    return [];
+  }
+
+  protected take(
+    bytes: Uint8Array,
+    at: number,
+    header: LogHeader,
+    base: number,
+  ): Taken<DseventsRecord[]> {
+    const scan = scanRecords(bytes, at, header.start, base);
+    this.count += scan.records.length;
+    return { items: scan.records, end: scan.end, problem: scan.problem };
   }
 }
 

@@ -4,13 +4,13 @@
 // Entry: trip u8 x 0.5 ms, lost i8 x 4 %, battery u16 / 256 V (0xFFFF = no data), CPU u8 x 0.5 %,
 // status u8 (active-low), CAN u8 x 0.5 %, Wi-Fi u8 x 0.5 dB, bandwidth u16 / 256 Mb/s; then
 // v3: a 25-byte CTRE block; v4: i32 length L and L bytes (0 none, 25 CTRE PDP, 33 REV PDH).
-import { DecodeError } from '../decode-error.js';
 import {
   CTRE_CURRENT_BYTES,
   REV_CHANNELS,
   readCtreCurrents,
   readRevCurrents,
 } from '../wire/pdp-packing.js';
+import { LogFollower, type Taken } from './log-follower.js';
 import { HEADER_BYTES, type LogHeader, readLogHeader } from './log-header.js';
 
 export const DSLOG = 'dslog';
@@ -271,50 +271,29 @@ export function readDslog(bytes: Uint8Array): Dslog {
   return { ...header, ...columns, problems, trailingBytes };
 }
 
-/**
- * Follows a .dslog that is still being written: push the bytes as they arrive and get the new
- * whole entries; a half-written last entry waits for more bytes.
- */
-export class DslogFollower {
-  header: LogHeader | null = null;
+/** Follows a .dslog that is still being written: push bytes, get the new whole entries as columns. */
+export class DslogFollower extends LogFollower<DslogColumns> {
   /** Entries returned so far. */
   count = 0;
-  problem: LogProblem | null = null;
-  private buffer = new Uint8Array(0);
-  /** File offset of buffer[0]. */
-  private bufferOffset = 0;
 
-  /** Adds bytes; returns the new whole entries (count 0 when none are complete yet). */
-  push(chunk: Uint8Array): DslogColumns {
-    if (this.problem) throw new DecodeError(DSLOG, this.problem.offset, this.problem.reason);
-    const joined = new Uint8Array(this.buffer.length + chunk.length);
-    joined.set(this.buffer);
-    joined.set(chunk, this.buffer.length);
-    this.buffer = joined;
-    let at = 0;
-    if (this.header === null) {
-      if (this.buffer.length < HEADER_BYTES) return allocate(0, 0);
-      this.header = readLogHeader(this.buffer, DSLOG, DSLOG_VERSIONS);
-      at = HEADER_BYTES;
-    }
-    const scan = scanDslogEntries(this.buffer, at, this.header.version, this.bufferOffset);
-    const columns = decodeDslogEntries(
-      this.buffer,
-      at,
-      scan.count,
-      this.header.version,
-      this.count,
-    );
-    this.count += scan.count;
-    if (scan.problem) this.problem = scan.problem;
-    this.bufferOffset += scan.end;
-    this.buffer = this.buffer.slice(scan.end);
-    return columns;
+  constructor() {
+    super(DSLOG, DSLOG_VERSIONS);
   }
 
-  /** Bytes waiting for the rest of an entry. */
-  get pendingBytes(): number {
-    return this.buffer.length;
+  protected none(): DslogColumns {
+    return allocate(0, this.count);
+  }
+
+  protected take(
+    bytes: Uint8Array,
+    at: number,
+    header: LogHeader,
+    base: number,
+  ): Taken<DslogColumns> {
+    const scan = scanDslogEntries(bytes, at, header.version, base);
+    const items = decodeDslogEntries(bytes, at, scan.count, header.version, this.count);
+    this.count += scan.count;
+    return { items, end: scan.end, problem: scan.problem };
   }
 }
 

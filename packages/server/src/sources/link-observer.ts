@@ -10,7 +10,6 @@ import {
   decodeDsToRio,
   decodeRioToDs,
   type RailFaultsFrame,
-  type RioToDs,
   type RioToDsFrame,
   toHex,
 } from '@frc-sim/proto';
@@ -48,20 +47,28 @@ export class LinkObserver {
     readonly source: string,
   ) {}
 
-  /** A DS -> roboRIO packet (a copy, or one we sent). Bad bytes are counted, never thrown. */
-  control(bytes: Uint8Array): void {
+  /** Counts a packet and decodes it; bad bytes are counted as a decode error, never thrown. */
+  private decode<T>(
+    bytes: Uint8Array,
+    decode: (b: Uint8Array) => T,
+    recent: RecentPacket[],
+  ): T | null {
     this.hub.metrics.packet(this.source, bytes.length);
     try {
-      this.lastControl = decodeDsToRio(bytes);
+      const value = decode(bytes);
+      remember(recent, bytes, value);
+      return value;
     } catch (error) {
-      this.hub.metrics.failure(
-        this.source,
-        'decode-error',
-        `ds-to-rio: ${(error as Error).message}`,
-      );
-      return;
+      this.hub.metrics.failure(this.source, 'decode-error', (error as Error).message);
+      return null;
     }
-    remember(this.recent.control, bytes, this.lastControl);
+  }
+
+  /** A DS -> roboRIO packet (a copy, or one we sent). */
+  control(bytes: Uint8Array): void {
+    const control = this.decode(bytes, decodeDsToRio, this.recent.control);
+    if (!control) return;
+    this.lastControl = control;
     this.metrics.onSend(this.lastControl.sequence, performance.now());
     const sticks = this.lastControl.tags.flatMap((t) =>
       t.type === 'joystick' ? [{ axes: t.axes, buttons: t.buttons, povs: t.povs }] : [],
@@ -75,19 +82,8 @@ export class LinkObserver {
 
   /** A roboRIO -> DS reply. */
   reply(bytes: Uint8Array): void {
-    this.hub.metrics.packet(this.source, bytes.length);
-    let reply: RioToDs;
-    try {
-      reply = decodeRioToDs(bytes);
-    } catch (error) {
-      this.hub.metrics.failure(
-        this.source,
-        'decode-error',
-        `rio-to-ds: ${(error as Error).message}`,
-      );
-      return;
-    }
-    remember(this.recent.reply, bytes, reply);
+    const reply = this.decode(bytes, decodeRioToDs, this.recent.reply);
+    if (!reply) return;
     const now = performance.now();
     const trip = this.metrics.onReply(reply.sequence, now);
     this.lastReplyMs = now;

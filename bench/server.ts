@@ -8,6 +8,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { encodeRioToDs, makeRioToDs } from '@frc-sim/proto';
 import WebSocket from 'ws';
+import { freeDsPortFlags } from '../e2e/server-support.js';
 import { printTable, type Row } from './harness.js';
 
 const bin = join(import.meta.dirname, '..', 'packages', 'server', 'dist', 'main.js');
@@ -22,23 +23,9 @@ const rssMiB = (pid: number) =>
   Number(/VmRSS:\s+(\d+)/.exec(readFileSync(`/proc/${pid}/status`, 'utf8'))?.[1] ?? 0) / 1024;
 
 export async function runServerBench(): Promise<void> {
-  const child = spawn(
-    process.execPath,
-    [
-      bin,
-      '--port',
-      '0',
-      '--control-port',
-      '0',
-      '--status-port',
-      '0',
-      '--dashboard-tcp-port',
-      '0',
-      '--ds-status-port',
-      '1',
-    ],
-    { stdio: ['ignore', 'pipe', 'inherit'] },
-  );
+  const child = spawn(process.execPath, [bin, ...freeDsPortFlags], {
+    stdio: ['ignore', 'pipe', 'inherit'],
+  });
   const { http, status } = await new Promise<{ http: number; status: number }>((resolve) => {
     let out = '';
     child.stdout.on('data', (d) => {

@@ -182,14 +182,7 @@ export class LinkObserver {
         callStack: frame.callStack,
       });
     } else if (frame.type === 'message') {
-      this.hub.publish({
-        kind: 'console',
-        source: this.source,
-        level: 'message',
-        sequence: null,
-        timestamp: null,
-        message: frame.message,
-      });
+      this.message(frame.message);
     } else if (frame.type === 'versionInfo') {
       if (frame.name === '' && frame.version === '') {
         this.hub.publish({ kind: 'versions', source: this.source, versions: this.versions });
@@ -217,20 +210,25 @@ export class LinkObserver {
   /** A frame the DS sent to a dashboard on TCP 1741. */
   dashboardFrame(frame: DsToDashboardFrame): void {
     if (frame.type === 'errorMessage') {
-      this.hub.publish({
-        kind: 'console',
-        source: this.source,
-        level: 'message',
-        sequence: null,
-        timestamp: null,
-        message: frame.message,
-      });
+      this.message(frame.message);
     } else if (frame.type === 'disableCounts' || frame.type === 'railFaults') {
       this.faults(frame);
     } else if (frame.type === 'matchInfo') {
       const { type: _t, ...info } = frame;
       this.hub.publish({ kind: 'match', source: this.source, ...info });
     }
+  }
+
+  /** A plain text line (the robot's 0x00 frame, the DS's 1741 error message): no sequence, no time. */
+  private message(message: string): void {
+    this.hub.publish({
+      kind: 'console',
+      source: this.source,
+      level: 'message',
+      sequence: null,
+      timestamp: null,
+      message,
+    });
   }
 
   /** Disable counts and rail faults arrive one at a time; the event carries both. */

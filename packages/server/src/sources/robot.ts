@@ -1,6 +1,7 @@
 // Source 'robot': the server runs ds-sim itself against a robot (--robot HOST), for users without
 // the NI DS. It never enables the robot: control stays with the DS's own API (and the demo).
 import { DriverStation, type DsOptions } from '@frc-sim/ds-sim';
+import type { JoystickDescriptorFrame } from '@frc-sim/proto';
 import type { Hub } from '../hub/hub.js';
 import { LinkObserver } from './link-observer.js';
 import type { Source } from './source.js';
@@ -22,18 +23,7 @@ export class RobotSource implements Source {
     this.ds.on('sent', (bytes) => observer.control(bytes));
     this.ds.on('reply', (_reply, bytes) => observer.reply(bytes));
     this.ds.on('frame', (frame) => observer.robotFrame(frame));
-    const descriptors = (
-      list: readonly {
-        type: string;
-        index: number;
-        isXbox: boolean;
-        joystickType: number;
-        name: string;
-        axisTypes: number[];
-        buttonCount: number;
-        povCount: number;
-      }[],
-    ) =>
+    const descriptors = (list: readonly JoystickDescriptorFrame[]) =>
       hub.publish({
         kind: 'descriptors',
         source: this.name,

@@ -2,6 +2,7 @@
 // colours, include / !exclude filters, search with highlights, pause, jump to latest, details,
 // copy and export. Only the visible rows are rendered, so 100,000 lines stay smooth.
 import { useMemo, useRef, useState } from 'react';
+import { downloadText } from '../../download.js';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
 import type { ConsoleEntry } from '../../store/store.js';
@@ -41,13 +42,8 @@ export function Console() {
   const top = stick ? Math.max(0, lines.length * ROW_PX - VIEW_ROWS * ROW_PX) : scrollTop;
   const [first, last] = visibleRows(lines.length, top);
   if (stick && list.current && list.current.scrollTop !== top) list.current.scrollTop = top;
-  const exportText = () => {
-    const blob = new Blob([lines.map(formatLine).join('\n')], { type: 'text/plain' });
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = 'robot-console.txt';
-    a.click();
-  };
+  const exportText = () =>
+    downloadText(lines.map(formatLine).join('\n'), 'robot-console.txt', 'text/plain');
   return (
     <section className="console">
       <div className="toolbar">

@@ -1,5 +1,6 @@
 // Open a log pair by drag-and-drop or from the server's --logs folder; the same views play it.
 import { useEffect, useState } from 'react';
+import { downloadText } from '../../download.js';
 import { useStoreObject } from '../../react/use-store.js';
 import { linkColumns } from '../../store/store.js';
 import { importLogFiles, toCsv } from './import-logs.js';
@@ -44,26 +45,14 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       setStatus((error as Error).message);
     }
   };
+  // The range the Overview shows (its window and pan), as CSV.
   const exportCsv = () => {
-    const blob = new Blob(
-      [
-        toCsv(
-          store.link.window(
-            store.view.seconds,
-            Number.POSITIVE_INFINITY,
-            store.view.endOffsetSeconds,
-          ),
-          linkColumns,
-        ),
-      ],
-      {
-        type: 'text/csv',
-      },
+    const { seconds, endOffsetSeconds } = store.view;
+    downloadText(
+      toCsv(store.link.window(seconds, Number.POSITIVE_INFINITY, endOffsetSeconds), linkColumns),
+      'dslog.csv',
+      'text/csv',
     );
-    const a = document.createElement('a');
-    a.href = URL.createObjectURL(blob);
-    a.download = 'dslog.csv';
-    a.click();
   };
   return (
     <section className="logs">

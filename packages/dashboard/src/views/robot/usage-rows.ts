@@ -1,5 +1,5 @@
 // The usage report as a readable table: resource, instance, context, what it means.
-import { usageResources } from '@frc-sim/proto';
+import { type UsageEntry, usageResources } from '@frc-sim/proto';
 
 export interface UsageRow {
   code: string;
@@ -9,16 +9,7 @@ export interface UsageRow {
   meaning: string;
 }
 
-export function usageRows(
-  entries: readonly {
-    code: string;
-    resource: string;
-    instance: number;
-    context?: number;
-    feature?: string;
-    label?: string;
-  }[],
-): UsageRow[] {
+export function usageRows(entries: readonly UsageEntry[]): UsageRow[] {
   return entries.map((e) => {
     const row = usageResources[e.code];
     const instance = `${row?.instance ?? 'instance'} ${e.instance}`;

@@ -9,7 +9,7 @@ export default defineConfig({
   resolve: {
     // The monorepo runs each package's src/ unbuilt; published packages use dist/.
     alias: [
-      { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/flags.ts') },
+      { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/index.ts') },
       { find: /^@frc-sim\/server\/wire$/, replacement: file('server/src/wire/schema.ts') },
       { find: /^@frc-sim\/server\/replay$/, replacement: file('server/src/sources/replay.ts') },
       ...packages.map((pkg) => ({

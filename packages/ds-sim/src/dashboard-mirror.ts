@@ -2,6 +2,7 @@
 // "Dashboard ports"): every control packet copied to UDP 1164 and every reply to UDP 1166 of the
 // dashboard host, byte for byte; a client to the dashboard's TCP 1741 with error messages, disable
 // counts, rail faults, match info, robot IP and DB mode; the JSON status line on TCP 1742.
+
 import { createSocket, type Socket } from 'node:dgram';
 import { createServer, type Server, type Socket as TcpSocket } from 'node:net';
 import {
@@ -12,6 +13,7 @@ import {
   ipToU32,
   ports,
 } from '@frc-sim/proto';
+import { listen } from '@frc-sim/proto/node';
 import type { DriverStation, DsEvents } from './driver-station.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
@@ -95,13 +97,7 @@ export class DashboardMirror {
         socket.on('close', () => this.jsonClients.delete(socket));
         socket.write(`${this.statusLine()}\n`);
       });
-      await new Promise<void>((resolve, reject) => {
-        server.once('error', reject);
-        server.listen(this.options.jsonPort as number, this.options.jsonHost, () => {
-          server.removeListener('error', reject);
-          resolve();
-        });
-      });
+      await listen(server, this.options.jsonPort as number, this.options.jsonHost);
       this.server = server;
     }
   }

@@ -1,7 +1,8 @@
 // A Driver Station client: control packets every 20 ms to the robot's UDP 1110, replies on 1150,
 // TCP 1740 (descriptors, match info, game data, keepalives; everything the robot sends decoded),
 // link metrics, and the safety rules of the NI DS (WIRE-NOTES "DS -> roboRIO"; frcture 1.1-1.2).
-import { createSocket, type Socket } from 'node:dgram';
+
+import type { Socket } from 'node:dgram';
 import { EventEmitter } from 'node:events';
 import {
   type Alliance,
@@ -19,6 +20,7 @@ import {
   type RioToDsFrame,
   type VersionInfoFrame,
 } from '@frc-sim/proto';
+import { bindUdp } from '@frc-sim/proto/node';
 import { LinkMetrics } from './link-metrics.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
@@ -175,16 +177,8 @@ export class DriverStation extends EventEmitter<DsEvents> {
   /** Binds the reply port (start() does it too); then replyPort is known. */
   async bindReplies(): Promise<void> {
     if (this.socket) return;
-    const socket = createSocket('udp4');
-    await new Promise<void>((resolve, reject) => {
-      socket.once('error', reject);
-      socket.bind(this.options.replyPort, this.options.bindHost, () => {
-        socket.removeListener('error', reject);
-        resolve();
-      });
-    });
+    const socket = await bindUdp(this.options.replyPort, this.options.bindHost);
     this.socket = socket;
-    socket.on('error', () => {});
     socket.on('message', (msg) => this.onReply(new Uint8Array(msg)));
   }
 

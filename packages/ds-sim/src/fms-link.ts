@@ -1,7 +1,8 @@
 // The DS side of the field link (frcture 1.3-1.4, WIRE-NOTES "FMS <-> DS", Cheesy Arena as the
 // reference FMS): TCP 1750 with the team number first, station info / event code / game data /
 // challenge in; DS status to UDP 1160 every 500 ms with the comms tag; FMS control on UDP 1121.
-import { createSocket, type Socket } from 'node:dgram';
+
+import type { Socket } from 'node:dgram';
 import {
   challengeResponse,
   decodeFmsToDs,
@@ -14,6 +15,7 @@ import {
   type StationStatus,
   type TournamentLevel,
 } from '@frc-sim/proto';
+import { bindUdp } from '@frc-sim/proto/node';
 import type { DriverStation } from './driver-station.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
@@ -95,15 +97,7 @@ export class FmsLink {
   }
 
   async start(): Promise<void> {
-    const udp = createSocket('udp4');
-    await new Promise<void>((resolve, reject) => {
-      udp.once('error', reject);
-      udp.bind(this.options.controlPort, this.options.bindHost, () => {
-        udp.removeListener('error', reject);
-        resolve();
-      });
-    });
-    udp.on('error', () => {});
+    const udp = await bindUdp(this.options.controlPort, this.options.bindHost);
     udp.on('message', (msg) => this.onControl(new Uint8Array(msg)));
     this.udp = udp;
     this.tcp.on('connect', () => {

@@ -1,6 +1,7 @@
 // Binding sockets with one clear error for a port already in use (DESIGN "Rules that hold everywhere").
-import { createSocket, type Socket } from 'node:dgram';
+import type { Socket } from 'node:dgram';
 import { createServer, type Server, type Socket as TcpSocket } from 'node:net';
+import { bindUdp as bindUdpSocket, isAddressInUse, listen } from '@frc-sim/proto/node';
 
 /** A port another program holds; the message says which programs usually do and the flag to change it. */
 export class PortInUseError extends Error {
@@ -19,44 +20,31 @@ export class PortInUseError extends Error {
   }
 }
 
-export function bindUdp(
+export async function bindUdp(
   host: string,
   port: number,
   holders: string,
   flag: string,
 ): Promise<Socket> {
-  return new Promise((resolve, reject) => {
-    const socket = createSocket({ type: 'udp4', reuseAddr: false });
-    socket.once('error', (error: NodeJS.ErrnoException) => {
-      socket.close();
-      reject(
-        error.code === 'EADDRINUSE' ? new PortInUseError(port, 'udp', host, holders, flag) : error,
-      );
-    });
-    socket.bind(port, host, () => {
-      socket.removeAllListeners('error');
-      resolve(socket);
-    });
-  });
+  try {
+    return await bindUdpSocket(port, host);
+  } catch (error) {
+    throw isAddressInUse(error) ? new PortInUseError(port, 'udp', host, holders, flag) : error;
+  }
 }
 
-export function listenTcp(
+export async function listenTcp(
   host: string,
   port: number,
   onConnection: (socket: TcpSocket) => void,
   holders: string,
   flag: string,
 ): Promise<Server> {
-  return new Promise((resolve, reject) => {
-    const server = createServer(onConnection);
-    server.once('error', (error: NodeJS.ErrnoException) => {
-      reject(
-        error.code === 'EADDRINUSE' ? new PortInUseError(port, 'tcp', host, holders, flag) : error,
-      );
-    });
-    server.listen(port, host, () => {
-      server.removeAllListeners('error');
-      resolve(server);
-    });
-  });
+  const server = createServer(onConnection);
+  try {
+    await listen(server, port, host);
+  } catch (error) {
+    throw isAddressInUse(error) ? new PortInUseError(port, 'tcp', host, holders, flag) : error;
+  }
+  return server;
 }

@@ -1,10 +1,12 @@
 // Source 'ds-ports': where the NI DS sends dashboard traffic (frcture 1.5, WIRE-NOTES "Dashboard
 // ports"): UDP 1164 (copies of control packets), UDP 1166 (copies of replies), TCP 1741 (the DS
 // connects to us), and our client to the DS's TCP 1742 JSON status line.
-import { createSocket, type Socket as UdpSocket } from 'node:dgram';
+
+import type { Socket as UdpSocket } from 'node:dgram';
 import { createServer, type Server, type Socket } from 'node:net';
 import { ReconnectingTcpClient } from '@frc-sim/ds-sim';
 import { decodeDsToDashboardFrame, FrameSplitter, parseDsStatus, ports } from '@frc-sim/proto';
+import { bindUdp, isAddressInUse, listen } from '@frc-sim/proto/node';
 import type { Hub } from '../hub/hub.js';
 import { LinkObserver } from './link-observer.js';
 import type { Source } from './source.js';
@@ -62,18 +64,13 @@ export class DsPortsSource implements Source {
     this.bound.control = control;
     this.bound.status = status;
     try {
-      this.server = await new Promise<Server>((resolve, reject) => {
-        const server = createServer((socket) => this.accept(hub, observer, socket));
-        server.once('error', reject);
-        server.listen(this.options.tcpPort, host, () => {
-          server.removeListener('error', reject);
-          resolve(server);
-        });
-      });
-      const a = this.server.address();
+      const server = createServer((socket) => this.accept(hub, observer, socket));
+      await listen(server, this.options.tcpPort, host);
+      this.server = server;
+      const a = server.address();
       this.bound.tcp = typeof a === 'object' && a ? a.port : null;
     } catch (error) {
-      if ((error as NodeJS.ErrnoException).code !== 'EADDRINUSE') throw error;
+      if (!isAddressInUse(error)) throw error;
       hub.metrics.failure(
         NAME,
         'port-in-use',
@@ -127,18 +124,11 @@ export class DsPortsSource implements Source {
     flag: string,
     onPacket: (b: Uint8Array) => void,
   ): Promise<number | null> {
-    const socket = createSocket('udp4');
+    let socket: UdpSocket;
     try {
-      await new Promise<void>((resolve, reject) => {
-        socket.once('error', reject);
-        socket.bind(port, this.options.host, () => {
-          socket.removeListener('error', reject);
-          resolve();
-        });
-      });
+      socket = await bindUdp(port, this.options.host);
     } catch (error) {
-      socket.close();
-      if ((error as NodeJS.ErrnoException).code !== 'EADDRINUSE') throw error;
+      if (!isAddressInUse(error)) throw error;
       hub.metrics.failure(
         NAME,
         'port-in-use',
@@ -146,7 +136,6 @@ export class DsPortsSource implements Source {
       );
       return null;
     }
-    socket.on('error', () => {});
     // Room for bursts (a DS reconnecting, a flood of junk), so live copies are not dropped behind them.
     try {
       socket.setRecvBufferSize(4 << 20);

@@ -2,7 +2,8 @@
 // "FMS <-> DS"): TCP 1750 (team number -> station info, event code, game data), UDP 1160 in (DS
 // status and comms tags), UDP 1121 out (control every 500 ms). A match runs only through
 // startMatch()/pauseMatch()/stopMatch(), which the HTTP API exposes only with --allow-control.
-import { createSocket, type Socket as UdpSocket } from 'node:dgram';
+
+import type { Socket as UdpSocket } from 'node:dgram';
 import { createServer, type Server, type Socket } from 'node:net';
 import {
   type Alliance,
@@ -14,6 +15,7 @@ import {
   FrameSplitter,
   ports,
 } from '@frc-sim/proto';
+import { bindUdp, listen } from '@frc-sim/proto/node';
 import type { Hub } from '../hub/hub.js';
 import type { FieldEvent, Station } from '../wire/schema.js';
 import type { Source } from './source.js';
@@ -100,24 +102,10 @@ export class FmsSource implements Source {
     this.hub = hub;
     hub.metrics.source(NAME);
     const server = createServer((socket) => this.accept(socket));
-    await new Promise<void>((resolve, reject) => {
-      server.once('error', reject);
-      server.listen(this.options.tcpPort, this.options.host, () => {
-        server.removeListener('error', reject);
-        resolve();
-      });
-    });
+    await listen(server, this.options.tcpPort, this.options.host);
     this.server = server;
     this.bound.tcp = (server.address() as { port: number }).port;
-    const udp = createSocket('udp4');
-    await new Promise<void>((resolve, reject) => {
-      udp.once('error', reject);
-      udp.bind(this.options.udpPort, this.options.host, () => {
-        udp.removeListener('error', reject);
-        resolve();
-      });
-    });
-    udp.on('error', () => {});
+    const udp = await bindUdp(this.options.udpPort, this.options.host);
     udp.on('message', (msg) => this.onStatus(new Uint8Array(msg)));
     this.udp = udp;
     this.bound.udp = udp.address().port;

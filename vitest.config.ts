@@ -22,6 +22,8 @@ export default defineConfig({
     include: ['packages/*/src/**/*.test.ts', 'packages/*/src/**/*.test.tsx', 'e2e/**/*.test.ts'],
     reporters: ['default', 'json'],
     outputFile: { json: '.test-results/vitest.json' },
+    // One line per missing capture, spec text or peer, before the run (never a silent skip).
+    globalSetup: ['packages/proto/src/test-support/report-missing.ts'],
     testTimeout: 60_000,
     hookTimeout: 60_000,
   },

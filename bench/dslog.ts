@@ -12,7 +12,7 @@ import {
 } from '@frc-sim/proto';
 import { fmt, peakMemory, printTable, type Row } from './harness.js';
 
-const logsDir = join(import.meta.dirname, '..', '..', 'shared', 'fixtures', 'real-logs');
+const logsDir = join(import.meta.dirname, '..', 'fixtures', 'real-logs');
 
 function best(fn: () => void, runs: number): number {
   let bestMs = Number.POSITIVE_INFINITY;

@@ -5,13 +5,12 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
+import { external } from '../packages/proto/src/test-support/external.js';
 import { freeDsPortFlags } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
 const root = join(import.meta.dirname, '..');
-export const chromium = ['/usr/bin/chromium', '/usr/bin/chromium-browser'].find((p) =>
-  existsSync(p),
-);
+export const chromium = external.chromium.available ? external.chromium.path : undefined;
 export const artifacts = join(root, 'e2e', 'artifacts');
 const children: ChildProcess[] = [];
 const dirs: string[] = [];

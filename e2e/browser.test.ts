@@ -5,20 +5,17 @@
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { readDslog } from '@frc-sim/proto';
-import { afterAll, describe, expect, it } from 'vitest';
+import { afterAll, expect, it } from 'vitest';
 import WebSocket from 'ws';
+import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
-import { artifacts, chromium, startChromium, startDashboard, stopAll } from './browser-support.js';
+import { artifacts, startChromium, startDashboard, stopAll } from './browser-support.js';
 import { sleep } from './support.js';
 
 afterAll(stopAll);
 
-describe('dashboard in headless Chromium', () => {
+describeWith([external.chromium])('dashboard in headless Chromium', () => {
   it('shows live battery and mode, the robot console, a dropped .dslog; no console errors; screenshots', async () => {
-    expect(
-      chromium,
-      'Chromium is missing: apt-get install -y chromium chromium-driver (.ci/run does)',
-    ).toBeDefined();
     const { url } = await startDashboard();
     const cdp = await startChromium();
     await cdp.send('Runtime.enable');

@@ -6,8 +6,8 @@ import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import { buildApp, eventSchema, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
-import { captureFile, readFixture, realLogs } from '../packages/proto/src/test-support/fixtures.js';
-import { readPcapng } from '../packages/proto/src/test-support/pcapng.js';
+import { external, itWith, readCapture } from '../packages/proto/src/test-support/external.js';
+import { readFixture, realLogs } from '../packages/proto/src/test-support/fixtures.js';
 import { startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
@@ -64,36 +64,39 @@ describe('replay', () => {
     expect(raw.rawPayload.length).toBe(3100);
   });
 
-  it("reproduces the real capture's messages when its payloads are replayed into 1164/1166/1741", async () => {
-    const server = await startServer();
-    cleanups.push(() => server.close());
-    const b = server.dsPorts.bound;
-    const capture = readPcapng(readFixture(captureFile));
-    const control = capture.udp.filter((d) => d.dstPort === 1110).slice(0, 1500);
-    const replies = capture.udp.filter((d) => d.dstPort === 1150).slice(0, 1500);
-    const samples: number[] = [];
-    server.hub.subscribe((e) => {
-      if (e.kind === 'sample') samples.push(e.sequence);
-    });
-    const udp = createSocket('udp4');
-    await new Promise<void>((r) => udp.bind(0, '127.0.0.1', () => r()));
-    for (let i = 0; i < 1500; i++) {
-      udp.send(control[i].payload, b.control as number, '127.0.0.1');
-      udp.send(replies[i].payload, b.status as number, '127.0.0.1');
-      if (i % 10 === 9) await sleep(2);
-    }
-    // The DS -> roboRIO TCP stream (descriptors, match info, game data, keepalives) on 1741.
-    const stream = capture.tcp.find((s) => s.dstPort === 1740 && s.data.length > 100) as {
-      data: Uint8Array;
-    };
-    const tcp = connect(b.tcp as number, '127.0.0.1');
-    await new Promise<void>((r) => tcp.once('connect', () => r()));
-    tcp.write(stream.data);
-    await waitFor('every reply as a sample', () => samples.length === 1500, 10_000);
-    expect(samples).toEqual(replies.map((d) => (d.payload[0] << 8) | d.payload[1]));
-    await waitFor('match info from 1741', () => server.hub.snapshot().latest.match);
-    expect(server.hub.metrics.source('ds-ports').decodeErrors).toBe(0);
-    tcp.destroy();
-    udp.close();
-  });
+  itWith([external.capture])(
+    "reproduces the real capture's messages when its payloads are replayed into 1164/1166/1741",
+    async () => {
+      const server = await startServer();
+      cleanups.push(() => server.close());
+      const b = server.dsPorts.bound;
+      const capture = readCapture();
+      const control = capture.udp.filter((d) => d.dstPort === 1110).slice(0, 1500);
+      const replies = capture.udp.filter((d) => d.dstPort === 1150).slice(0, 1500);
+      const samples: number[] = [];
+      server.hub.subscribe((e) => {
+        if (e.kind === 'sample') samples.push(e.sequence);
+      });
+      const udp = createSocket('udp4');
+      await new Promise<void>((r) => udp.bind(0, '127.0.0.1', () => r()));
+      for (let i = 0; i < 1500; i++) {
+        udp.send(control[i].payload, b.control as number, '127.0.0.1');
+        udp.send(replies[i].payload, b.status as number, '127.0.0.1');
+        if (i % 10 === 9) await sleep(2);
+      }
+      // The DS -> roboRIO TCP stream (descriptors, match info, game data, keepalives) on 1741.
+      const stream = capture.tcp.find((s) => s.dstPort === 1740 && s.data.length > 100) as {
+        data: Uint8Array;
+      };
+      const tcp = connect(b.tcp as number, '127.0.0.1');
+      await new Promise<void>((r) => tcp.once('connect', () => r()));
+      tcp.write(stream.data);
+      await waitFor('every reply as a sample', () => samples.length === 1500, 10_000);
+      expect(samples).toEqual(replies.map((d) => (d.payload[0] << 8) | d.payload[1]));
+      await waitFor('match info from 1741', () => server.hub.snapshot().latest.match);
+      expect(server.hub.metrics.source('ds-ports').decodeErrors).toBe(0);
+      tcp.destroy();
+      udp.close();
+    },
+  );
 });

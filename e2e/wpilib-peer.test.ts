@@ -3,13 +3,13 @@
 // 1110/1150, TCP 1740), so it runs in a private network namespace when it can (root + unshare),
 // else on loopback. This file is the only one that uses fixed ports.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { describe, expect, it } from 'vitest';
+import { expect, it } from 'vitest';
+import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const python = join(root, '.venv-peer', 'bin', 'python');
+const python = external.wpilibPeer.path;
 const script = join(root, 'e2e', 'fixtures', 'wpilib-session.mjs');
 
 function canUnshare(): boolean {
@@ -37,12 +37,8 @@ interface PeerState {
   replay: number;
 }
 
-describe('frc-ds against WPILib 2026 simulated robot', () => {
+describeWith([external.wpilibPeer])('frc-ds against WPILib 2026 simulated robot', () => {
   it('enables teleop then autonomous; the robot prints exactly the joystick, match and game data sent', () => {
-    expect(
-      existsSync(python),
-      `${python} is missing: install the peer as .ci/run does (pip install wpilib==2026.2.2 ...)`,
-    ).toBe(true);
     const isolated = canUnshare();
     const run = isolated
       ? spawnSync(

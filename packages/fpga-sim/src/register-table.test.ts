@@ -1,20 +1,25 @@
 // The register data against the spec table (frcture 2.1): regenerated equal, counts, offsets,
 // field widths, and every register line printed back as the spec prints it.
 import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { external, itWith, lazy } from '../../proto/src/test-support/external.js';
 import { parseRegisterTable, partsWidth, widthProblems } from './register-parser.js';
 import { registerTable } from './register-table.js';
 import { typeText } from './type-text.js';
 import type { RegisterType } from './types.js';
 
-const spec = readFileSync(join(import.meta.dirname, '../../../../shared/spec/frcture.txt'), 'utf8');
 const byName = new Map(registerTable.map((r) => [r.name, r]));
 
+// The spec text is outside the repository (no licence to redistribute): test-support/external.ts.
+const specText = lazy(() => readFileSync(external.spec.path, 'utf8'));
+
 describe('register table', () => {
-  it('is what the generator makes from the spec today (npm run generate -w @frc-sim/fpga-sim)', () => {
-    expect(parseRegisterTable(spec)).toEqual(registerTable);
-  });
+  itWith([external.spec])(
+    'is what the generator makes from the spec today (npm run generate -w @frc-sim/fpga-sim)',
+    () => {
+      expect(parseRegisterTable(specText())).toEqual(registerTable);
+    },
+  );
 
   it('has every register 0-268, once, in order, with distinct offsets', () => {
     expect(registerTable).toHaveLength(269);
@@ -23,8 +28,12 @@ describe('register table', () => {
     expect(new Set(registerTable.map((r) => r.name)).size).toBe(269);
   });
 
-  it('prints each register line back exactly as the spec lists it', () => {
-    const lines = new Set(spec.split('\n').map((l) => l.trim()));
+  itWith([external.spec])('prints each register line back exactly as the spec lists it', () => {
+    const lines = new Set(
+      specText()
+        .split('\n')
+        .map((l) => l.trim()),
+    );
     const missing = registerTable
       .map(
         (r) =>

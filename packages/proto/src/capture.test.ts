@@ -1,13 +1,10 @@
-// The real DS <-> roboRIO capture (shared/fixtures/captures): every UDP payload and every
+// The real DS <-> roboRIO capture (outside the repository: test-support/external.ts): every UDP payload and every
 // reassembled TCP frame decodes with no error and re-encodes to the same bytes.
-import { describe, expect, it } from 'vitest';
+import { beforeAll, expect, it } from 'vitest';
 import { type ChannelName, channels } from './channels/index.js';
-import { captureFile, readFixture } from './test-support/fixtures.js';
-import { readPcapng } from './test-support/pcapng.js';
+import { describeWith, external, readCapture } from './test-support/external.js';
 import { FrameSplitter } from './wire/frame-splitter.js';
 import { toHex } from './wire/hex.js';
-
-const capture = readPcapng(readFixture(captureFile));
 
 /** Ids the notes call unknown: RIO->DS UDP 0x09, RIO->DS TCP 0x0d. */
 const knownUnknown: Partial<Record<ChannelName, number[]>> = {
@@ -21,7 +18,12 @@ function udpChannel(d: { srcPort: number; dstPort: number }): ChannelName | unde
   return undefined;
 }
 
-describe('real capture 2021-team6443-ds-rio.pcapng', () => {
+describeWith([external.capture])('real capture 2021-team6443-ds-rio.pcapng', () => {
+  let capture: ReturnType<typeof readCapture>;
+  beforeAll(() => {
+    capture = readCapture();
+  });
+
   it('has the traffic the README describes', () => {
     expect(capture.packets).toBe(11088);
     expect(capture.udp.filter((d) => udpChannel(d)).length).toBeGreaterThan(5000);

@@ -2,8 +2,7 @@
 import { createServer } from 'node:net';
 import { encodeDsToRioFrame } from '@frc-sim/proto';
 import { afterEach, describe, expect, it } from 'vitest';
-import { captureFile, readFixture } from '../../proto/src/test-support/fixtures.js';
-import { readPcapng } from '../../proto/src/test-support/pcapng.js';
+import { external, itWith, readCapture } from '../../proto/src/test-support/external.js';
 import { PortInUseError } from './bind.js';
 import { type Robot, type RobotOptions, startRobot } from './robot.js';
 import { LoopbackDs, waitFor } from './test-support/loopback-ds.js';
@@ -35,21 +34,24 @@ async function rig(options: RobotOptions = {}) {
 }
 
 describe('rio-sim over loopback', () => {
-  it('echoes every packet of the real capture with its sequence number', async () => {
-    const { robot, ds } = await rig();
-    const packets = readPcapng(readFixture(captureFile))
-      .udp.filter((d) => d.dstPort === 1110)
-      .slice(0, 200);
-    for (const p of packets) {
-      ds.send(p.payload);
-      await new Promise((r) => setTimeout(r, 1));
-    }
-    await waitFor('200 replies', () => ds.replies.length >= 200);
-    expect(ds.replies.map((r) => r.sequence)).toEqual(
-      packets.map((p) => (p.payload[0] << 8) | p.payload[1]),
-    );
-    expect(robot.state.counts.packets).toBe(200);
-  });
+  itWith([external.capture])(
+    'echoes every packet of the real capture with its sequence number',
+    async () => {
+      const { robot, ds } = await rig();
+      const packets = readCapture()
+        .udp.filter((d) => d.dstPort === 1110)
+        .slice(0, 200);
+      for (const p of packets) {
+        ds.send(p.payload);
+        await new Promise((r) => setTimeout(r, 1));
+      }
+      await waitFor('200 replies', () => ds.replies.length >= 200);
+      expect(ds.replies.map((r) => r.sequence)).toEqual(
+        packets.map((p) => (p.payload[0] << 8) | p.payload[1]),
+      );
+      expect(robot.state.counts.packets).toBe(200);
+    },
+  );
 
   it('starts code (status 0x08, no code trace), then runs; enabled and mode follow the DS', async () => {
     const { robot, ds } = await rig({ codeStartMs: 150 });

@@ -22,7 +22,7 @@ import { Robot } from './robot/Robot.js';
 import { usageRows } from './robot/usage-rows.js';
 
 (globalThis as { IS_REACT_ACT_ENVIRONMENT?: boolean }).IS_REACT_ACT_ENVIRONMENT = true;
-const logs = join(import.meta.dirname, '../../../../../shared/fixtures/real-logs');
+const logs = join(import.meta.dirname, '../../../../fixtures/real-logs');
 const file = (name: string) => ({ name, bytes: new Uint8Array(readFileSync(join(logs, name))) });
 
 let root: Root | null = null;

@@ -4,20 +4,23 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DecodeError } from '../decode-error.js';
 import { arbitraries } from '../test-support/arbitraries.js';
-import { captureFile, readFixture } from '../test-support/fixtures.js';
-import { readPcapng } from '../test-support/pcapng.js';
+import { external, readCapture } from '../test-support/external.js';
 import { FrameSplitter } from '../wire/frame-splitter.js';
 import { type ChannelName, channelNames, channels } from './index.js';
 
 const RUNS = 100_000;
-const capture = readPcapng(readFixture(captureFile));
 
-/** Valid messages to mutate: the real capture where it has the channel, plus encoded samples. */
+/**
+ * Valid messages to mutate: encoded samples, plus the real capture where it has the channel and is
+ * present (it is outside the repository; capture.test.ts reports it missing, so this adds seeds only).
+ */
 function seedsFor(name: ChannelName): Uint8Array[] {
   const codec = channels[name] as { encode(v: unknown): Uint8Array };
   const seeds = fc
     .sample(arbitraries[name], { numRuns: 200, seed: 42 })
     .map((v) => codec.encode(v));
+  if (!external.capture.available) return seeds;
+  const capture = readCapture();
   if (name === 'ds-to-rio')
     seeds.push(
       ...capture.udp

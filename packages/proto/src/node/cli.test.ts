@@ -3,7 +3,7 @@
 import { spawnSync } from 'node:child_process';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { repoRoot } from '../test-support/fixtures.js';
+import { realLogs, repoRoot } from '../test-support/fixtures.js';
 
 const bin = join(repoRoot, 'packages/proto/dist/node/cli.js');
 function run(args: string[], input?: string) {
@@ -81,7 +81,7 @@ describe('frc-proto', () => {
 });
 
 describe('frc-proto log commands', () => {
-  const logs = join(repoRoot, '..', 'shared', 'fixtures', 'real-logs');
+  const logs = realLogs;
   it('lists a folder of logs with start, duration and whether a robot was connected', () => {
     const r = run(['logs', logs, '--json']);
     expect(r.code).toBe(0);

@@ -1,12 +1,11 @@
-// Where tests find the shared fixtures (`../shared/fixtures` beside the checkout, read-only).
+// Where tests find their data. The project's own fixtures (real MIT-licensed logs) are in
+// `fixtures/`; data that may not be redistributed lives outside the repository (see external.ts).
 import { readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 export const repoRoot = resolve(dirname(fileURLToPath(import.meta.url)), '../../../..');
-export const sharedFixtures = resolve(repoRoot, '..', 'shared', 'fixtures');
-export const captureFile = join(sharedFixtures, 'captures', '2021-team6443-ds-rio.pcapng');
-export const realLogs = join(sharedFixtures, 'real-logs');
+export const realLogs = join(repoRoot, 'fixtures', 'real-logs');
 
 export function readFixture(path: string): Uint8Array {
   return new Uint8Array(readFileSync(path));

@@ -1,0 +1,97 @@
+// What some tests need that this repository cannot ship or install by itself: data without a
+// licence to redistribute (the 2021 capture, the spec text) and peers (Chromium, WPILib's robot).
+// A test that needs one runs through `describeWith`/`itWith`: when it is missing the test is
+// skipped with one line saying what is missing and how to get it, and FRC_SIM_REQUIRE_ALL=1
+// (set by .ci/run) turns that skip into a failure, so CI always runs everything.
+import { existsSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { describe, it } from 'vitest';
+import { readFixture, repoRoot } from './fixtures.js';
+import { readPcapng } from './pcapng.js';
+
+export interface Requirement {
+  /** What it is, for the skip line: 'the real 2021 DS <-> roboRIO capture'. */
+  what: string;
+  available: boolean;
+  /** One line: what is missing and how to get it. */
+  missing: string;
+  /** The file or program, when it is one. */
+  path: string;
+}
+
+/** The folder that holds `fixtures/captures/...` and `spec/...`: ../shared beside the checkout. */
+export const sharedDir = resolve(process.env.FRC_SIM_SHARED ?? join(repoRoot, '..', 'shared'));
+export const strict = process.env.FRC_SIM_REQUIRE_ALL === '1';
+
+function file(what: string, relative: string, how: string): Requirement {
+  const path = join(sharedDir, relative);
+  return { what, path, available: existsSync(path), missing: `${what}: no ${path} (${how})` };
+}
+
+function program(what: string, candidates: string[], how: string): Requirement {
+  const path = candidates.find((p) => existsSync(p)) ?? candidates[0];
+  return { what, path, available: existsSync(path), missing: `${what}: no ${path} (${how})` };
+}
+
+const notRedistributable =
+  'it has no licence to redistribute, so it is not in the repository: put the folder that holds it at ../shared beside the checkout, or set FRC_SIM_SHARED';
+
+export const external = {
+  capture: file(
+    'the real 2021 DS <-> roboRIO capture',
+    'fixtures/captures/2021-team6443-ds-rio.pcapng',
+    notRedistributable,
+  ),
+  spec: file('the protocol spec text (frcture.txt)', 'spec/frcture.txt', notRedistributable),
+  chromium: program(
+    "Debian's Chromium",
+    ['/usr/bin/chromium', '/usr/bin/chromium-browser'],
+    'apt-get install -y chromium chromium-driver',
+  ),
+  wpilibPeer: program(
+    "WPILib's simulated roboRIO",
+    [join(repoRoot, '.venv-peer', 'bin', 'python')],
+    "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'pyfrc>=2026,<2027' 'robotpy-halsim-ds-socket==2026.2.2'",
+  ),
+} satisfies Record<string, Requirement>;
+
+function missingLine(needs: Requirement[]): string | undefined {
+  const missing = needs.filter((n) => !n.available);
+  return missing.length ? missing.map((n) => n.missing).join('; ') : undefined;
+}
+
+const failing = (reason: string) => () => {
+  throw new Error(`missing ${reason} (FRC_SIM_REQUIRE_ALL=1 makes a skip a failure)`);
+};
+
+/** `describe` when every requirement is met; else skipped with its reason (failed when strict). */
+export function describeWith(needs: Requirement[]) {
+  const reason = missingLine(needs);
+  return (name: string, body: () => void) => {
+    if (reason === undefined) return describe(name, body);
+    if (strict) return describe(name, () => it('has what it needs', failing(reason)));
+    return describe.skip(`${name} [skipped: ${reason}]`, body);
+  };
+}
+
+/** `it` when every requirement is met; else skipped with its reason (failed when strict). */
+export function itWith(needs: Requirement[]) {
+  const reason = missingLine(needs);
+  return (name: string, body: () => unknown, timeout?: number) => {
+    if (reason === undefined) return it(name, body, timeout);
+    if (strict) return it(name, failing(reason));
+    return it.skip(`${name} [skipped: ${reason}]`, body);
+  };
+}
+
+/** A loader that reads only when first called (so a file that is absent is never opened). */
+export function lazy<T>(load: () => T): () => T {
+  let value: { v: T } | undefined;
+  return () => {
+    value ??= { v: load() };
+    return value.v;
+  };
+}
+
+/** The real capture, read once per test file on first use (call it inside a gated test). */
+export const readCapture = lazy(() => readPcapng(readFixture(external.capture.path)));

@@ -70,13 +70,8 @@ export async function main(argv: string[]): Promise<number> {
   const allowedOrigins = exposed
     ? null
     : new Set([`http://127.0.0.1:${port}`, `http://localhost:${port}`]);
-  const dashboardDir = join(
-    dirname(fileURLToPath(import.meta.url)),
-    '..',
-    '..',
-    'dashboard',
-    'dist',
-  );
+  // The dashboard's build lives in this package (vite writes it there), so a packed install has it.
+  const dashboardDir = join(dirname(fileURLToPath(import.meta.url)), '..', 'dashboard');
   const app = await buildApp({
     hub,
     sources: () => sources,

@@ -1,4 +1,4 @@
-// GET / and its assets: the built dashboard (packages/dashboard/dist). Without a build, / says so
+// GET / and its assets: the built dashboard (packages/server/dashboard, written by vite). Without a build, / says so
 // and points at the live API, rather than pretending.
 import { existsSync } from 'node:fs';
 import fastifyStatic from '@fastify/static';

@@ -221,10 +221,19 @@ export class DriverStation extends EventEmitter<DsEvents> {
 
   /** Enables in a mode. Refused while e-stopped, without comms or robot code, or under an FMS. */
   enable(mode: Mode = this.state.mode): boolean {
-    const s = this.state;
-    if (s.estop || !s.comms || !s.robotCode || s.fmsConnected) return false;
+    if (this.whyNotEnable() !== null) return false;
     this.setEnabled(true, mode);
     return true;
+  }
+
+  /** Why `enable()` would refuse now, in words for the user; null when it would enable. */
+  whyNotEnable(): string | null {
+    const s = this.state;
+    if (s.estop) return 'e-stopped: reboot the robot or restart frc-ds to clear it';
+    if (s.fmsConnected) return 'a field (FMS) is in charge of enabling';
+    if (!s.comms) return 'no comms with the robot';
+    if (!s.robotCode) return 'the robot has no code running';
+    return null;
   }
 
   disable(): void {

@@ -6,6 +6,7 @@ import { EventEmitter } from 'node:events';
 import type { Server } from 'node:net';
 import { createRandom, Fpga, pwmFromSpeed, speedFromPwm, WatchdogFeeder } from '@frc-sim/fpga-sim';
 import {
+  type CanTag,
   type DateFields,
   type DsToRio,
   decodeDsToRio,
@@ -80,6 +81,8 @@ export interface RobotState {
   };
   disableFaults: { comms: number; twelveVolt: number };
   railFaults: { sixVolt: number; fiveVolt: number; threeThreeVolt: number };
+  /** The CAN figures last reported to the DS (about once a second), null before the first. */
+  can: Omit<CanTag, 'type'> | null;
 }
 
 export interface RobotEvents {
@@ -197,6 +200,7 @@ export class Robot extends EventEmitter<RobotEvents> {
       },
       disableFaults: { comms: 0, twelveVolt: 0 },
       railFaults: { sixVolt: 0, fiveVolt: 0, threeThreeVolt: 0 },
+      can: null,
     };
   }
 
@@ -528,7 +532,10 @@ export class Robot extends EventEmitter<RobotEvents> {
     if (n === 0) tags.push({ type: 'cpu', cpus: this.model.cpus() });
     if (n === 10) tags.push({ type: 'ram', block: 0, freeBytes: this.model.ramFreeBytes() });
     if (n === 20) tags.push({ type: 'disk', freeBytes: 139_214_848 });
-    if (n === 30) tags.push({ type: 'can', ...this.model.can() });
+    if (n === 30) {
+      this.state.can = this.model.can();
+      tags.push({ type: 'can', ...this.state.can });
+    }
     if (n % 10 === 5) {
       tags.push({
         type: 'pdp',

@@ -5,6 +5,8 @@ import { existsSync } from 'node:fs';
 const entry = new URL('../dist/main.js', import.meta.url);
 if (existsSync(entry)) await import(entry.href);
 else {
-  process.stderr.write('frc-dashboard: not built yet; run `npm run build` at the top of the checkout\n');
+  process.stderr.write(
+    'frc-dashboard: not built yet; run `npm run build` at the top of the checkout\n',
+  );
   process.exitCode = 1;
 }

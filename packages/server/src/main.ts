@@ -1,8 +1,17 @@
 #!/usr/bin/env node
+// frc-dashboard: flags + env -> options, start sources, listen, one line per port.
+import { statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-// frc-dashboard: flags + env -> options, start sources, listen, one line per port.
-import { FlagError, flagHelp, parseFlags } from '@frc-sim/proto/node';
+import {
+  CliError,
+  checkBindHost,
+  FlagError,
+  flagHelp,
+  isAddressInUse,
+  parseFlags,
+  runCli,
+} from '@frc-sim/proto/node';
 import { buildApp } from './app.js';
 import { Hub } from './hub/hub.js';
 import { serverFlags } from './options.js';
@@ -22,22 +31,28 @@ ${flagHelp(serverFlags)}
 It listens where the NI DS sends dashboard traffic (UDP 1164/1166, TCP 1741) and reads the DS's
 status line (TCP 1742), keeps the state and a bounded history, and streams it on ws://HOST:PORT/ws.
 A port already in use is one line, and everything else keeps serving.
-Exit codes: 0 ok, 1 the HTTP port in use, 2 usage error.`;
+A port of 0 picks a free one, which it prints.
+Exit codes: 0 ok, 1 the HTTP port in use or another failure, 2 usage error.`;
 
-export async function main(argv: string[]): Promise<number> {
-  let v: ReturnType<typeof parseFlags>;
-  try {
-    v = parseFlags(serverFlags, argv);
-  } catch (error) {
-    if (!(error instanceof FlagError)) throw error;
-    process.stderr.write(`frc-dashboard: ${error.message} (see frc-dashboard --help)\n`);
-    return 2;
-  }
-  if (v.help) {
+/** A FlagError unless `path` is a folder (or, for --record, can become one). */
+function checkFolder(path: string | undefined, flag: string, mayCreate: boolean): void {
+  if (path === undefined) return;
+  const stat = statSync(path, { throwIfNoEntry: false });
+  if (stat?.isDirectory()) return;
+  if (stat) throw new FlagError(`${flag}: ${path} is a file, not a folder`);
+  if (!mayCreate) throw new FlagError(`${flag}: no such folder ${path}`);
+}
+
+export async function main(argv: string[]): Promise<number | undefined> {
+  const { values: v, help } = parseFlags(serverFlags, argv);
+  if (help) {
     console.log(usage);
     return 0;
   }
   const host = v.host as string;
+  checkBindHost(host);
+  checkFolder(v.logs as string | undefined, '--logs', false);
+  checkFolder(v.record as string | undefined, '--record', true);
   const hub = new Hub({
     historySeconds: (v.history as number) / 1000,
     consoleLines: v['console-lines'] as number,
@@ -84,14 +99,11 @@ export async function main(argv: string[]): Promise<number> {
   try {
     await app.listen({ host, port });
   } catch (error) {
-    if ((error as NodeJS.ErrnoException).code === 'EADDRINUSE') {
-      process.stderr.write(
-        `frc-dashboard: HTTP port ${port} on ${host} is in use (another frc-dashboard may hold it); pick another with --port\n`,
-      );
-      for (const s of sources) await s.stop();
-      return 1;
-    }
-    throw error;
+    for (const s of sources) await s.stop();
+    if (!isAddressInUse(error)) throw error;
+    throw new CliError(
+      `HTTP port ${port} on ${host} is in use (another frc-dashboard may hold it); pick another with --port`,
+    );
   }
   const address = app.server.address();
   const httpPort = typeof address === 'object' && address ? address.port : port;
@@ -116,15 +128,7 @@ export async function main(argv: string[]): Promise<number> {
   };
   process.once('SIGINT', () => void stop());
   process.once('SIGTERM', () => void stop());
-  return 0;
+  return undefined;
 }
 
-main(process.argv.slice(2)).then(
-  (code) => {
-    if (code !== 0) process.exit(code);
-  },
-  (error: Error) => {
-    process.stderr.write(`frc-dashboard: ${error.message}\n`);
-    process.exit(1);
-  },
-);
+runCli('frc-dashboard', main);

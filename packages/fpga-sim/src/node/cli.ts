@@ -1,33 +1,50 @@
 #!/usr/bin/env node
-import { WatchdogFeeder } from '../feeder.js';
 // frc-fpga: inspect the register table and run the system watchdog (frcture chapter 2).
+import {
+  FlagError,
+  type FlagSpec,
+  flagHelp,
+  parseFlags,
+  runCli,
+  withEnv,
+} from '@frc-sim/proto/node';
+import { WatchdogFeeder } from '../feeder.js';
 import { Fpga } from '../fpga.js';
 import { registerTable } from '../register-table.js';
 import { typeText } from '../type-text.js';
 import type { RegisterType } from '../types.js';
 
+/** Each command's flags, from the shared parser (env vars FRC_FPGA_...). */
+const commands: Record<string, FlagSpec[]> = {
+  registers: withEnv('FRC_FPGA', [
+    { name: 'json', kind: 'boolean', help: 'one JSON line per register' },
+    { name: 'fields', kind: 'boolean', help: "each cluster's fields with their bit widths" },
+  ]),
+  watchdog: withEnv('FRC_FPGA', [
+    { name: 'feed-for', kind: 'duration', default: 5000, help: 'how long to feed before stopping' },
+    { name: 'period', kind: 'duration', default: 20, help: 'time between feeds' },
+    { name: 'timeout', kind: 'duration', default: 100, help: "the watchdog's timeout" },
+    { name: 'fault', kind: 'boolean', help: 'turn on the 2019 zero-response fault' },
+    {
+      name: 'zero-masks',
+      kind: 'boolean',
+      help: 'let the feeder use a 0 mask, as the 2019 HAL did',
+    },
+    { name: 'seed', kind: 'integer', default: 1, help: 'seed for challenges and masks' },
+  ]),
+};
+
 const help = `frc-fpga: the roboRIO FPGA register map and system watchdog, simulated
 
 Usage:
-  frc-fpga registers [--json] [--fields]   every register: index, name, offset, direction, type
-  frc-fpga watchdog [--feed-for 5s] [--period 20ms] [--timeout 100ms] [--fault] [--zero-masks] [--seed N]
-                                          feed the watchdog like the HAL, then stop and watch it expire
-  frc-fpga --help
+  frc-fpga registers [flags]   every register: index, name, offset, direction, type
+${flagHelp(commands.registers)}
 
---fault turns on the 2019 zero-response fault; --zero-masks lets the feeder use a 0 mask as the
-2019 HAL did (together they reproduce its 1-in-65,536 deaths). Exit codes: 0 ok, 2 usage error.`;
+  frc-fpga watchdog [flags]    feed the watchdog like the HAL, then stop and watch it expire
+${flagHelp(commands.watchdog)}
 
-function duration(text: string | undefined, fallbackMs: number, flag: string): number {
-  if (text === undefined) return fallbackMs;
-  const m = /^(\d+(?:\.\d+)?)(ms|s|m)?$/.exec(text);
-  if (!m) throw new Error(`${flag}: '${text}' is not a duration like 5s or 20ms`);
-  return Number(m[1]) * (m[2] === 'ms' ? 1 : m[2] === 'm' ? 60_000 : 1000);
-}
-
-function flag(args: string[], name: string): string | undefined {
-  const i = args.indexOf(name);
-  return i >= 0 ? args[i + 1] : undefined;
-}
+--fault with --zero-masks reproduces the 2019 HAL's 1-in-65,536 deaths; --seed 155 makes one
+happen within seconds. Exit codes: 0 ok, 2 usage error.`;
 
 function fieldLines(type: RegisterType, depth: number, out: string[]): void {
   const fields =
@@ -42,14 +59,15 @@ function fieldLines(type: RegisterType, depth: number, out: string[]): void {
   }
 }
 
-async function watchdog(args: string[]): Promise<void> {
-  const feedMs = duration(flag(args, '--feed-for'), 5000, '--feed-for');
-  const periodMs = duration(flag(args, '--period'), 20, '--period');
-  const timeoutMs = duration(flag(args, '--timeout'), 100, '--timeout');
-  const seed = Number(flag(args, '--seed') ?? 1);
-  const fpga = new Fpga({ timeoutMs, zeroResponseFault: args.includes('--fault'), seed });
+async function watchdog(v: Record<string, unknown>): Promise<number> {
+  const feedMs = v['feed-for'] as number;
+  const periodMs = v.period as number;
+  const timeoutMs = v.timeout as number;
+  const seed = v.seed as number;
+  if (periodMs <= 0) throw new FlagError('--period: must be more than 0ms');
+  const fpga = new Fpga({ timeoutMs, zeroResponseFault: v.fault === true, seed });
   const feeder = new WatchdogFeeder(fpga.registers, {
-    mask: args.includes('--zero-masks') ? 'random-with-zero' : 'random',
+    mask: v['zero-masks'] === true ? 'random-with-zero' : 'random',
     seed: seed + 1,
   });
   fpga.registers.write('PWM.Hdr0', 1750, 'hal');
@@ -77,6 +95,7 @@ async function watchdog(args: string[]): Promise<void> {
   console.log(
     `expired ${(performance.now() - stoppedAt).toFixed(1)} ms later; PWM.Hdr0 out ${fpga.output('PWM.Hdr0')}; status ${JSON.stringify(status)}; forced kills ${fpga.registers.read('SysWatchdog.ForcedKills')}`,
   );
+  return 0;
 }
 
 async function main(argv: string[]): Promise<number> {
@@ -85,8 +104,15 @@ async function main(argv: string[]): Promise<number> {
     console.log(help);
     return command === undefined ? 2 : 0;
   }
+  const specs = commands[command];
+  if (!specs) throw new FlagError(`unknown command '${command}'`);
+  const { values, help: wantsHelp } = parseFlags(specs, args);
+  if (wantsHelp) {
+    console.log(help);
+    return 0;
+  }
   if (command === 'registers') {
-    if (args.includes('--json')) {
+    if (values.json) {
       for (const r of registerTable) console.log(JSON.stringify(r));
       return 0;
     }
@@ -94,7 +120,7 @@ async function main(argv: string[]): Promise<number> {
       console.log(
         `${String(r.index).padStart(3)} ${r.name.padEnd(34)} 0x${r.offset.toString(16)} ${r.direction.padEnd(9)} ${typeText(r.type)}${r.note ? `   (note: ${r.note})` : ''}`,
       );
-      if (args.includes('--fields')) {
+      if (values.fields) {
         const lines: string[] = [];
         fieldLines(r.type, 1, lines);
         for (const l of lines) console.log(`      ${l}`);
@@ -102,20 +128,7 @@ async function main(argv: string[]): Promise<number> {
     }
     return 0;
   }
-  if (command === 'watchdog') {
-    await watchdog(args);
-    return 0;
-  }
-  process.stderr.write(`frc-fpga: unknown command '${command}' (see frc-fpga --help)\n`);
-  return 2;
+  return await watchdog(values);
 }
 
-main(process.argv.slice(2)).then(
-  (code) => {
-    process.exitCode = code;
-  },
-  (error: Error) => {
-    process.stderr.write(`frc-fpga: ${error.message}\n`);
-    process.exitCode = 2;
-  },
-);
+runCli('frc-fpga', main);

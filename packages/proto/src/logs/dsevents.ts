@@ -9,7 +9,13 @@ import { labviewToUnixMs } from '../wire/labview-time.js';
 import { decodeLogText, encodeWindows1252 } from '../wire/text.js';
 import type { LogProblem } from './dslog.js';
 import { LogFollower, type Taken } from './log-follower.js';
-import { HEADER_BYTES, type LogHeader, readLogHeader, writeLogHeader } from './log-header.js';
+import {
+  HEADER_BYTES,
+  inDateRange,
+  type LogHeader,
+  readLogHeader,
+  writeLogHeader,
+} from './log-header.js';
 
 export const DSEVENTS = 'dsevents';
 export const DSEVENTS_VERSIONS = [3, 4] as const;
@@ -205,7 +211,7 @@ function scanRecords(bytes: Uint8Array, at: number, start: LabviewTime, base: nu
     }
     if (bytes.length - at - RECORD_HEADER_BYTES < length) break;
     const seconds = Number(view.getBigInt64(at));
-    if (!Number.isSafeInteger(seconds)) {
+    if (!inDateRange(seconds)) {
       return {
         records,
         end: at,

@@ -4,7 +4,11 @@ import { DecodeError } from '../decode-error.js';
 import type { LabviewTime } from '../types.js';
 import { ByteReader } from '../wire/byte-reader.js';
 import type { ByteWriter } from '../wire/byte-writer.js';
-import { labviewToIso, labviewToUnixMs } from '../wire/labview-time.js';
+import {
+  LABVIEW_EPOCH_OFFSET_SECONDS,
+  labviewToIso,
+  labviewToUnixMs,
+} from '../wire/labview-time.js';
 
 export const HEADER_BYTES = 20;
 
@@ -34,7 +38,14 @@ export function readLogHeader(
   if (!versions.includes(version))
     r.fail(`version ${version} (this reader knows ${versions.join(' and ')})`, 0);
   const start = { seconds: r.i64(), fraction: r.u64().toString() };
+  if (!inDateRange(start.seconds)) r.fail(`header time ${start.seconds} s is out of range`, 4);
   return { version, start, startIso: labviewToIso(start), startUnixMs: labviewToUnixMs(start) };
+}
+
+/** Whether LabVIEW seconds fit a JavaScript Date (+-8.64e15 ms around 1970), with a day spare. */
+export function inDateRange(seconds: number): boolean {
+  const unixMs = (seconds - LABVIEW_EPOCH_OFFSET_SECONDS) * 1000;
+  return Number.isSafeInteger(seconds) && Math.abs(unixMs) <= 8.64e15 - 86_400_000;
 }
 
 export function writeLogHeader(w: ByteWriter, version: number, start: LabviewTime): void {

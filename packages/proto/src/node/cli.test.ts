@@ -136,6 +136,6 @@ describe('frc-proto log commands', () => {
     });
     const missing = run(['dslog', 'no-such.dslog']);
     expect(missing.code).toBe(1);
-    expect(missing.err.trim()).toBe('frc-proto: no such file: no-such.dslog');
+    expect(missing.err.trim()).toBe('frc-proto: no-such.dslog: no such file');
   });
 });

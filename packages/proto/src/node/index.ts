@@ -1,3 +1,7 @@
 // @frc-sim/proto/node: what the CLIs and servers share that only runs in Node.
+
+export * from './cli-runner.js';
+export * from './files.js';
 export * from './flags.js';
+export * from './log-limiter.js';
 export * from './sockets.js';

@@ -1,25 +1,26 @@
 // `frc-proto dslog|dsevents|logs`: the log readers on the command line (issue: DS logs).
-import { readdirSync, readFileSync, statSync } from 'node:fs';
-import { basename, join } from 'node:path';
+import { readdirSync, statSync } from 'node:fs';
+import { basename, extname, join } from 'node:path';
 import { readDsevents } from '../logs/dsevents.js';
 import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
+import { CliError } from './cli-runner.js';
+import { readRegularFile } from './files.js';
+import type { FlagValues } from './flags.js';
 
 export const logCommands = ['dslog', 'dsevents', 'logs'] as const;
 
 type Out = (line: string) => void;
 const statusFlags = Object.keys(dslogStatusBits) as (keyof typeof dslogStatusBits)[];
 
-function readFile(path: string): Uint8Array {
-  try {
-    return new Uint8Array(readFileSync(path));
-  } catch (error) {
-    const code = (error as NodeJS.ErrnoException).code;
-    throw new Error(
-      code === 'ENOENT'
-        ? `no such file: ${path}`
-        : `cannot read ${path}: ${(error as Error).message}`,
+/** A log file's bytes; a file of the other kind (by its extension) is said, not misread. */
+function readLog(path: string, command: 'dslog' | 'dsevents'): Uint8Array {
+  const ext = extname(path).toLowerCase();
+  const other = command === 'dslog' ? '.dsevents' : '.dslog';
+  if (ext === other)
+    throw new CliError(
+      `${basename(path)} is a ${other} file: read it with frc-proto ${other.slice(1)}`,
     );
-  }
+  return readRegularFile(path, basename(path));
 }
 
 /** The shortest decimal that reads back as the same float32 (12.2, not 12.199999809). */
@@ -30,6 +31,27 @@ function num(v: number): number | null {
     if (Math.fround(short) === v) return short;
   }
   return v;
+}
+
+/** The CSV header: the keys of a row, known without any entry (an empty log has a header too). */
+function columnNames(log: Dslog): string[] {
+  return [
+    'index',
+    'time',
+    'tripMs',
+    'lostPercent',
+    'battery',
+    'cpuPercent',
+    'canPercent',
+    'wifiDb',
+    'bandwidthMbps',
+    ...statusFlags,
+    'pdType',
+    'pdCanId',
+    ...log.currents.map((_, ch) => `current${ch}`),
+    'pdVoltage',
+    'pdTemperature',
+  ];
 }
 
 /** One entry as a flat row: the same columns for JSON lines and CSV. */
@@ -60,15 +82,16 @@ function printProblems(problems: { offset: number; reason: string }[]): void {
   for (const p of problems) process.stderr.write(`frc-proto: byte ${p.offset}: ${p.reason}\n`);
 }
 
-export async function runLogCommand(command: string, args: string[], out: Out): Promise<number> {
-  const path = args.find((a) => !a.startsWith('--'));
-  if (path === undefined)
-    throw new Error(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+export async function runLogCommand(
+  command: (typeof logCommands)[number],
+  path: string,
+  flags: FlagValues,
+  out: Out,
+): Promise<number> {
   if (command === 'dslog') {
-    const log = readDslog(readFile(path));
-    if (args.includes('--csv')) {
-      const header = Object.keys(row(log, 0));
-      out(header.join(','));
+    const log = readDslog(readLog(path, 'dslog'));
+    if (flags.csv) {
+      out(columnNames(log).join(','));
       for (let i = 0; i < log.count; i++) out(Object.values(row(log, i)).map(csvCell).join(','));
     } else {
       out(
@@ -85,7 +108,7 @@ export async function runLogCommand(command: string, args: string[], out: Out): 
     return log.problems.length > 0 ? 1 : 0;
   }
   if (command === 'dsevents') {
-    const log = readDsevents(readFile(path));
+    const log = readDsevents(readLog(path, 'dsevents'));
     out(
       JSON.stringify({
         version: log.version,
@@ -101,7 +124,7 @@ export async function runLogCommand(command: string, args: string[], out: Out): 
     printProblems(log.problems);
     return log.problems.length > 0 ? 1 : 0;
   }
-  return listLogs(path, args.includes('--json'), out);
+  return listLogs(path, flags.json === true, out);
 }
 
 /** One line per .dslog in a folder: start, duration, match (from its .dsevents), robot. */
@@ -111,8 +134,11 @@ function listLogs(folder: string, json: boolean, out: Out): number {
     names = readdirSync(folder)
       .filter((n) => n.endsWith('.dslog'))
       .sort();
-  } catch {
-    throw new Error(`no such folder: ${folder}`);
+  } catch (error) {
+    const code = (error as NodeJS.ErrnoException).code;
+    throw new CliError(
+      code === 'ENOTDIR' ? `${folder} is a file, not a folder` : `no such folder: ${folder}`,
+    );
   }
   const rows = names.map((name, i) => {
     if (process.stderr.isTTY && names.length > 20)
@@ -127,20 +153,21 @@ function listLogs(folder: string, json: boolean, out: Out): number {
       problems: 0,
     };
     try {
-      const log = readDslog(readFile(join(folder, name)));
+      const log = readDslog(readRegularFile(join(folder, name), name));
       row.start = log.startIso;
       row.seconds = +(log.count * 0.02).toFixed(2);
       row.robot = log.battery.some((v) => !Number.isNaN(v));
       row.problems = log.problems.length;
       const events = join(folder, `${base}.dsevents`);
       if (statSync(events, { throwIfNoEntry: false })) {
-        const match = readDsevents(readFile(events)).match;
+        const match = readDsevents(readRegularFile(events, `${base}.dsevents`)).match;
         if (match)
           row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;
       }
     } catch (error) {
       row.problems = 1;
-      process.stderr.write(`frc-proto: ${name}: ${(error as Error).message}\n`);
+      const text = (error as Error).message;
+      process.stderr.write(`frc-proto: ${error instanceof CliError ? text : `${name}: ${text}`}\n`);
     }
     return row;
   });

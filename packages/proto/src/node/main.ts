@@ -6,29 +6,31 @@ import { isDecodeError } from '../decode-error.js';
 import { formatUsageReport, parseUsageReport } from '../usage-report.js';
 import { FrameSplitter } from '../wire/frame-splitter.js';
 import { fromHex, toHex } from '../wire/hex.js';
+import { CliError } from './cli-runner.js';
 import { runDemo } from './demo.js';
-import { logCommands, runLogCommand } from './log-commands.js';
+import { FlagError, type FlagSpec, parseFlags } from './flags.js';
+import { type logCommands, runLogCommand } from './log-commands.js';
 
 const help = `frc-proto: the FRC Driver Station protocol codec on the command line
 
 Usage:
   frc-proto decode <channel> [hex]    decode one message (UDP) or a byte stream (TCP) to JSON;
                                       without hex, read one hex message per line from stdin
-  frc-proto encode <channel> <json>   encode JSON to hex (TCP: one frame or an array of frames)
+  frc-proto encode <channel> <json|->  encode JSON to hex (TCP: one frame or an array of frames);
+                                      '-' reads the JSON from stdin
   frc-proto dslog <file> [--csv]      print a .dslog as JSON lines (or a CSV table)
   frc-proto dsevents <file>           print a .dsevents as JSON lines, one per message
-  frc-proto logs <folder>             list the logs in a folder: start, duration, match, robot
+  frc-proto logs <folder> [--json]    list the logs in a folder: start, duration, match, robot
   frc-proto demo                      a short tour: packets encoded and decoded
   frc-proto --help
 
 Channels: ${channelNames.join(', ')}, usage-report
   (usage-report takes the V1... text itself, not hex)
 
-Exit codes: 0 ok, 1 bad input (DecodeError or bad JSON), 2 usage error.`;
+Exit codes: 0 ok, 1 bad input (DecodeError, bad JSON, a partial frame at the end, a file that is
+missing or of another kind), 2 usage error.`;
 
 type Out = (line: string) => void;
-
-class UsageError extends Error {}
 
 function errorText(error: unknown): string {
   if (isDecodeError(error)) return `${error.channel} at byte ${error.offset}: ${error.reason}`;
@@ -41,26 +43,41 @@ function errorJson(error: unknown): string {
   return JSON.stringify({ error: (error as Error).message });
 }
 
-/** A decoder for one channel that keeps TCP stream state across calls (stdin lines). */
-function decoderFor(name: string): (input: string, out: Out) => void {
+/** A decoder for one channel; a TCP one keeps its stream state across calls (stdin lines). */
+interface Decoder {
+  decode(input: string, out: Out): void;
+  /** Bytes of a frame the input ended inside (TCP), 0 when it ended on a frame boundary. */
+  leftover(): number;
+}
+
+function decoderFor(name: string): Decoder {
   if (name === 'usage-report') {
-    return (input, out) => out(JSON.stringify(parseUsageReport(input.trim())));
+    return {
+      decode: (input, out) => out(JSON.stringify(parseUsageReport(input.trim()))),
+      leftover: () => 0,
+    };
   }
   if (!isChannelName(name))
-    throw new UsageError(
+    throw new FlagError(
       `unknown channel '${name}'; channels: ${channelNames.join(', ')}, usage-report`,
     );
   const codec = channels[name] as ChannelCodec;
   if (codec.transport === 'udp')
-    return (input, out) => out(JSON.stringify(codec.decode(fromHexInput(input))));
+    return {
+      decode: (input, out) => out(JSON.stringify(codec.decode(fromHexInput(input)))),
+      leftover: () => 0,
+    };
   const splitter = new FrameSplitter(name);
-  return (input, out) => {
-    try {
-      splitter.push(fromHexInput(input), (frame) => out(JSON.stringify(codec.decode(frame))));
-    } catch (error) {
-      splitter.reset();
-      throw error;
-    }
+  return {
+    decode(input, out) {
+      try {
+        splitter.push(fromHexInput(input), (frame) => out(JSON.stringify(codec.decode(frame))));
+      } catch (error) {
+        splitter.reset();
+        throw error;
+      }
+    },
+    leftover: () => splitter.buffered,
   };
 }
 
@@ -68,7 +85,7 @@ function fromHexInput(input: string): Uint8Array {
   try {
     return fromHex(input);
   } catch {
-    throw new RangeError('input is not hex');
+    throw new CliError('input is not hex');
   }
 }
 
@@ -77,30 +94,52 @@ function encode(name: string, json: string): string {
   try {
     value = JSON.parse(json);
   } catch (error) {
-    throw new RangeError(`not JSON: ${(error as Error).message}`);
+    throw new CliError(`not JSON: ${(error as Error).message}`);
   }
   if (name === 'usage-report')
     return formatUsageReport(value as Parameters<typeof formatUsageReport>[0]);
-  if (!isChannelName(name)) throw new UsageError(`unknown channel '${name}'`);
+  if (!isChannelName(name)) throw new FlagError(`unknown channel '${name}'`);
   const codec = channels[name] as ChannelCodec;
   const values = codec.transport === 'tcp' && Array.isArray(value) ? value : [value];
   return values.map((v) => toHex(codec.encode(v))).join('');
 }
 
-async function decodeStdin(decode: (input: string, out: Out) => void, out: Out): Promise<number> {
+async function readStdin(): Promise<string> {
+  let text = '';
+  for await (const chunk of process.stdin) text += chunk;
+  return text;
+}
+
+const partial = (bytes: number) => `the input ended inside a frame (${bytes} bytes of it)`;
+
+async function decodeStdin(decoder: Decoder, out: Out): Promise<number> {
   const lines = createInterface({ input: process.stdin, crlfDelay: Number.POSITIVE_INFINITY });
   let failures = 0;
   for await (const line of lines) {
     if (line.trim() === '') continue;
     try {
-      decode(line, out);
+      decoder.decode(line, out);
     } catch (error) {
       failures++;
       out(errorJson(error));
     }
   }
+  if (decoder.leftover() > 0) {
+    out(JSON.stringify({ error: partial(decoder.leftover()) }));
+    failures++;
+  }
   return failures > 0 ? 1 : 0;
 }
+
+/** Each command's own flags; every other argument is positional. */
+const commandFlags: Record<string, { flags: FlagSpec[]; positionals: number }> = {
+  decode: { flags: [], positionals: Number.POSITIVE_INFINITY },
+  encode: { flags: [], positionals: 2 },
+  dslog: { flags: [{ name: 'csv', kind: 'boolean', help: 'a CSV table' }], positionals: 1 },
+  dsevents: { flags: [], positionals: 1 },
+  logs: { flags: [{ name: 'json', kind: 'boolean', help: 'JSON lines' }], positionals: 1 },
+  demo: { flags: [], positionals: 0 },
+};
 
 export async function main(
   argv: string[],
@@ -112,33 +151,47 @@ export async function main(
       out(help);
       return command === undefined ? 2 : 0;
     }
+    const table = commandFlags[command];
+    if (!table) throw new FlagError(`unknown command '${command}'`);
+    const {
+      values,
+      positionals,
+      help: wantsHelp,
+    } = parseFlags(table.flags, rest, {}, table.positionals);
+    if (wantsHelp) {
+      out(help);
+      return 0;
+    }
     if (command === 'decode') {
-      const [name, hex] = rest;
-      if (name === undefined) throw new UsageError('decode needs a channel');
-      const decode = decoderFor(name);
-      if (hex === undefined) return await decodeStdin(decode, out);
-      decode(rest.slice(1).join(' '), out);
+      const [name, ...hex] = positionals;
+      if (name === undefined) throw new FlagError('decode needs a channel');
+      const decoder = decoderFor(name);
+      if (hex.length === 0) return await decodeStdin(decoder, out);
+      decoder.decode(hex.join(' '), out);
+      if (decoder.leftover() > 0) throw new CliError(partial(decoder.leftover()));
       return 0;
     }
     if (command === 'encode') {
-      const [name, json] = rest;
+      const [name, json] = positionals;
       if (name === undefined || json === undefined)
-        throw new UsageError('encode needs a channel and JSON');
-      out(encode(name, json));
+        throw new FlagError("encode needs a channel and JSON (or '-' to read it from stdin)");
+      out(encode(name, json === '-' ? await readStdin() : json));
       return 0;
     }
     if (command === 'demo') {
       runDemo(out);
       return 0;
     }
-    if ((logCommands as readonly string[]).includes(command)) {
-      if (rest.length === 0)
-        throw new UsageError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
-      return await runLogCommand(command, rest, out);
-    }
-    throw new UsageError(`unknown command '${command}'`);
+    if (positionals.length === 0)
+      throw new FlagError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
+    return await runLogCommand(
+      command as (typeof logCommands)[number],
+      positionals[0],
+      values,
+      out,
+    );
   } catch (error) {
-    if (error instanceof UsageError) {
+    if (error instanceof FlagError) {
       process.stderr.write(`frc-proto: ${error.message} (see frc-proto --help)\n`);
       return 2;
     }

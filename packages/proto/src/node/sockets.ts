@@ -3,6 +3,8 @@
 // Node only: exported as @frc-sim/proto/node.
 import { createSocket, type Socket } from 'node:dgram';
 import type { Server } from 'node:net';
+import { networkInterfaces } from 'node:os';
+import { FlagError } from './flags.js';
 
 /**
  * A udp4 socket bound to host:port (0 = any free port). On failure it is closed and the error
@@ -37,4 +39,20 @@ export function listen(server: Server, port: number, host: string): Promise<void
 
 export function isAddressInUse(error: unknown): boolean {
   return (error as NodeJS.ErrnoException | null)?.code === 'EADDRINUSE';
+}
+
+/**
+ * A FlagError unless `host` can be bound here: a wildcard, a loopback name or one of this
+ * machine's addresses. Checked before any socket so `--host 10.1.2.3` is one line, not EADDRNOTAVAIL.
+ */
+export function checkBindHost(host: string, flag = '--host'): void {
+  if (['0.0.0.0', '::', 'localhost', '127.0.0.1', '::1'].includes(host)) return;
+  if (/^127\.\d+\.\d+\.\d+$/.test(host) && process.platform === 'linux') return; // all of 127/8 is loopback on Linux
+  const mine = Object.values(networkInterfaces())
+    .flat()
+    .map((i) => i?.address);
+  if (mine.includes(host)) return;
+  throw new FlagError(
+    `${flag}: ${host} is not an address of this machine (use 127.0.0.1, 0.0.0.0 for every interface, or one of ${mine.filter(Boolean).join(', ')})`,
+  );
 }

@@ -1,69 +1,54 @@
 #!/usr/bin/env node
 // frc-sim: a simulated roboRIO a Driver Station can drive (issue: rio-sim CLI).
 import { ports } from '@frc-sim/proto';
-import { FlagError, type FlagSpec, flagHelp, parseFlags, withEnv } from '@frc-sim/proto/node';
+import {
+  checkBindHost,
+  type FlagSpec,
+  flagHelp,
+  LogLimiter,
+  parseFlags,
+  runCli,
+  withEnv,
+} from '@frc-sim/proto/node';
 import { PortInUseError } from '../bind.js';
-import { startRobot } from '../robot.js';
+import { type RobotState, startRobot } from '../robot.js';
 import { type ScenarioName, scenarioNames, scenarios } from '../scenarios.js';
 
 const flags: FlagSpec[] = withEnv('FRC_SIM', [
-  {
-    name: 'team',
-    env: 'FRC_SIM_TEAM',
-    kind: 'integer',
-    default: 9999,
-    help: 'team number in the usage report',
-  },
+  { name: 'team', kind: 'team', default: 9999, help: 'team number in the usage report' },
   {
     name: 'host',
-    env: 'FRC_SIM_HOST',
     kind: 'string',
     default: '127.0.0.1',
     help: 'address to bind; 0.0.0.0 lets a DS on another machine in',
   },
   {
     name: 'udp-port',
-    env: 'FRC_SIM_UDP_PORT',
-    kind: 'integer',
+    kind: 'port',
     default: ports.robotUdp,
     help: 'UDP port for DS control packets',
   },
   {
     name: 'fms-udp-port',
-    env: 'FRC_SIM_FMS_UDP_PORT',
-    kind: 'integer',
+    kind: 'port',
     default: ports.robotUdpFms,
     help: 'UDP port a DS uses on a field',
   },
-  {
-    name: 'tcp-port',
-    env: 'FRC_SIM_TCP_PORT',
-    kind: 'integer',
-    default: ports.robotTcp,
-    help: 'TCP port for the DS',
-  },
+  { name: 'tcp-port', kind: 'port', default: ports.robotTcp, help: 'TCP port for the DS' },
   {
     name: 'reply-port',
-    env: 'FRC_SIM_REPLY_PORT',
-    kind: 'integer',
+    kind: 'remote-port',
     default: ports.dsUdp,
     help: "UDP port replies go to, at the DS's address",
   },
   {
     name: 'scenario',
-    env: 'FRC_SIM_SCENARIO',
-    kind: 'string',
+    kind: 'choice',
     default: 'normal',
     choices: scenarioNames,
-    help: 'a fault to replay (see below)',
+    help: 'a fault to replay (see Scenarios below)',
   },
-  {
-    name: 'seed',
-    env: 'FRC_SIM_SEED',
-    kind: 'integer',
-    default: 1,
-    help: 'seed for the robot model',
-  },
+  { name: 'seed', kind: 'integer', default: 1, help: 'seed for the robot model' },
   { name: 'code-start', kind: 'duration', default: 2000, help: 'time robot code takes to start' },
   {
     name: 'reboot-time',
@@ -84,21 +69,29 @@ Scenarios:
 ${scenarioNames.map((n) => `  ${n.padEnd(12)} ${scenarios[n].description}`).join('\n')}
 
 It replies to DS packets, serves TCP 1740, runs a 4-motor drivetrain behind the FPGA watchdog and
-prints a status line each second. Ctrl-C stops it. Exit codes: 0 ok, 1 a port in use, 2 usage error.`;
+prints a status line each second. A port of 0 picks a free one, which it prints. Ctrl-C stops it.
+Exit codes: 0 ok, 1 a port in use or another failure, 2 usage error.`;
 
-async function main(argv: string[]): Promise<number> {
-  let values: ReturnType<typeof parseFlags>;
-  try {
-    values = parseFlags(flags, argv);
-  } catch (error) {
-    if (!(error instanceof FlagError)) throw error;
-    process.stderr.write(`frc-sim: ${error.message} (see frc-sim --help)\n`);
-    return 2;
-  }
-  if (values.help) {
+/** One status line: phase, mode, battery, CAN (when a fault scenario makes it worth a look), link. */
+function statusLine(s: RobotState, seconds: number, rate: number, scenario: string): string {
+  const t = `${seconds.toFixed(0).padStart(4)}s`;
+  const mode = s.estop ? 'E-STOPPED' : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
+  const link = s.dsLinkAlive ? `DS link up (${s.dsAddress}, ${rate} pkt/s)` : 'no DS';
+  const can = s.can
+    ? ` | CAN ${(s.can.utilization * 100).toFixed(0)} %${s.can.busOff || s.can.txFull ? ` bus-off ${s.can.busOff} TX-full ${s.can.txFull}` : ''}`
+    : '';
+  const tag = scenario === 'normal' ? '' : ` [${scenario}]`;
+  return `${t} ${s.phase.padEnd(12)} ${mode.padEnd(20)} battery ${s.battery.toFixed(2)} V${s.brownout ? ' BROWNOUT' : ''}${can} | ${link} | TCP ${s.tcpClients}${tag}`;
+}
+
+async function main(argv: string[]): Promise<number | undefined> {
+  const { values, help } = parseFlags(flags, argv);
+  if (help) {
     console.log(usage);
     return 0;
   }
+  checkBindHost(values.host as string);
+  const scenario = values.scenario as ScenarioName;
   let robot: Awaited<ReturnType<typeof startRobot>>;
   try {
     robot = await startRobot({
@@ -108,7 +101,7 @@ async function main(argv: string[]): Promise<number> {
       tcpPort: values['tcp-port'] as number,
       replyPort: values['reply-port'] as number,
       teamNumber: values.team as number,
-      scenario: values.scenario as ScenarioName,
+      scenario,
       seed: values.seed as number,
       codeStartMs: values['code-start'] as number,
       rebootMs: values['reboot-time'] as number,
@@ -122,25 +115,21 @@ async function main(argv: string[]): Promise<number> {
   }
   const host = values.host as string;
   console.log(
-    `frc-sim: roboRIO for team ${values.team} (${values.scenario}) on ${host}: UDP ${robot.ports.udp}${robot.ports.fmsUdp ? ` and ${robot.ports.fmsUdp}` : ''}, TCP ${robot.ports.tcp}; replies to port ${values['reply-port']}`,
+    `frc-sim: roboRIO for team ${values.team} (${scenario}) on ${host}: UDP ${robot.ports.udp}${robot.ports.fmsUdp ? ` and ${robot.ports.fmsUdp}` : ''}, TCP ${robot.ports.tcp}; replies to port ${values['reply-port']}`,
   );
+  // A flood of bad datagrams is one line a second with a count, never a line each.
+  const garbage = new LogLimiter();
   robot.on('garbage', ({ transport, reason }) => {
     if (!values.quiet)
-      process.stderr.write(`frc-sim: ignored a bad ${transport} message: ${reason}\n`);
+      garbage.line(transport, `frc-sim: ignored a bad ${transport} message: ${reason}`);
   });
   const started = performance.now();
   let lastPackets = 0;
   const status = setInterval(() => {
     if (values.quiet) return;
-    const s = robot.state;
-    const rate = s.counts.packets - lastPackets;
-    lastPackets = s.counts.packets;
-    const t = ((performance.now() - started) / 1000).toFixed(0).padStart(4);
-    const mode = s.estop ? 'E-STOPPED' : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
-    const link = s.dsLinkAlive ? `DS link up (${s.dsAddress}, ${rate} pkt/s)` : 'no DS';
-    console.log(
-      `${t}s ${s.phase.padEnd(12)} ${mode.padEnd(20)} battery ${s.battery.toFixed(2)} V${s.brownout ? ' BROWNOUT' : ''} | ${link} | TCP ${s.tcpClients}`,
-    );
+    const rate = robot.state.counts.packets - lastPackets;
+    lastPackets = robot.state.counts.packets;
+    console.log(statusLine(robot.state, (performance.now() - started) / 1000, rate, scenario));
   }, 1000);
   const stop = async () => {
     clearInterval(status);
@@ -149,15 +138,7 @@ async function main(argv: string[]): Promise<number> {
   };
   process.once('SIGINT', stop);
   process.once('SIGTERM', stop);
-  return 0;
+  return undefined;
 }
 
-main(process.argv.slice(2)).then(
-  (code) => {
-    if (code !== 0) process.exit(code);
-  },
-  (error: Error) => {
-    process.stderr.write(`frc-sim: ${error.message}\n`);
-    process.exit(1);
-  },
-);
+runCli('frc-sim', main);

@@ -1,5 +1,6 @@
 // Per-source counters for GET /api/metrics, and the failure kinds (one list, one key each),
 // logged at most once a second per source and kind (STYLE "Errors").
+import { LogLimiter } from '@frc-sim/proto/node';
 
 export const failureKinds = ['decode-error', 'port-in-use', 'peer-gone', 'client-dropped'] as const;
 export type FailureKind = (typeof failureKinds)[number];
@@ -15,11 +16,11 @@ export interface SourceCounters {
 
 export class Metrics {
   readonly sources = new Map<string, SourceCounters>();
-  private readonly lastLog = new Map<string, number>();
+  private readonly limiter: LogLimiter;
 
-  constructor(
-    private readonly log: (line: string) => void = (l) => process.stderr.write(`${l}\n`),
-  ) {}
+  constructor(log?: (line: string) => void) {
+    this.limiter = new LogLimiter(log);
+  }
 
   source(name: string): SourceCounters {
     let c = this.sources.get(name);
@@ -49,12 +50,7 @@ export class Metrics {
     c.failures[kind]++;
     if (kind === 'decode-error') c.decodeErrors++;
     if (kind === 'client-dropped') c.drops++;
-    const key = `${source} ${kind}`;
-    const now = Date.now();
-    if ((this.lastLog.get(key) ?? 0) + 1000 <= now) {
-      this.lastLog.set(key, now);
-      this.log(`frc-dashboard: ${source}: ${kind}: ${detail}`);
-    }
+    this.limiter.line(`${source} ${kind}`, `frc-dashboard: ${source}: ${kind}: ${detail}`);
   }
 
   toJSON(): Record<string, SourceCounters> {

@@ -66,7 +66,10 @@ export async function main(argv: string[]): Promise<number | undefined> {
     dsStatusPort: v['ds-status-port'] as number,
   });
   const sources: Source[] = [dsPorts];
-  if (v.robot) sources.push(new RobotSource({ robot: v.robot as string }));
+  const robot = v.robot
+    ? new RobotSource({ robot: v.robot as string, replyPort: v['robot-reply-port'] as number })
+    : null;
+  if (robot) sources.push(robot);
   if (v.demo) sources.push(new DemoSource());
   const field = v.field
     ? new FmsSource({
@@ -113,7 +116,10 @@ export async function main(argv: string[]): Promise<number | undefined> {
   console.log(
     `frc-dashboard: DS ports on ${host}: UDP ${b.control ?? 'off'} (control copies), UDP ${b.status ?? 'off'} (reply copies), TCP ${b.tcp ?? 'off'} (DS dashboard TCP); DS status from ${v['ds-host']}:${v['ds-status-port']}`,
   );
-  if (v.robot) console.log(`frc-dashboard: driving robot ${v.robot} with a built-in DS`);
+  if (robot?.ds.replyPort)
+    console.log(
+      `frc-dashboard: driving robot ${v.robot} with a built-in DS (replies on UDP ${robot.ds.replyPort})`,
+    );
   if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
   if (field)
     console.log(

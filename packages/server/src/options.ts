@@ -26,6 +26,12 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     kind: 'string',
     help: 'run a DS here against this robot (no NI DS needed)',
   },
+  {
+    name: 'robot-reply-port',
+    kind: 'port',
+    default: ports.dsUdp,
+    help: "with --robot: the UDP port for the robot's replies",
+  },
   { name: 'demo', kind: 'boolean', help: 'a simulated robot and DS in-process: live data at once' },
   {
     name: 'field',

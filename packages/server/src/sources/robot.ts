@@ -2,6 +2,7 @@
 // the NI DS. It never enables the robot: control stays with the DS's own API (and the demo).
 import { DriverStation, type DsOptions } from '@frc-sim/ds-sim';
 import type { JoystickDescriptorFrame } from '@frc-sim/proto';
+import { isAddressInUse } from '@frc-sim/proto/node';
 import type { Hub } from '../hub/hub.js';
 import { LinkObserver } from './link-observer.js';
 import type { Source } from './source.js';
@@ -39,7 +40,18 @@ export class RobotSource implements Source {
         detail: up ? 'robot TCP connected' : 'robot TCP closed',
       }),
     );
-    await this.ds.start();
+    try {
+      await this.ds.start();
+    } catch (error) {
+      if (!isAddressInUse(error)) throw error;
+      // Beside the NI DS its reply port is taken: this source is off, the server goes on.
+      hub.metrics.failure(
+        this.name,
+        'port-in-use',
+        `UDP port ${this.ds.options.replyPort} for the robot's replies is in use (the NI Driver Station may hold it); pick another with --robot-reply-port`,
+      );
+      return;
+    }
     this.timer = setInterval(() => observer.tick(), 100);
   }
 

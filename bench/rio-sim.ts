@@ -39,7 +39,7 @@ export async function runRioSimBench(): Promise<void> {
       String(replyPort),
       '--quiet',
       '--code-start',
-      '0',
+      '0ms',
     ],
     { stdio: ['ignore', 'pipe', 'inherit'] },
   );

@@ -37,7 +37,7 @@ describe('frc-fpga', () => {
     const bad = run(['watchdog', '--feed-for', 'soon']);
     expect(bad.status).toBe(2);
     expect(bad.stderr.trim()).toBe(
-      "frc-fpga: --feed-for: 'soon' is not a duration like 5s or 20ms",
+      "frc-fpga: --feed-for: 'soon' is not a duration like 250ms, 2s or 5m (see frc-fpga --help)",
     );
     expect(run(['nope']).status).toBe(2);
     expect(run(['--help']).stdout).toContain('frc-fpga registers');

@@ -62,6 +62,6 @@ describe('frc-sim', () => {
     }
     const bad = spawnSync(process.execPath, [bin, '--udp-port', 'x'], { encoding: 'utf8' });
     expect(bad.status).toBe(2);
-    expect(bad.stderr).toContain("--udp-port: 'x' is not a whole number");
+    expect(bad.stderr).toContain("--udp-port: 'x' is not a port, 0-65535 (0 picks a free one)");
   });
 });

@@ -18,9 +18,19 @@ const benches: Record<string, () => void | Promise<void>> = {
 };
 
 const filter = process.argv[2] ?? '';
+const chosen = Object.entries(benches).filter(([name]) => name.includes(filter));
+if (chosen.length === 0) {
+  console.error(`no benchmark matches '${filter}'; they are: ${Object.keys(benches).join(', ')}`);
+  process.exit(2);
+}
 console.log(`# frc-sim benchmarks (node ${process.version}, ${process.platform}/${process.arch})`);
-for (const [name, run] of Object.entries(benches)) {
-  if (!name.includes(filter)) continue;
-  console.log(`\n# ${name}`);
+console.log(
+  `# ${chosen.length} of them; all together take several minutes (npm run bench <name> runs one)`,
+);
+const started = performance.now();
+for (const [i, [name, run]] of chosen.entries()) {
+  const t = ((performance.now() - started) / 1000).toFixed(0);
+  console.log(`\n# [${i + 1}/${chosen.length}] ${name} (at ${t} s)`);
   await run();
 }
+console.log(`\n# done in ${((performance.now() - started) / 1000).toFixed(0)} s`);

@@ -1,5 +1,5 @@
 // The field story: the server's FMS source runs a practice match for two DSes (ds-sim, each with
-// its own rio-sim); match control only with allowControl.
+// its own rio-sim); match control only with a control token (and then only with it and JSON).
 import { createSocket } from 'node:dgram';
 import { FmsLink } from '@frc-sim/ds-sim';
 import { buildApp, type FieldEvent, FmsSource, Hub } from '@frc-sim/server';
@@ -19,7 +19,9 @@ async function freeUdpPort(): Promise<number> {
   return port;
 }
 
-async function field(allowControl: boolean, dsControlPort = 0) {
+const TOKEN = 'field-test-token';
+
+async function field(controlToken: string | null, dsControlPort = 0) {
   const hub = new Hub();
   const fms = new FmsSource({
     tcpPort: 0,
@@ -37,9 +39,8 @@ async function field(allowControl: boolean, dsControlPort = 0) {
   const app = await buildApp({
     hub,
     sources: () => [fms],
-    allowedOrigins: null,
     field: fms,
-    allowControl,
+    controlToken,
   });
   cleanups.push(async () => {
     await app.close();
@@ -53,7 +54,7 @@ describe('field', () => {
     // Each DS has its own address (127.0.0.2, 127.0.0.3), as on a real field, and the FMS sends
     // control to the same port on each.
     const controlPort = await freeUdpPort();
-    const { hub, fms, app } = await field(true, controlPort);
+    const { hub, fms, app } = await field(TOKEN, controlPort);
     const teams: (Awaited<ReturnType<typeof robotAndDs>> & { team: number; link: FmsLink })[] = [];
     for (const [i, team] of [254, 1503].entries()) {
       const pair = await robotAndDs({}, { teamNumber: team });
@@ -82,7 +83,12 @@ describe('field', () => {
       8000,
     );
     const red = teams[0];
-    const start = await app.inject({ method: 'POST', url: '/api/field/start' });
+    const start = await app.inject({
+      method: 'POST',
+      url: '/api/field/start',
+      headers: { 'content-type': 'application/json', 'x-frc-token': TOKEN },
+      payload: '{}',
+    });
     expect(start.statusCode).toBe(200);
     await waitFor(
       'auto enabled at the robot',
@@ -117,11 +123,16 @@ describe('field', () => {
     expect(red.robot.state.matchInfo).toMatchObject({ competition: 'CC', matchType: 'practice' });
   });
 
-  it('refuses match control without allowControl', async () => {
-    const { app } = await field(false);
-    const r = await app.inject({ method: 'POST', url: '/api/field/start' });
+  it('refuses match control without a control token (no --allow-control)', async () => {
+    const { app } = await field(null);
+    const r = await app.inject({
+      method: 'POST',
+      url: '/api/field/start',
+      headers: { 'content-type': 'application/json', 'x-frc-token': TOKEN },
+      payload: '{}',
+    });
     expect(r.statusCode).toBe(403);
-    expect(r.json()).toEqual({ error: 'match control is off: start with --allow-control' });
+    expect(r.json()).toEqual({ error: 'control is off: start with --allow-control' });
     expect((await app.inject({ method: 'GET', url: '/api/field' })).json()).toMatchObject({
       kind: 'field',
       phase: 'pre',

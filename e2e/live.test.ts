@@ -158,9 +158,8 @@ describe('live: the server drives the robot itself (--robot)', () => {
   it('refuses a WebSocket from another origin, and serves health and metrics', async () => {
     const server = await startServer();
     cleanups.push(() => server.close());
-    const refused = await wsClient(server.url, { origin: 'http://evil.example' });
-    const code = await new Promise<number>((r) => refused.ws.once('close', (c) => r(c)));
-    expect(code).toBe(1008);
+    // Refused at the upgrade, before any data (http/guard.ts).
+    await expect(wsClient(server.url, { origin: 'http://evil.example' })).rejects.toThrow(/403/);
     const health = await (await fetch(`${server.http}/api/health`)).json();
     expect(health).toMatchObject({ ok: true, sources: ['ds-ports'] });
     const metrics = (await (await fetch(`${server.http}/api/metrics`)).json()) as {

@@ -19,7 +19,7 @@ afterEach(async () => {
 describe('replay', () => {
   it('serves a real log pair of the --logs folder as the live stream events', async () => {
     const hub = new Hub();
-    const app = await buildApp({ hub, sources: () => [], allowedOrigins: null, logsDir: realLogs });
+    const app = await buildApp({ hub, sources: () => [], logsDir: realLogs });
     cleanups.push(() => app.close());
     const list = (await app.inject({ method: 'GET', url: '/api/logs' })).json();
     expect(list.logs.map((l: { name: string }) => l.name)).toEqual([

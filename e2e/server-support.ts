@@ -29,7 +29,6 @@ export async function startServer(
   const app = await buildApp({
     hub,
     sources: () => sources,
-    allowedOrigins: new Set(['http://127.0.0.1']),
   });
   await app.listen({ host: '127.0.0.1', port: 0 });
   const port = (app.server.address() as { port: number }).port;

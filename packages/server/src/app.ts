@@ -4,6 +4,7 @@ import websocket from '@fastify/websocket';
 import Fastify, { type FastifyInstance } from 'fastify';
 import { apiRoutes } from './http/api.js';
 import { fieldRoutes } from './http/field.js';
+import { type Access, guardRequest } from './http/guard.js';
 import { pageRoutes } from './http/page.js';
 import type { Hub } from './hub/hub.js';
 import { websocketSink } from './sinks/websocket.js';
@@ -14,26 +15,33 @@ export interface AppOptions {
   sources: () => { name: string; observer?: { recent: unknown } }[];
   logsDir?: string | null;
   dashboardDir?: string;
-  allowedOrigins: Set<string> | null;
+  /** Host names a request may name besides loopback (docs/security.md). */
+  allowedHosts?: readonly string[];
   field?: FmsSource | null;
-  /** Without it, no endpoint controls a robot or a match. */
-  allowControl?: boolean;
+  /**
+   * The per-run secret that control routes need (with a JSON body); without one, no endpoint
+   * controls a robot or a match.
+   */
+  controlToken?: string | null;
 }
 
 export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
   const app = Fastify({ logger: false });
+  const access: Access = {
+    hosts: options.allowedHosts ?? [],
+    token: options.controlToken ?? null,
+  };
+  // Before every route and the WebSocket upgrade: Host and Origin (docs/security.md).
+  app.addHook('onRequest', guardRequest(access));
   await app.register(websocket, { options: { maxPayload: 64 * 1024 } });
-  await app.register(websocketSink, { hub: options.hub, allowedOrigins: options.allowedOrigins });
+  await app.register(websocketSink, { hub: options.hub });
   await app.register(apiRoutes, {
     hub: options.hub,
     sources: options.sources,
     logsDir: options.logsDir ?? null,
     startedAt: Date.now(),
   });
-  await app.register(fieldRoutes, {
-    field: options.field ?? null,
-    allowControl: options.allowControl ?? false,
-  });
-  await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '' });
+  await app.register(fieldRoutes, { field: options.field ?? null, access });
+  await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', token: access.token });
   return app;
 }

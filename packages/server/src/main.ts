@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // frc-dashboard: flags + env -> options, start sources, listen, one line per port.
 import { statSync } from 'node:fs';
+import { networkInterfaces } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import {
@@ -13,6 +14,7 @@ import {
   runCli,
 } from '@frc-sim/proto/node';
 import { buildApp } from './app.js';
+import { newControlToken, TOKEN_HEADER } from './http/guard.js';
 import { Hub } from './hub/hub.js';
 import { serverFlags } from './options.js';
 import { Recorder } from './sinks/recorder.js';
@@ -33,6 +35,22 @@ status line (TCP 1742), keeps the state and a bounded history, and streams it on
 A port already in use is one line, and everything else keeps serving.
 A port of 0 picks a free one, which it prints.
 Exit codes: 0 ok, 1 the HTTP port in use or another failure, 2 usage error.`;
+
+/**
+ * The Host names besides loopback that requests may use (docs/security.md): the --host address
+ * when it is one, with a wildcard every address of this machine, and every --allow-host name.
+ */
+function allowedHosts(host: string, allow: string | undefined): string[] {
+  const names = (allow ?? '')
+    .split(',')
+    .map((n) => n.trim())
+    .filter(Boolean);
+  if (host === '0.0.0.0' || host === '::')
+    for (const list of Object.values(networkInterfaces()))
+      for (const i of list ?? []) names.push(i.address);
+  else names.push(host);
+  return names;
+}
 
 /** A FlagError unless `path` is a folder (or, for --record, can become one). */
 function checkFolder(path: string | undefined, flag: string, mayCreate: boolean): void {
@@ -84,10 +102,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
   const port = v.port as number;
-  const exposed = host !== '127.0.0.1' && host !== 'localhost';
-  const allowedOrigins = exposed
-    ? null
-    : new Set([`http://127.0.0.1:${port}`, `http://localhost:${port}`]);
+  const controlToken = v['allow-control'] === true ? newControlToken() : null;
   // The dashboard's build lives in this package (vite writes it there), so a packed install has it.
   const dashboardDir = join(dirname(fileURLToPath(import.meta.url)), '..', 'dashboard');
   const app = await buildApp({
@@ -95,9 +110,9 @@ export async function main(argv: string[]): Promise<number | undefined> {
     sources: () => sources,
     logsDir: (v.logs as string | undefined) ?? null,
     dashboardDir,
-    allowedOrigins,
+    allowedHosts: allowedHosts(host, v['allow-host'] as string | undefined),
     field,
-    allowControl: v['allow-control'] === true,
+    controlToken,
   });
   try {
     await app.listen({ host, port });
@@ -110,7 +125,6 @@ export async function main(argv: string[]): Promise<number | undefined> {
   }
   const address = app.server.address();
   const httpPort = typeof address === 'object' && address ? address.port : port;
-  allowedOrigins?.add(`http://127.0.0.1:${httpPort}`).add(`http://localhost:${httpPort}`);
   console.log(`frc-dashboard: http://${host}:${httpPort} (WebSocket /ws)`);
   const b = dsPorts.bound;
   console.log(
@@ -123,7 +137,11 @@ export async function main(argv: string[]): Promise<number | undefined> {
   if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
   if (field)
     console.log(
-      `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; match control ${v['allow-control'] ? 'on (POST /api/field/start|pause|stop)' : 'off (--allow-control)'}`,
+      `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; match control ${controlToken ? 'on (POST /api/field/start|pause|stop|estop/STATION)' : 'off (--allow-control)'}`,
+    );
+  if (controlToken)
+    console.log(
+      `frc-dashboard: control token ${controlToken}: send it as the ${TOKEN_HEADER} header with Content-Type: application/json (the page at / carries it)`,
     );
   if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
   const stop = async () => {

@@ -38,7 +38,16 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     kind: 'boolean',
     help: 'run the FMS side for up to 6 stations (a practice field)',
   },
-  { name: 'allow-control', kind: 'boolean', help: 'let the API start, pause and stop matches' },
+  {
+    name: 'allow-control',
+    kind: 'boolean',
+    help: 'let the API start, pause, stop and e-stop matches (with the token it prints)',
+  },
+  {
+    name: 'allow-host',
+    kind: 'string',
+    help: 'more host names requests may use, comma-separated (loopback always works)',
+  },
   { name: 'event-code', kind: 'string', default: 'PRACTICE', help: 'event code the field sends' },
   { name: 'fms-tcp-port', kind: 'port', default: ports.fmsTcp, help: 'FMS TCP port for DSes' },
   {

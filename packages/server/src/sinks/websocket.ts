@@ -8,8 +8,6 @@ import type { HubEvent, ServerMessage } from '../wire/schema.js';
 
 export interface WebsocketOptions {
   hub: Hub;
-  /** Origins allowed to connect; null allows any (the server was exposed with --host). */
-  allowedOrigins: Set<string> | null;
   /** Bytes buffered before a client is coalesced (default 1 MiB). */
   softLimitBytes?: number;
   /** Bytes buffered, or ms spent coalesced, before a client is dropped. */
@@ -32,16 +30,8 @@ export async function websocketSink(
   const checkMs = options.checkMs ?? 50;
   const counters = hub.metrics.source(SOURCE);
 
-  app.get('/ws', { websocket: true }, (socket: WebSocket, request) => {
-    const origin = request.headers.origin;
-    if (
-      origin !== undefined &&
-      options.allowedOrigins !== null &&
-      !options.allowedOrigins.has(origin)
-    ) {
-      socket.close(1008, 'origin not allowed');
-      return;
-    }
+  // Host and Origin were checked before the upgrade (http/guard.ts, on every route).
+  app.get('/ws', { websocket: true }, (socket: WebSocket) => {
     counters.clients++;
     let pending: HubEvent[] = [];
     let coalesced = 0;

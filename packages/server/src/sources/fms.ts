@@ -39,7 +39,7 @@ export interface FmsOptions {
   controlEveryMs?: number;
 }
 
-const STATIONS = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
+export const stationNames = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
 const NAME = 'fms';
 const LINK_TIMEOUT_MS = 1000;
 
@@ -95,7 +95,7 @@ export class FmsSource implements Source {
       teleopSeconds: options.teleopSeconds ?? 135,
       controlEveryMs: options.controlEveryMs ?? 500,
     };
-    for (const s of STATIONS) this.stations.set(s, this.emptyStation(s));
+    for (const s of stationNames) this.stations.set(s, this.emptyStation(s));
   }
 
   async start(hub: Hub): Promise<void> {

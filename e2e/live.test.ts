@@ -42,7 +42,7 @@ describe('live: NI-DS-style dashboard ports', () => {
     expect(samples.length / seconds).toBeGreaterThan(40);
     expect(samples.length / seconds).toBeLessThan(60);
     // Battery as the robot reports it: sagging while the motors pull, never a brownout here.
-    const volts = samples.map((s) => (s.kind === 'sample' ? s.battery : 0));
+    const volts = samples.map((s) => (s.kind === 'sample' ? (s.battery ?? 0) : 0));
     expect(Math.min(...volts)).toBeGreaterThan(6.8);
     expect(Math.max(...volts)).toBeLessThan(13);
     expect(Math.min(...volts)).toBeLessThan(Math.max(...volts) - 1); // the sag under load shows
@@ -58,7 +58,9 @@ describe('live: NI-DS-style dashboard ports', () => {
     ]);
     const pdp = events.filter((e) => e.kind === 'pdp');
     expect(pdp.length).toBeGreaterThan(5);
-    expect(Math.max(...pdp.map((p) => (p.kind === 'pdp' ? p.currents[0] : 0)))).toBeGreaterThan(20);
+    expect(
+      Math.max(...pdp.map((p) => (p.kind === 'pdp' ? (p.currents[0] ?? 0) : 0))),
+    ).toBeGreaterThan(20);
     const error = events.find((e) => e.kind === 'console' && e.message.includes('Shooter stalled'));
     expect(error).toMatchObject({
       level: 'message',

@@ -28,7 +28,7 @@ describe('recorder', () => {
     cleanups.push(() => recorder.stop());
     const samples: number[] = [];
     server.hub.subscribe((e) => {
-      if (e.kind === 'sample') samples.push(e.battery);
+      if (e.kind === 'sample' && e.battery !== null) samples.push(e.battery);
     });
     await waitFor('code', () => source.ds.state.robotCode);
     source.ds.enable('teleop');

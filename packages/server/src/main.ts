@@ -98,7 +98,9 @@ export async function main(argv: string[]): Promise<number | undefined> {
       })
     : null;
   if (field) sources.push(field);
-  const recorder = v.record ? new Recorder(v.record as string) : null;
+  const recorder = v.record
+    ? new Recorder(v.record as string, { maxFileBytes: v['record-max-bytes'] as number })
+    : null;
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
   const port = v.port as number;

@@ -66,6 +66,13 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     kind: 'string',
     help: 'write every live session as .dslog/.dsevents here',
   },
+  {
+    name: 'record-max-bytes',
+    kind: 'integer',
+    min: 4096,
+    default: 256 * 1024 * 1024,
+    help: 'a recording file that reaches this size continues in a new pair',
+  },
   { name: 'history', kind: 'duration', default: 600_000, help: 'sample history kept' },
   { name: 'console-lines', kind: 'integer', min: 1, default: 100_000, help: 'console lines kept' },
   {

@@ -1,7 +1,24 @@
 // The one WebSocket to frc-dashboard: every message checked against the server's zod schema,
-// reconnecting with backoff (0.5 s doubling to 5 s).
-import { serverMessageSchema } from '@frc-sim/server/wire';
+// reconnecting with backoff (0.5 s doubling to 5 s). An events message with a bad event keeps
+// every good one (the bad one is counted and skipped): one odd value never drops a batch.
+import { eventSchema, type HubEvent, serverMessageSchema } from '@frc-sim/server/wire';
 import type { Store } from './store.js';
+
+/** Events that did not match the wire schema, skipped (see the console for the first). */
+export const rejected = { events: 0, messages: 0 };
+
+/** The good events of an events message that failed as a whole. */
+function goodEvents(message: unknown): HubEvent[] | null {
+  const events = (message as { type?: unknown; events?: unknown })?.events;
+  if ((message as { type?: unknown })?.type !== 'events' || !Array.isArray(events)) return null;
+  const good: HubEvent[] = [];
+  for (const e of events) {
+    const parsed = eventSchema.safeParse(e);
+    if (parsed.success) good.push(parsed.data);
+    else rejected.events++;
+  }
+  return good;
+}
 
 export function connect(store: Store, url = defaultUrl()): () => void {
   let socket: WebSocket | null = null;
@@ -18,12 +35,16 @@ export function connect(store: Store, url = defaultUrl()): () => void {
     };
     socket.onmessage = (event) => {
       if (store.replaying) return; // a log is open: live data waits until the user goes back
-      const parsed = serverMessageSchema.safeParse(JSON.parse(String(event.data)));
+      const message = JSON.parse(String(event.data));
+      const parsed = serverMessageSchema.safeParse(message);
       if (!parsed.success) {
-        console.warn(
-          'frc-dashboard: a message that does not match the wire schema',
-          parsed.error.issues[0],
-        );
+        const good = goodEvents(message);
+        if (rejected.messages++ === 0)
+          console.warn(
+            'frc-dashboard: an event that does not match the wire schema',
+            parsed.error.issues[0],
+          );
+        if (good) store.applyEvents(good);
         return;
       }
       if (parsed.data.type === 'snapshot') store.applySnapshot(parsed.data);

@@ -1,6 +1,6 @@
 // The dashboard's data, outside React: a snapshot plus the event stream (live) or a log's events
 // (replay) -> current state, typed-array series and a bounded console. Views read it once a frame.
-import type { HubEvent, Snapshot } from '@frc-sim/server/wire';
+import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
 import { Series } from './series.js';
 
 export type Level = 'stdout' | 'warning' | 'error' | 'message';
@@ -121,9 +121,9 @@ export class Store {
     const h = s.history;
     for (let i = 0; i < h.time.length; i++) {
       this.link.push(h.time[i], [
-        h.battery[i],
-        h.tripMs[i] ?? Number.NaN,
-        h.lostPercent[i],
+        orNaN(h.battery[i]),
+        orNaN(h.tripMs[i]),
+        orNaN(h.lostPercent[i]),
         Number.NaN,
         Number.NaN,
       ]);
@@ -146,9 +146,9 @@ export class Store {
           const can = this.state.canUtilization ?? changes.canUtilization ?? Number.NaN;
           if (history)
             this.link.push(e.t, [
-              e.comms ? e.battery : Number.NaN,
-              e.tripMs ?? Number.NaN,
-              e.lostPercent,
+              e.comms ? orNaN(e.battery) : Number.NaN,
+              orNaN(e.tripMs),
+              orNaN(e.lostPercent),
               cpu ?? Number.NaN,
               can ?? Number.NaN,
             ]);
@@ -159,7 +159,7 @@ export class Store {
           break;
         }
         case 'pdp': {
-          if (history) this.currents.push(e.t, e.currents);
+          if (history) this.currents.push(e.t, e.currents.map(orNaN));
           const channels = e.currents.length > 16 ? 24 : 16;
           changes = {
             ...changes,

@@ -117,6 +117,8 @@ describe.each(channelNames)('%s fuzz', (name) => {
         }
         values++;
         expect(codec.encode(value)).toEqual(bytes);
+        // Its JSON carries everything too (NaN, +-Infinity and -0 included): the wire is JSON.
+        expect(codec.encode(JSON.parse(JSON.stringify(value)))).toEqual(bytes);
       }),
       { numRuns: RUNS, seed: 20261212 },
     );

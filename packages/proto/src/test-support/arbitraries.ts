@@ -11,7 +11,8 @@ const u8 = fc.integer({ min: 0, max: 0xff });
 const u16 = fc.integer({ min: 0, max: 0xffff });
 const u32 = fc.integer({ min: 0, max: 0xffffffff });
 const i32 = fc.integer({ min: -0x80000000, max: 0x7fffffff });
-const f32 = fc.float({ noNaN: true });
+/** Every float32, NaN, +-Infinity and -0 included (they must survive JSON too). */
+const f32 = fc.float();
 const bool = fc.boolean();
 const mode = fc.constantFrom('teleop' as const, 'test' as const, 'autonomous' as const);
 const alliance = fc.record({

@@ -11,8 +11,8 @@ export class ByteReader {
   /** One past the last readable byte; the tag loop narrows it to the current tag. */
   end: number;
   /**
-   * Set when a value cannot be re-encoded exactly (text that is not UTF-8, a NaN with payload
-   * bits); the tag loop then keeps the tag's raw bytes.
+   * Set when a value cannot be re-encoded exactly from the value or from its JSON (text that is
+   * not UTF-8, a float that is NaN, +-Infinity or -0); the tag loop then keeps the raw bytes.
    */
   lossy = false;
   /** Hex of bytes a decoder read as reserved (not a named field); the tag loop stores it. */
@@ -85,8 +85,10 @@ export class ByteReader {
   f32(): number {
     this.need(4);
     const v = this.view.getFloat32(this.offset);
-    // JS keeps one NaN; any other NaN bit pattern could not be re-encoded, so keep the raw bytes.
-    if (Number.isNaN(v) && this.view.getUint32(this.offset) !== 0x7fc00000) this.lossy = true;
+    // Values JSON cannot carry (NaN, +-Infinity, -0: JSON.stringify makes them null or 0), and
+    // NaN bit patterns JS cannot keep, make the tag keep its raw bytes too, so re-encoding from
+    // the value or from its JSON is exact. The value itself keeps the JS number.
+    if (!Number.isFinite(v) || Object.is(v, -0)) this.lossy = true;
     this.offset += 4;
     return v;
   }

@@ -1,6 +1,6 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
-import type { EventBody, HubEvent, Snapshot } from '../wire/schema.js';
+import { type EventBody, type HubEvent, orNaN, type Snapshot } from '../wire/schema.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 
@@ -63,9 +63,9 @@ export class Hub {
     if (event.kind === 'sample') {
       const h = this.history;
       h.time.push(t);
-      h.battery.push(event.battery);
-      h.tripMs.push(event.tripMs ?? Number.NaN);
-      h.lostPercent.push(event.lostPercent);
+      h.battery.push(orNaN(event.battery));
+      h.tripMs.push(orNaN(event.tripMs));
+      h.lostPercent.push(orNaN(event.lostPercent));
       h.enabled.push(event.enabled ? 1 : 0);
       h.mode.push(modes.indexOf(event.mode));
     }

@@ -2,7 +2,13 @@
 // logged at most once a second per source and kind (STYLE "Errors").
 import { LogLimiter } from '@frc-sim/proto/node';
 
-export const failureKinds = ['decode-error', 'port-in-use', 'peer-gone', 'client-dropped'] as const;
+export const failureKinds = [
+  'decode-error',
+  'port-in-use',
+  'peer-gone',
+  'client-dropped',
+  'disk-error',
+] as const;
 export type FailureKind = (typeof failureKinds)[number];
 
 export interface SourceCounters {
@@ -31,7 +37,10 @@ export class Metrics {
         decodeErrors: 0,
         drops: 0,
         clients: 0,
-        failures: { 'decode-error': 0, 'port-in-use': 0, 'peer-gone': 0, 'client-dropped': 0 },
+        failures: Object.fromEntries(failureKinds.map((k) => [k, 0])) as Record<
+          FailureKind,
+          number
+        >,
       };
       this.sources.set(name, c);
     }

@@ -2,8 +2,12 @@
 // whole entry per write, so a kill leaves a readable file (a torn last entry is what the readers
 // already stop cleanly at). Like the DS, it writes an entry every 20 ms from the latest state
 // (entries carry no time: entry i is start + i x 20 ms). A session starts at the first sample
-// with comms and ends after 10 s without them.
-import { appendFileSync, mkdirSync, writeFileSync } from 'node:fs';
+// with comms and ends after 10 s without them. Each file is opened once per session and appended
+// to. A file that reaches the size cap rotates to a new pair. A write that fails (disk full,
+// read-only, the folder gone, a file locked by another program) stops the recording with an
+// alarm and a metric, cut back to its last whole entry; live data goes on, and the next session
+// tries again.
+import { closeSync, existsSync, ftruncateSync, mkdirSync, openSync, writeSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   dslogStatusByte,
@@ -29,42 +33,91 @@ export function logFileName(ms: number): string {
   return `${d.getFullYear()}_${p(d.getMonth() + 1)}_${p(d.getDate())} ${p(d.getHours())}_${p(d.getMinutes())}_${p(d.getSeconds())} ${DAYS[d.getDay()]}`;
 }
 
+/** A measured value (null or NaN when missing) as a finite number for the log. */
+const finite = (v: number | null | undefined, fallback: number): number =>
+  v !== null && v !== undefined && Number.isFinite(v) ? v : fallback;
+
+export interface RecorderOptions {
+  /** A file that would pass this size rotates to a new pair (default 256 MiB). */
+  maxFileBytes?: number;
+}
+
+/** One open log file: its descriptor and how much of it is whole. */
+interface LogFile {
+  path: string;
+  fd: number;
+  bytes: number;
+}
+
 export class Recorder {
   /** Base paths (without extension) of the sessions written so far. */
   readonly sessions: string[] = [];
-  private current: { base: string; startMs: number; written: number } | null = null;
+  /** What went wrong last (null while recording works). */
+  failure: string | null = null;
+  private current: {
+    base: string;
+    startMs: number;
+    written: number;
+    dslog: LogFile;
+    dsevents: LogFile;
+  } | null = null;
   private lastCommsMs = 0;
   private latest: (Sample & { t: number }) | null = null;
   private timer: NodeJS.Timeout | null = null;
   private cpu = 0;
   private can = 0;
-  private currents: number[] | null = null;
+  private currents: (number | null)[] | null = null;
   private unsubscribe: (() => void) | null = null;
+  private hub: Hub | null = null;
+  private readonly maxFileBytes: number;
+  /** After a failure, no new session before this (Unix ms): one alarm, not one per sample. */
+  private retryAfterMs = 0;
 
-  constructor(private readonly dir: string) {}
+  constructor(
+    private readonly dir: string,
+    options: RecorderOptions = {},
+  ) {
+    this.maxFileBytes = options.maxFileBytes ?? 256 * 1024 * 1024;
+  }
 
   start(hub: Hub): void {
-    mkdirSync(this.dir, { recursive: true });
-    this.unsubscribe = hub.subscribe((e) => this.onEvent(e));
-    this.timer = setInterval(() => this.writeDue(Date.now()), ENTRY_MS);
+    this.hub = hub;
+    this.unsubscribe = hub.subscribe((e) => this.guard(() => this.onEvent(e)));
+    this.timer = setInterval(() => this.guard(() => this.writeDue(Date.now())), ENTRY_MS);
   }
 
   stop(): void {
     if (this.timer) clearInterval(this.timer);
     this.unsubscribe?.();
+    this.closeSession();
+  }
+
+  /** Runs a step; a failed write ends the session with an alarm, never the process. */
+  private guard(step: () => void): void {
+    try {
+      step();
+    } catch (error) {
+      const e = error as NodeJS.ErrnoException;
+      const why = e.code ? `${e.code} (${diskErrors[e.code] ?? 'write failed'})` : e.message;
+      this.failure = `recording stopped: ${why}`;
+      this.closeSession(true);
+      this.retryAfterMs = Date.now() + SESSION_GAP_MS;
+      this.hub?.metrics.failure(SOURCE, 'disk-error', this.failure);
+      this.hub?.publish({ kind: 'source', source: SOURCE, up: false, detail: this.failure });
+    }
   }
 
   private onEvent(e: HubEvent): void {
     if (e.kind === 'diagnostics') {
-      if (e.cpuPercent !== undefined) this.cpu = e.cpuPercent;
-      if (e.canUtilization !== undefined) this.can = e.canUtilization;
+      if (e.cpuPercent !== undefined) this.cpu = finite(e.cpuPercent, 0);
+      if (e.canUtilization !== undefined) this.can = finite(e.canUtilization, 0);
     } else if (e.kind === 'pdp') {
       this.currents = e.currents.length === 16 ? e.currents : null;
     } else if (e.kind === 'sample') {
       this.latest = e;
       if (e.comms) {
         this.lastCommsMs = e.t;
-        if (!this.current) this.open(e.t);
+        if (!this.current && e.t >= this.retryAfterMs) this.open(e.t);
       }
     } else if (e.kind === 'console' && this.current) {
       const display = e.timestamp === null ? '' : e.timestamp.toFixed(3).padStart(6, '0');
@@ -82,20 +135,61 @@ export class Recorder {
               stack: e.callStack ?? '',
             }
           : { kind: 'message' as const, displayTime: display, message: e.message };
-      appendFileSync(
-        `${this.current.base}.dsevents`,
-        encodeDseventsRecord({ time: unixMsToLabview(e.t), messages: [message] }),
-      );
+      const record = encodeDseventsRecord({ time: unixMsToLabview(e.t), messages: [message] });
+      this.append('dsevents', record, e.t);
     }
   }
 
   private open(t: number): void {
-    const base = join(this.dir, logFileName(t));
+    mkdirSync(this.dir, { recursive: true });
+    let base = join(this.dir, logFileName(t));
+    // A rotation within the same second gets a numbered name rather than overwriting.
+    for (let n = 2; existsSync(`${base}.dslog`) || existsSync(`${base}.dsevents`); n++)
+      base = join(this.dir, `${logFileName(t)} (${n})`);
     const start = unixMsToLabview(t);
-    writeFileSync(`${base}.dslog`, encodeDslogHeader(start));
-    writeFileSync(`${base}.dsevents`, encodeDseventsHeader(start));
-    this.current = { base, startMs: t, written: 0 };
+    const file = (path: string, header: Uint8Array): LogFile => {
+      const fd = openSync(path, 'wx');
+      const f = { path, fd, bytes: 0 };
+      writeWhole(f, header);
+      return f;
+    };
+    const dslog = file(`${base}.dslog`, encodeDslogHeader(start));
+    let dsevents: LogFile;
+    try {
+      dsevents = file(`${base}.dsevents`, encodeDseventsHeader(start));
+    } catch (error) {
+      closeSync(dslog.fd);
+      throw error;
+    }
+    this.current = { base, startMs: t, written: 0, dslog, dsevents };
+    this.failure = null;
     this.sessions.push(base);
+  }
+
+  /** Appends a whole entry or record; a file that would pass the cap rotates first. */
+  private append(kind: 'dslog' | 'dsevents', bytes: Uint8Array, now: number): void {
+    if (!this.current) return;
+    if (this.current[kind].bytes + bytes.length > this.maxFileBytes) {
+      this.closeSession();
+      this.open(now);
+    }
+    const session = this.current as NonNullable<typeof this.current>;
+    writeWhole(session[kind], bytes);
+  }
+
+  /** Closes the session's files; after a failure, each is cut back to its last whole entry. */
+  private closeSession(failed = false): void {
+    const session = this.current;
+    this.current = null;
+    if (!session) return;
+    for (const f of [session.dslog, session.dsevents]) {
+      try {
+        if (failed) ftruncateSync(f.fd, f.bytes);
+      } catch {}
+      try {
+        closeSync(f.fd);
+      } catch {}
+    }
   }
 
   /** Writes every entry due by now: after an event-loop stall, the missed ones (never skipped,
@@ -104,15 +198,17 @@ export class Recorder {
     const session = this.current;
     if (!session) return;
     if (now - this.lastCommsMs > SESSION_GAP_MS) {
-      this.current = null;
+      this.closeSession();
       return;
     }
     const due = Math.floor((now - session.startMs) / ENTRY_MS) + 1 - session.written;
-    for (let i = 0; i < due; i++) this.writeEntry(session.base, now);
-    session.written += due;
+    for (let i = 0; i < due && this.current === session; i++) {
+      this.writeEntry(now);
+      session.written++;
+    }
   }
 
-  private writeEntry(base: string, now: number): void {
+  private writeEntry(now: number): void {
     const fresh = this.latest && now - this.latest.t < STALE_MS ? this.latest : null;
     const s = fresh ?? {
       comms: false,
@@ -135,12 +231,12 @@ export class Recorder {
       robotDisabled: robot && !s.enabled,
     });
     const currents = s.comms ? this.currents : null;
-    appendFileSync(
-      `${base}.dslog`,
+    this.append(
+      'dslog',
       encodeDslogEntry({
-        tripMs: Math.min(127.5, Math.round((s.tripMs ?? 0) * 2) / 2),
-        lostRaw: Math.min(25, Math.round(s.lostPercent / 4)),
-        battery: s.comms ? Math.round(s.battery * 256) / 256 : Number.NaN,
+        tripMs: Math.min(127.5, Math.round(finite(s.tripMs, 0) * 2) / 2),
+        lostRaw: Math.min(25, Math.round(finite(s.lostPercent, 100) / 4)),
+        battery: s.comms ? Math.round(finite(s.battery, 0) * 256) / 256 : Number.NaN,
         cpuPercent: Math.min(127.5, Math.round(this.cpu * 2) / 2),
         status,
         canPercent: Math.min(127.5, Math.round(this.can * 2) / 2),
@@ -150,13 +246,42 @@ export class Recorder {
           ? {
               type: 'ctre',
               canId: 0,
-              currents: currents.map((a) => Math.min(127.875, Math.round(a * 8) / 8)),
+              currents: currents.map((a) =>
+                Math.min(127.875, Math.max(0, Math.round(finite(a, 0) * 8) / 8)),
+              ),
               resistance: 255,
               voltage: 12,
               temperature: 25,
             }
           : { type: 'none' },
       }),
+      now,
     );
   }
+}
+
+const SOURCE = 'recorder';
+
+/** What a write error means, for the alarm. */
+const diskErrors: Record<string, string> = {
+  ENOSPC: 'the disk is full',
+  EROFS: 'the folder is read-only',
+  EACCES: 'permission denied',
+  EPERM: 'not permitted (another program, e.g. a log viewer or antivirus, may hold the file)',
+  EBUSY: 'the file is locked by another program',
+  ENOENT: 'the folder is gone',
+  EDQUOT: 'the disk quota is used up',
+  EIO: 'the disk failed',
+};
+
+/** Writes all of `bytes` at the end of the file; on a short or failed write, throws (the caller
+ * cuts the file back to `f.bytes`, the end of its last whole entry). */
+function writeWhole(f: LogFile, bytes: Uint8Array): void {
+  let done = 0;
+  while (done < bytes.length) {
+    const n = writeSync(f.fd, bytes, done, bytes.length - done, f.bytes + done);
+    if (n <= 0) throw Object.assign(new Error('short write'), { code: 'EIO' });
+    done += n;
+  }
+  f.bytes += bytes.length;
 }

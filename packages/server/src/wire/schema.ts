@@ -4,6 +4,16 @@ import { z } from 'zod';
 
 export const modeSchema = z.enum(['teleop', 'test', 'autonomous']);
 
+/**
+ * A measured value: a number, or null when it is not a finite number (a robot can send NaN or
+ * Infinity in a float, and JSON carries those as null). Views show null as missing; it never makes
+ * a message invalid.
+ */
+export const measured = z.number().nullable();
+
+/** A measured value as a number, missing (null) as NaN: what typed-array series hold. */
+export const orNaN = (v: number | null | undefined): number => v ?? Number.NaN;
+
 /** One robot sample, per DS reply (50 Hz): what the DS sees of the link and the robot. */
 export const sampleSchema = z.object({
   kind: z.literal('sample'),
@@ -16,23 +26,23 @@ export const sampleSchema = z.object({
   estop: z.boolean(),
   brownout: z.boolean(),
   codeInitializing: z.boolean(),
-  battery: z.number(),
-  tripMs: z.number().nullable(),
-  lostPercent: z.number(),
+  battery: measured,
+  tripMs: measured,
+  lostPercent: measured,
 });
 
 export const pdpSchema = z.object({
   kind: z.literal('pdp'),
   source: z.string(),
-  currents: z.array(z.number()),
+  currents: z.array(measured),
 });
 export const diagnosticsSchema = z.object({
   kind: z.literal('diagnostics'),
   source: z.string(),
-  cpuPercent: z.number().optional(),
+  cpuPercent: measured.optional(),
   ramFreeBytes: z.number().optional(),
   diskFreeBytes: z.number().optional(),
-  canUtilization: z.number().optional(),
+  canUtilization: measured.optional(),
   canBusOff: z.number().optional(),
   canTxFull: z.number().optional(),
 });
@@ -41,7 +51,7 @@ export const consoleSchema = z.object({
   source: z.string(),
   level: z.enum(['stdout', 'warning', 'error', 'message']),
   sequence: z.number().int().nullable(),
-  timestamp: z.number().nullable(),
+  timestamp: measured,
   message: z.string(),
   code: z.number().optional(),
   location: z.string().optional(),
@@ -141,8 +151,8 @@ export const stationSchema = z.object({
   enabled: z.boolean(),
   mode: modeSchema,
   estop: z.boolean(),
-  battery: z.number(),
-  tripMs: z.number(),
+  battery: measured,
+  tripMs: measured,
   lostPackets: z.number(),
   sentPackets: z.number(),
 });
@@ -177,9 +187,9 @@ export const eventSchema = eventBodySchema.and(z.object({ n: z.number().int(), t
 /** Columns of recent samples, oldest first (time in Unix ms). */
 export const historySchema = z.object({
   time: z.array(z.number()),
-  battery: z.array(z.number()),
-  tripMs: z.array(z.number().nullable()),
-  lostPercent: z.array(z.number()),
+  battery: z.array(measured),
+  tripMs: z.array(measured),
+  lostPercent: z.array(measured),
   enabled: z.array(z.boolean()),
   mode: z.array(modeSchema),
 });

@@ -33,7 +33,7 @@ export function Field() {
               <td>{s.robotComms ? 'yes' : 'no'}</td>
               <td>{s.radioPing ? 'yes' : 'no'}</td>
               <td>{s.estop ? 'E-STOP' : `${s.mode} ${s.enabled ? 'on' : 'off'}`}</td>
-              <td>{s.battery.toFixed(2)}</td>
+              <td>{s.battery === null ? '--' : s.battery.toFixed(2)}</td>
               <td>{s.tripMs}</td>
               <td>{s.lostPackets}</td>
             </tr>

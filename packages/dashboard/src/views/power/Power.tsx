@@ -5,6 +5,10 @@ import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
 import { breakerTripTimes, loadChannelNames, saveChannelNames } from './channels.js';
 
+/** A channel's current, or a dash when it is missing (a NaN the robot sent, no data). */
+const amps = (a: number | null | undefined) =>
+  a === null || a === undefined ? '-- A' : `${a.toFixed(2)} A`;
+
 /** A trip is a channel above this falling to about zero (a 40 A breaker, the common size). */
 const BREAKER_AMPS = 40;
 
@@ -14,7 +18,8 @@ export function Power() {
   const [names, setNames] = useState(loadChannelNames);
   const currents = pdp?.currents ?? [];
   const count = channels || 16;
-  const total = currents.reduce((a, b) => a + b, 0);
+  // A channel whose value is missing (null: not a finite number) counts as 0 in the total.
+  const total = currents.reduce<number>((a, b) => a + (b ?? 0), 0);
   const rename = (i: number, name: string) => {
     const next = [...names];
     next[i] = name;
@@ -48,7 +53,7 @@ export function Power() {
               className="bar"
               style={{ width: `${Math.min(100, ((currents[i] ?? 0) / 40) * 100)}%` }}
             />
-            <span className="amps">{(currents[i] ?? 0).toFixed(2)} A</span>
+            <span className="amps">{amps(currents[i])}</span>
           </div>
         ))}
       </div>

@@ -3,6 +3,7 @@
 // A test that needs one runs through `describeWith`/`itWith`: when it is missing the test is
 // skipped with one line saying what is missing and how to get it, and FRC_SIM_REQUIRE_ALL=1
 // (set by .ci/run) turns that skip into a failure, so CI always runs everything.
+import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { describe, it } from 'vitest';
@@ -36,6 +37,17 @@ function program(what: string, candidates: string[], how: string): Requirement {
 const notRedistributable =
   'it has no licence to redistribute, so it is not in the repository: put the folder that holds it at ../shared beside the checkout, or set FRC_SIM_SHARED';
 
+/** Whether this process may make private mount namespaces (root and `unshare -m`). */
+function canUnshareMounts(): boolean {
+  if (process.getuid?.() !== 0) return false;
+  try {
+    execFileSync('unshare', ['-m', 'true'], { stdio: 'ignore' });
+    return true;
+  } catch {
+    return false;
+  }
+}
+
 export const external = {
   capture: file(
     'the real 2021 DS <-> roboRIO capture',
@@ -53,6 +65,13 @@ export const external = {
     [join(repoRoot, '.venv-peer', 'bin', 'python')],
     "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'pyfrc>=2026,<2027' 'robotpy-halsim-ds-socket==2026.2.2'",
   ),
+  privateMounts: {
+    what: 'a private mount namespace (for a disk that fills or is read-only)',
+    path: 'unshare',
+    available: canUnshareMounts(),
+    missing:
+      'a private mount namespace (for a disk that fills or is read-only): needs root and unshare -m, as .ci/run has',
+  },
 } satisfies Record<string, Requirement>;
 
 function missingLine(needs: Requirement[]): string | undefined {

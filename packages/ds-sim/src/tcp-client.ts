@@ -2,6 +2,7 @@
 // robot (1740), a dashboard (1741) and the FMS (1750) all behave this way.
 import { EventEmitter } from 'node:events';
 import { connect, type Socket } from 'node:net';
+import { StringDecoder } from 'node:string_decoder';
 import { FrameSplitter } from '@frc-sim/proto';
 
 export interface TcpClientEvents {
@@ -16,6 +17,7 @@ export interface TcpClientEvents {
 
 const MIN_BACKOFF_MS = 250;
 const MAX_BACKOFF_MS = 5000;
+const MAX_LINE_CHARS = 65536;
 
 export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
   private socket: Socket | null = null;
@@ -69,6 +71,7 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
     this.socket = socket;
     const splitter = new FrameSplitter(this.channel);
     let text = '';
+    const utf8 = new StringDecoder('utf8'); // a character split across chunks stays whole
     socket.setNoDelay(true);
     socket.on('connect', () => {
       this.connected = true;
@@ -77,16 +80,18 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
     });
     socket.on('data', (chunk) => {
       if (this.framing === 'lines') {
-        text += chunk.toString('utf8');
-        // A line over 64 KiB is not the DS's status line: drop the connection rather than buffer it.
-        if (text.length > 65536) {
+        text += utf8.write(chunk);
+        let from = 0;
+        for (let nl = text.indexOf('\n'); nl >= 0; nl = text.indexOf('\n', from)) {
+          this.emit('line', text.slice(from, nl).replace(/\r$/, ''));
+          from = nl + 1;
+        }
+        text = text.slice(from);
+        // Many lines per write are fine; one unfinished line over 64 KiB is not the DS's status
+        // line: drop the connection rather than buffer it.
+        if (text.length > MAX_LINE_CHARS) {
           this.emit('garbage', `${this.channel}: a line over 64 KiB`);
           socket.destroy();
-          return;
-        }
-        for (let nl = text.indexOf('\n'); nl >= 0; nl = text.indexOf('\n')) {
-          this.emit('line', text.slice(0, nl).replace(/\r$/, ''));
-          text = text.slice(nl + 1);
         }
         return;
       }

@@ -68,4 +68,20 @@ describe('FrameSplitter', () => {
     s.push(bytes('00 00'), (f) => out.push(f));
     expect(out.map((f) => toHex(f))).toEqual(['00010e', '0000']);
   });
+
+  it('holds memory in proportion to what arrived: a 2-byte ff ff is 258 bytes, not 64 KiB', () => {
+    const s = new FrameSplitter('rio-to-ds-tcp');
+    s.push(bytes('ff ff'), () => {});
+    expect(s.buffered).toBe(2);
+    expect(s.heldBytes).toBeLessThanOrEqual(258);
+    // It grows as the frame arrives, and the whole frame still comes out exact.
+    const body = new Uint8Array(0xffff).map((_, i) => i & 0xff);
+    const frames: Uint8Array[] = [];
+    for (let at = 0; at < body.length; at += 1000)
+      s.push(body.subarray(at, at + 1000), (f) => frames.push(f.slice()));
+    expect(frames).toHaveLength(1);
+    expect(frames[0].length).toBe(0xffff + 2);
+    expect(frames[0].subarray(2)).toEqual(body);
+    expect(s.heldBytes).toBe(2);
+  });
 });

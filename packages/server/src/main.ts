@@ -74,6 +74,8 @@ export async function main(argv: string[]): Promise<number | undefined> {
   const hub = new Hub({
     historySeconds: (v.history as number) / 1000,
     consoleLines: v['console-lines'] as number,
+    consoleBytes: v['console-bytes'] as number,
+    consoleLineBytes: v['console-line-bytes'] as number,
   });
   const dsPorts = new DsPortsSource({
     host,

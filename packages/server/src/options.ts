@@ -76,6 +76,20 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   { name: 'history', kind: 'duration', default: 600_000, help: 'sample history kept' },
   { name: 'console-lines', kind: 'integer', min: 1, default: 100_000, help: 'console lines kept' },
   {
+    name: 'console-bytes',
+    kind: 'integer',
+    min: 65536,
+    default: 32 << 20,
+    help: 'console text kept, bytes (the oldest lines go first)',
+  },
+  {
+    name: 'console-line-bytes',
+    kind: 'integer',
+    min: 256,
+    default: 8 << 10,
+    help: "a console line's text is cut past this many bytes",
+  },
+  {
     name: 'control-port',
     kind: 'port',
     default: ports.dashboardControlUdp,

@@ -36,6 +36,8 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     sources: hub.metrics.toJSON(),
     historySamples: hub.historyLength,
     events: hub.lastEventNumber,
+    console: hub.console,
+    memory: { rssBytes: process.memoryUsage.rss(), heapUsedBytes: process.memoryUsage().heapUsed },
   }));
 
   app.get('/api/logs', async () => {

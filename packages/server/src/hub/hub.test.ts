@@ -67,4 +67,33 @@ describe('hub', () => {
     o.push('c');
     expect(o.tail(5)).toEqual(['b', 'c']);
   });
+
+  it('bounds the console in bytes: long text is cut, the oldest lines go first, all counted', () => {
+    const hub = new Hub({
+      consoleBytes: 200_000,
+      consoleLineBytes: 1000,
+      snapshotConsoleBytes: 50_000,
+    });
+    const line = (message: string): EventBody => ({
+      kind: 'console',
+      source: 't',
+      level: 'error',
+      sequence: null,
+      timestamp: null,
+      message,
+      callStack: 'x'.repeat(5000),
+    });
+    for (let i = 0; i < 1000; i++) hub.publish(line(`${i} ${'y'.repeat(60_000)}`));
+    const c = hub.console;
+    expect(c.cut).toBe(1000);
+    expect(c.bytes).toBeLessThanOrEqual(200_000);
+    expect(c.dropped + c.lines).toBe(1000);
+    expect(c.lines).toBeGreaterThan(50);
+    const snap = hub.snapshot();
+    const newest = snap.console.at(-1);
+    expect(newest?.kind === 'console' && newest.message.startsWith('999 ')).toBe(true);
+    expect(newest?.kind === 'console' && newest.message.length).toBeLessThan(1100);
+    expect(JSON.stringify(snap.console).length).toBeLessThan(60_000);
+    expect(snapshotSchema.safeParse(snap).success).toBe(true);
+  });
 });

@@ -9,11 +9,35 @@ export interface HubOptions {
   historySeconds?: number;
   /** Console lines kept (default 100,000). */
   consoleLines?: number;
+  /** Console text kept, in bytes (UTF-16 units; default 32 MiB): the oldest lines go first. */
+  consoleBytes?: number;
+  /** A console line's text longer than this is cut (default 8 KiB per field). */
+  consoleLineBytes?: number;
   /** History a new client gets in its snapshot, seconds (default 60). */
   snapshotSeconds?: number;
-  /** Console lines a new client gets (default 2,000). */
+  /** Console lines a new client gets (default 2,000), and at most this many bytes of them. */
   snapshotConsoleLines?: number;
+  snapshotConsoleBytes?: number;
   metrics?: Metrics;
+}
+
+/** What the console holds and what its limits did, for /api/metrics. */
+export interface ConsoleCounters {
+  lines: number;
+  bytes: number;
+  maxLines: number;
+  maxBytes: number;
+  maxLineBytes: number;
+  /** Lines pushed out (oldest first) to stay within the limits. */
+  dropped: number;
+  /** Lines whose text was cut to the line limit. */
+  cut: number;
+}
+
+/** What a console line costs in memory and on the wire, roughly: its text plus the fields. */
+function consoleSize(e: HubEvent): number {
+  if (e.kind !== 'console') return 0;
+  return 96 + e.message.length + (e.location?.length ?? 0) + (e.callStack?.length ?? 0);
 }
 
 const modes = ['teleop', 'test', 'autonomous'] as const;
@@ -34,6 +58,8 @@ export class Hub {
   };
   private readonly snapshotSamples: number;
   private readonly snapshotConsole: number;
+  private readonly snapshotConsoleBytes: number;
+  readonly console: ConsoleCounters;
 
   constructor(options: HubOptions = {}) {
     this.metrics = options.metrics ?? new Metrics();
@@ -48,15 +74,54 @@ export class Hub {
       mode: ring(),
     };
     this.consoleRing = new ObjectRing(options.consoleLines ?? 100_000);
+    this.console = {
+      lines: 0,
+      bytes: 0,
+      maxLines: this.consoleRing.capacity,
+      maxBytes: options.consoleBytes ?? 32 << 20,
+      maxLineBytes: options.consoleLineBytes ?? 8 << 10,
+      dropped: 0,
+      cut: 0,
+    };
     this.snapshotSamples = Math.round((options.snapshotSeconds ?? 60) * 50);
     this.snapshotConsole = options.snapshotConsoleLines ?? 2000;
+    this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 1 << 20;
+  }
+
+  /** Keeps a console line within the byte limits: its text cut, the oldest lines pushed out. */
+  private keepConsole(event: HubEvent & { kind: 'console' }): void {
+    const c = this.console;
+    const cut = (text: string | undefined) =>
+      text !== undefined && text.length > c.maxLineBytes
+        ? `${text.slice(0, c.maxLineBytes)} ... [${text.length - c.maxLineBytes} more characters cut]`
+        : text;
+    const long = [event.message, event.location, event.callStack].some(
+      (t) => t !== undefined && t.length > c.maxLineBytes,
+    );
+    if (long) {
+      c.cut++;
+      event.message = cut(event.message) as string;
+      if (event.location !== undefined) event.location = cut(event.location);
+      if (event.callStack !== undefined) event.callStack = cut(event.callStack);
+    }
+    const evicted = this.consoleRing.push(event);
+    c.bytes += consoleSize(event);
+    if (evicted) {
+      c.bytes -= consoleSize(evicted);
+      c.dropped++;
+    }
+    while (c.bytes > c.maxBytes && this.consoleRing.length > 1) {
+      c.bytes -= consoleSize(this.consoleRing.shift() as HubEvent);
+      c.dropped++;
+    }
+    c.lines = this.consoleRing.length;
   }
 
   /** Numbers and stamps an event, keeps what the state needs, and hands it to every subscriber. */
   publish(body: EventBody, t = Date.now()): HubEvent {
     const event = { ...body, n: ++this.n, t } as HubEvent;
     if (event.kind === 'console') {
-      this.consoleRing.push(event);
+      this.keepConsole(event);
     } else {
       this.latest[event.kind] = event;
     }
@@ -98,8 +163,22 @@ export class Hub {
         enabled: h.enabled.tail(k).map((v) => v === 1),
         mode: h.mode.tail(k).map((v) => modes[v] ?? 'teleop'),
       },
-      console: this.consoleRing.tail(this.snapshotConsole),
+      console: this.consoleTail(),
     };
+  }
+
+  /** The newest console lines for a snapshot, within its line and byte caps, oldest first. */
+  private consoleTail(): HubEvent[] {
+    const out: HubEvent[] = [];
+    let bytes = 0;
+    for (let i = 0; i < this.snapshotConsole; i++) {
+      const e = this.consoleRing.fromEnd(i);
+      if (!e) break;
+      bytes += consoleSize(e);
+      if (bytes > this.snapshotConsoleBytes && out.length > 0) break;
+      out.push(e);
+    }
+    return out.reverse();
   }
 
   /** Samples kept in history (for tests and metrics). */

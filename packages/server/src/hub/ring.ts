@@ -40,11 +40,31 @@ export class ObjectRing<T> {
     this.items = new Array(capacity);
   }
 
-  push(item: T): void {
+  /** Adds an item; returns the oldest one it pushed out when full. */
+  push(item: T): T | undefined {
     const at = (this.start + this.length) % this.capacity;
+    const evicted = this.length === this.capacity ? this.items[at] : undefined;
     this.items[at] = item;
     if (this.length < this.capacity) this.length++;
     else this.start = (this.start + 1) % this.capacity;
+    return evicted;
+  }
+
+  /** Removes and returns the oldest item. */
+  shift(): T | undefined {
+    if (this.length === 0) return undefined;
+    const item = this.items[this.start];
+    this.items[this.start] = undefined;
+    this.start = (this.start + 1) % this.capacity;
+    this.length--;
+    return item;
+  }
+
+  /** The item i places back from the newest (0 = newest). */
+  fromEnd(i: number): T | undefined {
+    return i < this.length
+      ? this.items[(this.start + this.length - 1 - i) % this.capacity]
+      : undefined;
   }
 
   tail(count: number): T[] {

@@ -27,7 +27,7 @@ import { bindUdp, listenTcp } from './bind.js';
 import { RobotModel } from './model.js';
 import { motorCommands, robotUsage, robotVersions } from './robot-program.js';
 import { type Scenario, type ScenarioName, scenarios } from './scenarios.js';
-import { TcpSessions } from './tcp-sessions.js';
+import { type TcpSessionLimits, TcpSessions } from './tcp-sessions.js';
 
 export interface RobotOptions {
   /** Address to bind; 127.0.0.1 by default, 0.0.0.0 to let a DS on another machine in. */
@@ -49,6 +49,8 @@ export interface RobotOptions {
   rebootMs?: number;
   /** DS silence after which the robot disables, ms. */
   silenceMs?: number;
+  /** TCP 1740's connection count and the bytes queued for a DS that does not read. */
+  tcpLimits?: TcpSessionLimits;
 }
 
 export type RobotPhase = 'booting' | 'codeStarting' | 'running' | 'crashed' | 'noCode';
@@ -78,6 +80,8 @@ export interface RobotState {
     repliesDropped: number;
     tcpFrames: number;
     tcpGarbage: number;
+    /** TCP connections refused (too many) or dropped (not reading). */
+    tcpDropped: number;
   };
   disableFaults: { comms: number; twelveVolt: number };
   railFaults: { sixVolt: number; fiveVolt: number; threeThreeVolt: number };
@@ -123,19 +127,7 @@ export class Robot extends EventEmitter<RobotEvents> {
   private readonly feeder: WatchdogFeeder;
   private sockets: UdpSocket[] = [];
   private server: Server | null = null;
-  private readonly tcp = new TcpSessions({
-    open: (send, address) => this.welcome(send, address),
-    frame: (bytes) => this.onFrame(bytes),
-    garbage: (reason) => {
-      this.state.counts.tcpGarbage++;
-      this.emit('garbage', { transport: 'tcp', reason });
-    },
-    count: (n) => {
-      const was = this.state.tcpClients;
-      this.state.tcpClients = n;
-      if (n < was) this.emit('dsDisconnected');
-    },
-  });
+  private readonly tcp: TcpSessions;
   private readonly timers = new Set<NodeJS.Timeout>();
   private ticker: NodeJS.Timeout | null = null;
   private lastPacketMs = 0;
@@ -165,7 +157,28 @@ export class Robot extends EventEmitter<RobotEvents> {
       codeStartMs: options.codeStartMs ?? 2000,
       rebootMs: options.rebootMs ?? 5000,
       silenceMs: options.silenceMs ?? 100,
+      tcpLimits: options.tcpLimits ?? {},
     };
+    this.tcp = new TcpSessions(
+      {
+        open: (send, address) => this.welcome(send, address),
+        frame: (bytes) => this.onFrame(bytes),
+        garbage: (reason) => {
+          this.state.counts.tcpGarbage++;
+          this.emit('garbage', { transport: 'tcp', reason });
+        },
+        count: (n) => {
+          const was = this.state.tcpClients;
+          this.state.tcpClients = n;
+          if (n < was) this.emit('dsDisconnected');
+        },
+        dropped: (reason) => {
+          this.state.counts.tcpDropped++;
+          this.emit('garbage', { transport: 'tcp', reason });
+        },
+      },
+      this.options.tcpLimits,
+    );
     const chosen = this.options.scenario;
     this.scenario = typeof chosen === 'string' ? scenarios[chosen] : chosen;
     this.random = createRandom(this.options.seed);
@@ -197,6 +210,7 @@ export class Robot extends EventEmitter<RobotEvents> {
         repliesDropped: 0,
         tcpFrames: 0,
         tcpGarbage: 0,
+        tcpDropped: 0,
       },
       disableFaults: { comms: 0, twelveVolt: 0 },
       railFaults: { sixVolt: 0, fiveVolt: 0, threeThreeVolt: 0 },

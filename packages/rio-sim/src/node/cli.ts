@@ -56,6 +56,20 @@ const flags: FlagSpec[] = withEnv('FRC_SIM', [
     default: 5000,
     help: 'time a reboot keeps the roboRIO silent',
   },
+  {
+    name: 'max-tcp-clients',
+    kind: 'integer',
+    min: 1,
+    default: 8,
+    help: 'TCP connections at once; more are refused',
+  },
+  {
+    name: 'max-tcp-queue-bytes',
+    kind: 'integer',
+    min: 1024,
+    default: 1 << 20,
+    help: 'bytes waiting for a DS that does not read before it is disconnected',
+  },
   { name: 'quiet', kind: 'boolean', help: 'no status line' },
 ]);
 
@@ -105,6 +119,10 @@ async function main(argv: string[]): Promise<number | undefined> {
       seed: values.seed as number,
       codeStartMs: values['code-start'] as number,
       rebootMs: values['reboot-time'] as number,
+      tcpLimits: {
+        maxClients: values['max-tcp-clients'] as number,
+        maxQueuedBytes: values['max-tcp-queue-bytes'] as number,
+      },
     });
   } catch (error) {
     if (error instanceof PortInUseError) {

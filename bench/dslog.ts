@@ -2,14 +2,8 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
-import {
-  type DslogEntry,
-  encodeDslogEntry,
-  encodeDslogHeader,
-  readDsevents,
-  readDslog,
-  writeDslog,
-} from '@frc-sim/proto';
+import { readDsevents, readDslog, writeDslog } from '@frc-sim/proto';
+import { syntheticDslog } from '../packages/proto/src/test-support/synthetic-log.js';
 import { fmt, peakMemory, printTable, type Row } from './harness.js';
 
 const logsDir = join(import.meta.dirname, '..', 'fixtures', 'real-logs');
@@ -22,34 +16,6 @@ function best(fn: () => void, runs: number): number {
     bestMs = Math.min(bestMs, performance.now() - t);
   }
   return bestMs;
-}
-
-/** A 2-hour REV PDH log: 360,000 entries of 47 bytes, values varying like a match. */
-function synthetic(entries: number): Uint8Array {
-  const start = { seconds: 3730553756, fraction: '0' };
-  const entry = (i: number): DslogEntry => ({
-    tripMs: (i % 40) * 0.5,
-    lostRaw: i % 7,
-    battery: 12 + (i % 256) / 256,
-    cpuPercent: (i % 180) * 0.5,
-    status: 0xdb,
-    canPercent: 60,
-    wifiDb: 40,
-    bandwidthMbps: 1.5,
-    pd: {
-      type: 'rev',
-      canId: 1,
-      currents: Array.from({ length: 24 }, (_, c) => ((i + c) % 200) / (c < 20 ? 8 : 16)),
-      flags: 0,
-    },
-  });
-  const one = encodeDslogEntry(entry(0));
-  const out = new Uint8Array(20 + entries * one.length);
-  out.set(encodeDslogHeader(start));
-  // 1,000 distinct entries repeated keeps building fast; decoding cost is the same per entry.
-  const distinct = Array.from({ length: 1000 }, (_, i) => encodeDslogEntry(entry(i)));
-  for (let i = 0; i < entries; i++) out.set(distinct[i % 1000], 20 + i * one.length);
-  return out;
 }
 
 export function runDslogBench(): void {
@@ -73,7 +39,7 @@ export function runDslogBench(): void {
   }
   for (const scale of [1, 10, 100]) {
     const entries = 3600 * scale;
-    const bytes = synthetic(entries);
+    const bytes = syntheticDslog(entries);
     const ms = best(() => readDslog(bytes), scale === 100 ? 5 : 20);
     rows.push({
       input: `synthetic REV ${scale === 100 ? '2 h' : `${(entries * 0.02) / 60} min`}`,
@@ -84,7 +50,7 @@ export function runDslogBench(): void {
       'entries/s': fmt((entries / ms) * 1000),
     });
   }
-  const twoHours = synthetic(360_000);
+  const twoHours = syntheticDslog(360_000);
   const log = readDslog(twoHours);
   const writeMs = best(() => writeDslog(log), 3);
   rows.push({

@@ -54,8 +54,9 @@ describe('replay', () => {
     expect(
       lines.some((l: { message: string }) => l.message.includes('Robot program starting')),
     ).toBe(true);
+    // Only logs the folder lists: a path is simply not one of them.
     expect((await app.inject({ method: 'GET', url: '/api/replay/..%2Fsecret' })).statusCode).toBe(
-      400,
+      404,
     );
     const raw = await app.inject({
       method: 'GET',

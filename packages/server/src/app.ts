@@ -17,6 +17,8 @@ export interface AppOptions {
   dashboardDir?: string;
   /** Host names a request may name besides loopback (docs/security.md). */
   allowedHosts?: readonly string[];
+  /** WebSocket clients at once (default 64). */
+  maxWsClients?: number;
   field?: FmsSource | null;
   /**
    * The per-run secret that control routes need (with a JSON body); without one, no endpoint
@@ -34,7 +36,7 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
   // Before every route and the WebSocket upgrade: Host and Origin (docs/security.md).
   app.addHook('onRequest', guardRequest(access));
   await app.register(websocket, { options: { maxPayload: 64 * 1024 } });
-  await app.register(websocketSink, { hub: options.hub });
+  await app.register(websocketSink, { hub: options.hub, maxClients: options.maxWsClients });
   await app.register(apiRoutes, {
     hub: options.hub,
     sources: options.sources,

@@ -84,6 +84,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     statusPort: v['status-port'] as number,
     tcpPort: v['dashboard-tcp-port'] as number,
     dsStatusPort: v['ds-status-port'] as number,
+    maxTcpClients: v['max-ds-clients'] as number,
   });
   const sources: Source[] = [dsPorts];
   const robot = v.robot
@@ -115,6 +116,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     logsDir: (v.logs as string | undefined) ?? null,
     dashboardDir,
     allowedHosts: allowedHosts(host, v['allow-host'] as string | undefined),
+    maxWsClients: v['max-ws-clients'] as number,
     field,
     controlToken,
   });

@@ -73,6 +73,20 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     default: 256 * 1024 * 1024,
     help: 'a recording file that reaches this size continues in a new pair',
   },
+  {
+    name: 'max-ds-clients',
+    kind: 'integer',
+    min: 1,
+    default: 4,
+    help: 'TCP connections at once on the DS dashboard port; more are refused',
+  },
+  {
+    name: 'max-ws-clients',
+    kind: 'integer',
+    min: 1,
+    default: 64,
+    help: 'browsers (WebSocket clients) at once; more are turned away',
+  },
   { name: 'history', kind: 'duration', default: 600_000, help: 'sample history kept' },
   { name: 'console-lines', kind: 'integer', min: 1, default: 100_000, help: 'console lines kept' },
   {

@@ -1,24 +1,48 @@
 // Reading a file a user or a peer named, safely: regular files only (a FIFO, a device or a folder
-// is refused before it is opened for reading), a size limit checked before reading, and errors
-// that say what is wrong without quoting the file's bytes. Node only: @frc-sim/proto/node.
-import { closeSync, constants, fstatSync, openSync, readSync } from 'node:fs';
+// is refused before anything is read, and never hangs the open), a size limit checked before
+// reading, and errors that say what is wrong without quoting the file's bytes. Sync for the CLIs,
+// async for the server (the event loop never waits on a disk). Node only: @frc-sim/proto/node.
+import { closeSync, constants, fstatSync, openSync, readSync, type Stats } from 'node:fs';
+import { open } from 'node:fs/promises';
 import { CliError } from './cli-runner.js';
 
 /** Larger than any real DS log (a 2-hour .dslog is ~16 MB); a limit, not a target. */
 export const DEFAULT_MAX_FILE_BYTES = 512 * 1024 * 1024;
 
+/** Non-blocking, so opening a FIFO returns at once (fstat then refuses it). */
+const READ_FLAGS = constants.O_RDONLY | (constants.O_NONBLOCK ?? 0);
+
 /** What a non-regular file is, in words. */
-function kindOf(stat: { isDirectory(): boolean; isFIFO(): boolean; isSocket(): boolean }): string {
+function kindOf(stat: Stats): string {
   if (stat.isDirectory()) return 'a folder';
   if (stat.isFIFO()) return 'a pipe (FIFO)';
   if (stat.isSocket()) return 'a socket';
   return 'a device';
 }
 
-/**
- * The bytes of a regular file. Opened non-blocking (so a FIFO never hangs the open), checked with
- * fstat on the same descriptor, read up to its stated size and never past `maxBytes`.
- */
+function openError(error: unknown, label: string): CliError {
+  const code = (error as NodeJS.ErrnoException).code;
+  if (code === 'ENOENT') return new CliError(`${label}: no such file`);
+  if (code === 'EISDIR') return new CliError(`${label} is a folder, not a file`);
+  if (code === 'EACCES' || code === 'EPERM') return new CliError(`${label}: permission denied`);
+  return new CliError(`${label}: cannot open (${code ?? 'error'})`);
+}
+
+function checkStat(stat: Stats, label: string, maxBytes: number): void {
+  if (!stat.isFile()) throw new CliError(`${label} is ${kindOf(stat)}, not a file`);
+  if (stat.size > maxBytes)
+    throw new CliError(`${label} is ${stat.size} bytes, over the ${maxBytes}-byte limit for a log`);
+}
+
+function readError(error: unknown, label: string): CliError {
+  if (error instanceof CliError) return error;
+  const code = (error as NodeJS.ErrnoException).code;
+  return new CliError(
+    `${label}: cannot read (${code === 'EISDIR' ? 'a folder' : (code ?? 'error')})`,
+  );
+}
+
+/** The bytes of a regular file, read up to its stated size (a file that shrank gives what is there). */
 export function readRegularFile(
   path: string,
   label = path,
@@ -26,36 +50,48 @@ export function readRegularFile(
 ): Uint8Array {
   let fd: number;
   try {
-    fd = openSync(path, constants.O_RDONLY | (constants.O_NONBLOCK ?? 0));
+    fd = openSync(path, READ_FLAGS);
   } catch (error) {
-    const code = (error as NodeJS.ErrnoException).code;
-    if (code === 'ENOENT') throw new CliError(`${label}: no such file`);
-    if (code === 'EISDIR') throw new CliError(`${label} is a folder, not a file`);
-    if (code === 'EACCES' || code === 'EPERM') throw new CliError(`${label}: permission denied`);
-    throw new CliError(`${label}: cannot open (${code ?? 'error'})`);
+    throw openError(error, label);
   }
   try {
     const stat = fstatSync(fd);
-    if (!stat.isFile()) throw new CliError(`${label} is ${kindOf(stat)}, not a file`);
-    if (stat.size > maxBytes)
-      throw new CliError(
-        `${label} is ${stat.size} bytes, over the ${maxBytes}-byte limit for a log`,
-      );
+    checkStat(stat, label, maxBytes);
     const bytes = new Uint8Array(stat.size);
     let filled = 0;
-    while (filled < bytes.length) {
-      const n = readSync(fd, bytes, filled, bytes.length - filled, filled);
-      if (n === 0) break; // shrank while reading: what is there is what we have
-      filled += n;
-    }
-    return filled === bytes.length ? bytes : bytes.subarray(0, filled);
+    for (let n = 1; filled < bytes.length && n > 0; filled += n)
+      n = readSync(fd, bytes, filled, bytes.length - filled, filled);
+    return bytes.subarray(0, filled);
   } catch (error) {
-    if (error instanceof CliError) throw error;
-    const code = (error as NodeJS.ErrnoException).code;
-    throw new CliError(
-      `${label}: cannot read (${code === 'EISDIR' ? 'a folder' : (code ?? 'error')})`,
-    );
+    throw readError(error, label);
   } finally {
     closeSync(fd);
+  }
+}
+
+/** The same, without blocking the event loop. */
+export async function readRegularFileAsync(
+  path: string,
+  label = path,
+  maxBytes = DEFAULT_MAX_FILE_BYTES,
+): Promise<Uint8Array> {
+  let file: Awaited<ReturnType<typeof open>>;
+  try {
+    file = await open(path, READ_FLAGS);
+  } catch (error) {
+    throw openError(error, label);
+  }
+  try {
+    const stat = await file.stat();
+    checkStat(stat, label, maxBytes);
+    const bytes = new Uint8Array(stat.size);
+    let filled = 0;
+    for (let n = 1; filled < bytes.length && n > 0; filled += n)
+      n = (await file.read(bytes, filled, bytes.length - filled, filled)).bytesRead;
+    return bytes.subarray(0, filled);
+  } catch (error) {
+    throw readError(error, label);
+  } finally {
+    await file.close();
   }
 }

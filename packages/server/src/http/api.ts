@@ -1,10 +1,12 @@
 // GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
-import { readdir, readFile, stat } from 'node:fs/promises';
-import { basename, join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
-import type { FastifyInstance } from 'fastify';
+import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
-import { logToEvents } from '../sources/replay.js';
+import { LogFolder, publicError } from './log-folder.js';
+import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js';
+
+/** An uploaded pair as base64 JSON: a 2-hour .dslog (~16 MB) with its .dsevents fits. */
+const MAX_REPLAY_BODY_BYTES = 32 << 20;
 
 export interface ApiOptions {
   hub: Hub;
@@ -40,55 +42,51 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     memory: { rssBytes: process.memoryUsage.rss(), heapUsedBytes: process.memoryUsage().heapUsed },
   }));
 
-  app.get('/api/logs', async () => {
+  const folder = options.logsDir ? new LogFolder(options.logsDir) : null;
+  const noFolder = { error: 'no log folder: start with --logs DIR' };
+
+  app.get('/api/logs', async (_request, reply) => {
     // No folder is an empty list, not an error: the dashboard's Logs view says how to set one.
-    if (!options.logsDir) return { folder: null, logs: [] };
-    const names = (await readdir(options.logsDir)).filter((n) => n.endsWith('.dslog')).sort();
-    const logs = [];
-    for (const name of names) {
-      const base = basename(name, '.dslog');
-      try {
-        const log = readDslog(new Uint8Array(await readFile(join(options.logsDir, name))));
-        const events = join(options.logsDir, `${base}.dsevents`);
-        const match = (await stat(events).catch(() => null))
-          ? (readDsevents(new Uint8Array(await readFile(events))).match ?? null)
-          : null;
-        logs.push({
-          name: base,
-          start: log.startIso,
-          seconds: +(log.count * 0.02).toFixed(2),
-          robot: log.battery.some((v) => !Number.isNaN(v)),
-          match,
-          problems: log.problems.length,
-        });
-      } catch (error) {
-        logs.push({ name: base, error: (error as Error).message });
-      }
+    if (!folder) return { folder: null, logs: [] };
+    try {
+      return { folder: folder.label, logs: await folder.list() };
+    } catch (error) {
+      return reply.code(503).send({ error: publicError(error) });
     }
-    return { folder: options.logsDir, logs };
   });
+
+  /** Sends a replay in pieces, or 503 when enough are being sent already. */
+  const sendReplay = (reply: FastifyReply, dslog: Uint8Array, dsevents: Uint8Array | null) => {
+    const slot = replaySlot();
+    if (!slot)
+      return reply.code(503).send({ error: `busy: ${MAX_ACTIVE_REPLAYS} replays are being sent` });
+    try {
+      const log = readDslog(dslog);
+      const events = dsevents ? readDsevents(dsevents) : null;
+      return reply.type('application/json').send(replayStream(log, events, slot.release));
+    } catch (error) {
+      slot.release();
+      return reply.code(400).send({ error: publicError(error) });
+    }
+  };
 
   // The same events the live stream carries, for a log pair of the folder (by its base name).
   app.get<{ Params: { base: string } }>('/api/replay/:base', async (request, reply) => {
-    if (!options.logsDir)
-      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
+    if (!folder) return reply.code(404).send(noFolder);
     const base = request.params.base;
-    if (base !== basename(base)) return reply.code(400).send({ error: 'name a log of the folder' });
-    const dslog = await readFile(join(options.logsDir, `${base}.dslog`)).catch(() => null);
-    if (!dslog) return reply.code(404).send({ error: `no log named ${base}` });
-    const dsevents = await readFile(join(options.logsDir, `${base}.dsevents`)).catch(() => null);
-    const log = readDslog(new Uint8Array(dslog));
-    return {
-      start: log.startIso,
-      problems: log.problems,
-      events: logToEvents(log, dsevents ? readDsevents(new Uint8Array(dsevents)) : null),
-    };
+    try {
+      const dslog = await folder.read(`${base}.dslog`);
+      if (!dslog) return reply.code(404).send({ error: 'no such log in the folder' });
+      return sendReplay(reply, dslog, await folder.read(`${base}.dsevents`).catch(() => null));
+    } catch (error) {
+      return reply.code(400).send({ error: publicError(error) });
+    }
   });
 
   // An uploaded pair, as base64 in JSON ({ dslog, dsevents? }): the same events.
   app.post<{ Body: { dslog?: unknown; dsevents?: unknown } }>(
     '/api/replay',
-    { bodyLimit: 64 << 20 },
+    { bodyLimit: MAX_REPLAY_BODY_BYTES },
     async (request, reply) => {
       const { dslog, dsevents } = request.body ?? {};
       if (typeof dslog !== 'string' || (dsevents !== undefined && typeof dsevents !== 'string')) {
@@ -96,31 +94,22 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
           .code(400)
           .send({ error: 'send { "dslog": base64, "dsevents": base64 (optional) }' });
       }
-      try {
-        const log = readDslog(new Uint8Array(Buffer.from(dslog, 'base64')));
-        const events =
-          typeof dsevents === 'string'
-            ? readDsevents(new Uint8Array(Buffer.from(dsevents, 'base64')))
-            : null;
-        return { start: log.startIso, problems: log.problems, events: logToEvents(log, events) };
-      } catch (error) {
-        return reply.code(400).send({ error: (error as Error).message });
-      }
+      const bytes = (text: string) => new Uint8Array(Buffer.from(text, 'base64'));
+      return sendReplay(reply, bytes(dslog), typeof dsevents === 'string' ? bytes(dsevents) : null);
     },
   );
 
   app.get<{ Params: { name: string } }>('/api/logs/:name', async (request, reply) => {
-    if (!options.logsDir)
-      return reply.code(404).send({ error: 'no log folder: start with --logs DIR' });
-    const name = request.params.name;
-    // Only a file of the folder, by its own name: no paths.
-    if (name !== basename(name) || !/\.(dslog|dsevents)$/.test(name))
-      return reply.code(400).send({ error: 'name a .dslog or .dsevents file of the log folder' });
+    if (!folder) return reply.code(404).send(noFolder);
+    // Only a file the folder lists, by its own name: no paths, no device names.
     try {
-      const bytes = await readFile(join(options.logsDir, name));
-      return reply.type('application/octet-stream').send(bytes);
-    } catch {
-      return reply.code(404).send({ error: `no log named ${name}` });
+      const bytes = await folder.read(request.params.name);
+      if (!bytes) return reply.code(404).send({ error: 'no such log in the folder' });
+      return reply
+        .type('application/octet-stream')
+        .send(Buffer.from(bytes.buffer, bytes.byteOffset, bytes.byteLength));
+    } catch (error) {
+      return reply.code(400).send({ error: publicError(error) });
     }
   });
 }

@@ -15,6 +15,8 @@ export interface WebsocketOptions {
   maxBehindMs?: number;
   /** How often a coalesced client is checked for catching up, ms. */
   checkMs?: number;
+  /** Clients at once (default 64): more are closed at once with 1013 "try again later". */
+  maxClients?: number;
 }
 
 const SOURCE = 'websocket';
@@ -28,10 +30,20 @@ export async function websocketSink(
   const hard = options.hardLimitBytes ?? 8 << 20;
   const maxBehindMs = options.maxBehindMs ?? 10_000;
   const checkMs = options.checkMs ?? 50;
+  const maxClients = options.maxClients ?? 64;
   const counters = hub.metrics.source(SOURCE);
 
   // Host and Origin were checked before the upgrade (http/guard.ts, on every route).
   app.get('/ws', { websocket: true }, (socket: WebSocket) => {
+    if (counters.clients >= maxClients) {
+      hub.metrics.failure(
+        SOURCE,
+        'client-dropped',
+        `a client was refused: ${maxClients} are connected (--max-ws-clients)`,
+      );
+      socket.close(1013, 'too many clients');
+      return;
+    }
     counters.clients++;
     let pending: HubEvent[] = [];
     let coalesced = 0;

@@ -20,6 +20,8 @@ export interface DsPortsOptions {
   tcpPort?: number;
   /** The DS's JSON status port; false to not connect. */
   dsStatusPort?: number | false;
+  /** TCP connections at once on the dashboard port (a DS needs one; default 4): more are refused. */
+  maxTcpClients?: number;
 }
 
 const NAME = 'ds-ports';
@@ -47,6 +49,7 @@ export class DsPortsSource implements Source {
       statusPort: options.statusPort ?? ports.dashboardStatusUdp,
       tcpPort: options.tcpPort ?? ports.dashboardTcp,
       dsStatusPort: options.dsStatusPort ?? ports.dsStatusTcp,
+      maxTcpClients: options.maxTcpClients ?? 4,
     };
   }
 
@@ -150,6 +153,16 @@ export class DsPortsSource implements Source {
   }
 
   private accept(hub: Hub, observer: LinkObserver, socket: Socket): void {
+    if (this.clients.size >= this.options.maxTcpClients) {
+      socket.on('error', () => {});
+      socket.destroy();
+      hub.metrics.failure(
+        NAME,
+        'client-dropped',
+        `a TCP connection was refused: ${this.options.maxTcpClients} are open already (--max-ds-clients)`,
+      );
+      return;
+    }
     this.clients.add(socket);
     hub.metrics.source(NAME).clients = this.clients.size;
     const splitter = new FrameSplitter('ds-to-dashboard-tcp');

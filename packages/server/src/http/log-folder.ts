@@ -1,0 +1,108 @@
+// The --logs folder, read safely for the API (docs/security.md): only names that readdir returned
+// (no paths, no device names such as CON or NUL), only regular files (a FIFO or a device never
+// hangs a request), symlinks followed only while they stay inside the folder, never the absolute
+// path and never a file's bytes in an answer. Summaries are cached by name, size and mtime, so a
+// listing reads each log once.
+import { readdir, realpath, stat } from 'node:fs/promises';
+import { basename, join, sep } from 'node:path';
+import { isDecodeError, readDsevents, readDslog } from '@frc-sim/proto';
+import { CliError, readRegularFileAsync } from '@frc-sim/proto/node';
+
+/** A .dslog a request may make the server read (a 2-hour log is ~16 MB). */
+export const MAX_LOG_BYTES = 64 << 20;
+
+export interface LogSummary {
+  name: string;
+  start?: string;
+  seconds?: number;
+  robot?: boolean;
+  match?: unknown;
+  problems?: number;
+  error?: string;
+}
+
+/** An error as an API may show it: our own words, or where a log stops being readable. */
+export function publicError(error: unknown): string {
+  if (error instanceof CliError) return error.message;
+  if (isDecodeError(error)) return `not a log this reader can read (at byte ${error.offset})`;
+  return 'cannot read this file';
+}
+
+export class LogFolder {
+  private real: string | null = null;
+  private readonly summaries = new Map<string, { key: string; summary: LogSummary }>();
+
+  constructor(readonly dir: string) {}
+
+  /** The folder's own name, for answers (never its absolute path). */
+  get label(): string {
+    return basename(this.dir);
+  }
+
+  /** Log file names in the folder, as readdir gives them. */
+  async names(): Promise<string[]> {
+    const entries = await readdir(this.dir).catch(() => {
+      throw new CliError('the log folder cannot be read (was it moved or deleted?)');
+    });
+    return entries.filter((n) => /\.(dslog|dsevents)$/.test(n)).sort();
+  }
+
+  /** The path of a file the folder listed, if it (or its symlink's target) is inside the folder. */
+  async resolve(name: string): Promise<string | null> {
+    if (!(await this.names()).includes(name)) return null;
+    this.real ??= await realpath(this.dir);
+    const target = await realpath(join(this.dir, name)).catch(() => null);
+    if (target === null || !target.startsWith(this.real + sep)) return null;
+    return target;
+  }
+
+  /** A listed log's bytes, or null when the folder has no such file. */
+  async read(name: string, maxBytes = MAX_LOG_BYTES): Promise<Uint8Array | null> {
+    const path = await this.resolve(name);
+    return path === null ? null : readRegularFileAsync(path, name, maxBytes);
+  }
+
+  /** One line per .dslog: start, duration, match (from its .dsevents), robot. */
+  async list(): Promise<LogSummary[]> {
+    const names = await this.names();
+    const out: LogSummary[] = [];
+    for (const name of names.filter((n) => n.endsWith('.dslog'))) {
+      const base = basename(name, '.dslog');
+      const path = await this.resolve(name);
+      if (path === null) {
+        out.push({ name: base, error: 'outside the log folder (a symlink), not served' });
+        continue;
+      }
+      const info = await stat(path).catch(() => null);
+      const key = `${info?.size}:${info?.mtimeMs}`;
+      const cached = this.summaries.get(name);
+      if (cached?.key === key) {
+        out.push(cached.summary);
+        continue;
+      }
+      const summary = await this.summarize(name, base, names);
+      this.summaries.set(name, { key, summary });
+      out.push(summary);
+    }
+    return out;
+  }
+
+  private async summarize(name: string, base: string, names: string[]): Promise<LogSummary> {
+    try {
+      const log = readDslog((await this.read(name)) as Uint8Array);
+      const events = names.includes(`${base}.dsevents`)
+        ? await this.read(`${base}.dsevents`)
+        : null;
+      return {
+        name: base,
+        start: log.startIso,
+        seconds: +(log.count * 0.02).toFixed(2),
+        robot: log.battery.some((v) => !Number.isNaN(v)),
+        match: events ? (readDsevents(events).match ?? null) : null,
+        problems: log.problems.length,
+      };
+    } catch (error) {
+      return { name: base, error: publicError(error) };
+    }
+  }
+}

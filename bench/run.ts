@@ -1,4 +1,5 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
+import { runAttackBench } from './attack.js';
 import { runCodecBench } from './codec.js';
 import { runDashboardBench } from './dashboard.js';
 import { runDsSimBench } from './ds-sim.js';
@@ -15,6 +16,7 @@ const benches: Record<string, () => void | Promise<void>> = {
   'ds-sim': runDsSimBench,
   server: runServerBench,
   dashboard: runDashboardBench,
+  attack: runAttackBench,
 };
 
 const filter = process.argv[2] ?? '';

@@ -34,6 +34,16 @@ export interface ConsoleCounters {
   cut: number;
 }
 
+const utf8In = new TextEncoder();
+const utf8Out = new TextDecoder();
+/**
+ * A string that owns its characters. V8's slice of a long string keeps the whole original alive,
+ * so a line cut from 64 KiB would still cost 64 KiB; this makes the cut line cost what it holds.
+ */
+function flatCopy(text: string): string {
+  return utf8Out.decode(utf8In.encode(text));
+}
+
 /** What a console line costs in memory and on the wire, roughly: its text plus the fields. */
 function consoleSize(e: HubEvent): number {
   if (e.kind !== 'console') return 0;
@@ -93,7 +103,7 @@ export class Hub {
     const c = this.console;
     const cut = (text: string | undefined) =>
       text !== undefined && text.length > c.maxLineBytes
-        ? `${text.slice(0, c.maxLineBytes)} ... [${text.length - c.maxLineBytes} more characters cut]`
+        ? `${flatCopy(text.slice(0, c.maxLineBytes))} ... [${text.length - c.maxLineBytes} more characters cut]`
         : text;
     const long = [event.message, event.location, event.callStack].some(
       (t) => t !== undefined && t.length > c.maxLineBytes,

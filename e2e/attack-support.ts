@@ -1,0 +1,128 @@
+// The attacks of e2e/attack-tcp.test.ts as functions, so bench/attack.ts measures the same thing:
+// a real frc-dashboard process, /api/health polled while an attack runs, and the floods.
+import { type ChildProcess, spawn } from 'node:child_process';
+import { connect, type Socket } from 'node:net';
+import { join } from 'node:path';
+import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { sleep, waitFor } from './support.js';
+
+export interface ServerProcess {
+  child: ChildProcess;
+  http: string;
+  dsTcpPort: number;
+  stdout: () => string;
+  stderr: () => string;
+}
+
+/** frc-dashboard on free ports with extra flags; its heap capped so a leak shows as a crash. */
+export async function startServerProcess(flags: string[], heapMiB = 256): Promise<ServerProcess> {
+  const child = spawn(
+    process.execPath,
+    [
+      join(repoRoot, 'packages/server/bin/frc-dashboard.js'),
+      ...['--port', '0', '--control-port', '0', '--status-port', '0'],
+      ...['--dashboard-tcp-port', '0', '--ds-status-port', '1'],
+      ...flags,
+    ],
+    {
+      stdio: ['ignore', 'pipe', 'pipe'],
+      env: { ...process.env, NODE_OPTIONS: `--max-old-space-size=${heapMiB}` },
+    },
+  );
+  let out = '';
+  let err = '';
+  child.stdout?.on('data', (d) => {
+    out += d;
+  });
+  child.stderr?.on('data', (d) => {
+    err += d;
+  });
+  const http = await waitFor(
+    'the HTTP line',
+    () => /http:\/\/127\.0\.0\.1:\d+/.exec(out)?.[0],
+    15_000,
+  );
+  const dsTcpPort = Number(
+    await waitFor('the DS port line', () => /TCP (\d+) \(DS dashboard TCP\)/.exec(out)?.[1], 5000),
+  );
+  return { child, http, dsTcpPort, stdout: () => out, stderr: () => err };
+}
+
+export interface ServerMetrics {
+  sources: Record<string, { packets: number; clients: number; failures: Record<string, number> }>;
+  console: { lines: number; bytes: number; maxBytes: number; dropped: number; cut: number };
+  memory: { rssBytes: number; heapUsedBytes: number };
+}
+
+export const serverMetrics = async (http: string) =>
+  (await (await fetch(`${http}/api/metrics`)).json()) as ServerMetrics;
+
+export interface UnderAttack {
+  /** /api/health latencies while the attack ran, ms, sorted. */
+  latencies: number[];
+  /** Every answer was 200. */
+  allOk: boolean;
+  /** Highest RSS seen in /api/metrics while it ran, bytes. */
+  peakRss: number;
+}
+
+/** Polls /api/health every 20 ms (and RSS every 200 ms) while `attack` runs. */
+export async function underAttack(http: string, attack: () => Promise<void>): Promise<UnderAttack> {
+  const latencies: number[] = [];
+  let allOk = true;
+  let peakRss = 0;
+  let polling = true;
+  const poll = (async () => {
+    for (let i = 0; polling; i++) {
+      const started = performance.now();
+      const r = await fetch(`${http}/api/health`);
+      allOk &&= r.status === 200;
+      await r.text();
+      latencies.push(performance.now() - started);
+      if (i % 10 === 0) peakRss = Math.max(peakRss, (await serverMetrics(http)).memory.rssBytes);
+      await sleep(20);
+    }
+  })();
+  await attack();
+  polling = false;
+  await poll;
+  return { latencies: latencies.sort((a, b) => a - b), allOk, peakRss };
+}
+
+export const quantile = (sorted: number[], q: number) =>
+  sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;
+
+/** 65,533-byte DS error frames on the dashboard TCP port as fast as it takes them; frames sent. */
+export async function errorFrameFlood(port: number, ms: number): Promise<number> {
+  const frame = new Uint8Array(65_535);
+  frame[0] = 0xff;
+  frame[1] = 0xfd; // length 65,533: id 0 (errorMessage) + text
+  frame.fill(0x45, 3); // 'E'
+  const sock = connect(port, '127.0.0.1');
+  sock.on('error', () => {});
+  await new Promise<void>((r) => sock.once('connect', () => r()));
+  let sent = 0;
+  const until = Date.now() + ms;
+  while (Date.now() < until && !sock.destroyed) {
+    if (sock.write(frame)) sent++;
+    else await new Promise((r) => sock.once('drain', r));
+  }
+  sock.destroy();
+  return sent;
+}
+
+/** `count` connections that each send `ff ff` (a frame that never comes) and wait; close them after. */
+export async function connectionFlood(port: number, count: number): Promise<() => void> {
+  const sockets: Socket[] = [];
+  for (let i = 0; i < count; i++) {
+    const s = connect(port, '127.0.0.1');
+    s.on('error', () => {});
+    s.on('connect', () => s.write(Uint8Array.of(0xff, 0xff)));
+    sockets.push(s);
+    if (i % 250 === 249) await sleep(20);
+  }
+  await sleep(500);
+  return () => {
+    for (const s of sockets) s.destroy();
+  };
+}

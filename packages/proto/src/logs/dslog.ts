@@ -5,10 +5,11 @@
 // status u8 (active-low), CAN u8 x 0.5 %, Wi-Fi u8 x 0.5 dB, bandwidth u16 / 256 Mb/s; then
 // v3: a 25-byte CTRE block; v4: i32 length L and L bytes (0 none, 25 CTRE PDP, 33 REV PDH).
 import {
+  CTRE_CHANNELS,
   CTRE_CURRENT_BYTES,
+  ctreIntoColumns,
   REV_CHANNELS,
-  readCtreCurrents,
-  readRevCurrents,
+  revIntoColumns,
 } from '../wire/pdp-packing.js';
 import { LogFollower, type Taken } from './log-follower.js';
 import { HEADER_BYTES, type LogHeader, readLogHeader } from './log-header.js';
@@ -99,9 +100,10 @@ export function scanDslogEntries(
   at: number,
   version: number,
   base = 0,
-): { count: number; end: number; problem?: LogProblem; unknown: LogProblem[] } {
+): { count: number; end: number; problem?: LogProblem; unknown: LogProblem[]; rev: number } {
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   let count = 0;
+  let rev = 0;
   const unknown: LogProblem[] = [];
   while (true) {
     if (version === 3) {
@@ -117,6 +119,7 @@ export function scanDslogEntries(
         count,
         end: at,
         unknown,
+        rev,
         problem: {
           offset: base + at + FIXED_BYTES,
           reason: `entry ${count}: power-distribution block length ${length} is corrupt`,
@@ -124,7 +127,8 @@ export function scanDslogEntries(
       };
     }
     if (bytes.length - at < FIXED_BYTES + 4 + length) break;
-    if (length !== 0 && length !== CTRE_BLOCK_BYTES && length !== REV_BLOCK_BYTES) {
+    if (length === REV_BLOCK_BYTES) rev++;
+    else if (length !== 0 && length !== CTRE_BLOCK_BYTES) {
       // Skipped, never misaligned (WIRE-NOTES), and kept whole for the writer.
       unknown.push({
         offset: base + at + FIXED_BYTES,
@@ -134,19 +138,45 @@ export function scanDslogEntries(
     at += FIXED_BYTES + 4 + length;
     count++;
   }
-  return { count, end: at, unknown };
+  return { count, end: at, unknown, rev };
 }
 
-function allocate(count: number, firstIndex: number): DslogColumns {
+/**
+ * Defines a column computed on first read (then kept): `time` and the status `flags` follow
+ * from the index and the status byte, so a reader that never looks at them never pays for them.
+ */
+function lazyColumn<K extends 'time' | 'flags'>(
+  c: DslogColumns,
+  key: K,
+  compute: () => DslogColumns[K],
+): void {
+  Object.defineProperty(c, key, {
+    enumerable: true,
+    configurable: true,
+    get() {
+      const value = compute();
+      Object.defineProperty(c, key, {
+        value,
+        enumerable: true,
+        configurable: true,
+        writable: true,
+      });
+      return value;
+    },
+  });
+}
+
+/**
+ * Columns sized to need (the memory is about 3x the file): every value is exact in float32;
+ * channels 16-23 are one shared all-NaN column when no entry has a REV block, and nothing is
+ * pre-filled that the decoder writes anyway.
+ */
+function allocate(count: number, firstIndex: number, rev: boolean): DslogColumns {
   const f32 = () => new Float32Array(count);
-  const flags = {} as Record<DslogStatusFlag, Uint8Array>;
-  for (const k of statusFlags) flags[k] = new Uint8Array(count);
-  const time = new Float64Array(count);
-  for (let i = 0; i < count; i++) time[i] = (firstIndex + i) * ENTRY_SECONDS;
-  return {
+  const missing = rev ? null : new Float32Array(count).fill(Number.NaN);
+  const c = {
     count,
     firstIndex,
-    time,
     tripMs: f32(),
     lostRaw: new Int8Array(count),
     lostPercent: f32(),
@@ -156,19 +186,34 @@ function allocate(count: number, firstIndex: number): DslogColumns {
     wifiDb: f32(),
     bandwidthMbps: f32(),
     status: new Uint8Array(count),
-    flags,
     pdType: new Uint8Array(count),
     pdCanId: new Uint8Array(count),
-    currents: Array.from({ length: REV_CHANNELS }, () => new Float32Array(count).fill(Number.NaN)),
-    pdVoltage: f32().fill(Number.NaN),
-    pdTemperature: f32().fill(Number.NaN),
+    currents: Array.from({ length: REV_CHANNELS }, (_, ch) =>
+      ch < CTRE_CHANNELS || missing === null ? f32() : missing,
+    ),
+    pdVoltage: f32(),
+    pdTemperature: f32(),
     pdResistance: new Uint8Array(count),
     pdFlags: new Uint32Array(count),
     unknownBlocks: new Map(),
-  };
+  } as Omit<DslogColumns, 'time' | 'flags'> as DslogColumns;
+  lazyColumn(c, 'time', () => {
+    const time = new Float64Array(count);
+    for (let i = 0; i < count; i++) time[i] = (firstIndex + i) * ENTRY_SECONDS;
+    return time;
+  });
+  lazyColumn(c, 'flags', () => {
+    const flags = {} as Record<DslogStatusFlag, Uint8Array>;
+    for (const k of statusFlags) {
+      const bit = dslogStatusBits[k];
+      const column = new Uint8Array(count);
+      for (let i = 0; i < count; i++) column[i] = (c.status[i] & bit) === 0 ? 1 : 0; // active-low
+      flags[k] = column;
+    }
+    return flags;
+  });
+  return c;
 }
-
-const scratch = new Float64Array(REV_CHANNELS);
 
 /** Decodes `count` entries starting at `at` (already scanned) into fresh columns. */
 export function decodeDslogEntries(
@@ -177,56 +222,29 @@ export function decodeDslogEntries(
   count: number,
   version: number,
   firstIndex: number,
+  /** Whether any entry has a REV block (channels 16-23 get columns of their own). */
+  rev = true,
 ): DslogColumns {
-  const c = allocate(count, firstIndex);
+  const c = allocate(count, firstIndex, rev);
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  const {
-    tripMs,
-    lostRaw,
-    lostPercent,
-    battery,
-    cpuPercent,
-    canPercent,
-    wifiDb,
-    bandwidthMbps,
-    status,
-    pdType,
-    pdCanId,
-    currents,
-  } = c;
-  const {
-    brownout,
-    watchdog,
-    dsTeleop,
-    dsAuto,
-    dsDisabled,
-    robotTeleop,
-    robotAuto,
-    robotDisabled,
-  } = c.flags;
+  const { tripMs, lostRaw, lostPercent, battery, cpuPercent, canPercent, wifiDb } = c;
+  const { bandwidthMbps, status, pdType, pdCanId, currents, pdFlags } = c;
+  const { pdResistance, pdVoltage, pdTemperature } = c;
+  // With REV columns, a CTRE entry's channels 16-23 and a block-less entry's channels are NaN.
+  const channelsOf =
+    currents[CTRE_CHANNELS] === currents[CTRE_CHANNELS + 1] ? CTRE_CHANNELS : REV_CHANNELS;
   for (let i = 0; i < count; i++) {
     tripMs[i] = bytes[at] * 0.5;
     const lost = (bytes[at + 1] << 24) >> 24;
     lostRaw[i] = lost;
     lostPercent[i] = lost < 0 ? 0 : lost > 25 ? 100 : lost * 4;
-    const volts = view.getUint16(at + 2);
+    const volts = (bytes[at + 2] << 8) | bytes[at + 3];
     battery[i] = volts === 0xffff ? Number.NaN : volts / 256;
     cpuPercent[i] = bytes[at + 4] * 0.5;
-    const s = bytes[at + 5];
-    status[i] = s;
-    // Active-low: a 0 bit is true (WIRE-NOTES). Spelled out: this loop is the hot path.
-    const n = ~s;
-    brownout[i] = (n >> 7) & 1;
-    watchdog[i] = (n >> 6) & 1;
-    dsTeleop[i] = (n >> 5) & 1;
-    dsAuto[i] = (n >> 4) & 1;
-    dsDisabled[i] = (n >> 3) & 1;
-    robotTeleop[i] = (n >> 2) & 1;
-    robotAuto[i] = (n >> 1) & 1;
-    robotDisabled[i] = n & 1;
+    status[i] = bytes[at + 5]; // the flags come from it when first read
     canPercent[i] = bytes[at + 6] * 0.5;
     wifiDb[i] = bytes[at + 7] * 0.5;
-    bandwidthMbps[i] = view.getUint16(at + 8) / 256;
+    bandwidthMbps[i] = ((bytes[at + 8] << 8) | bytes[at + 9]) / 256;
     let block = at + FIXED_BYTES;
     let length = CTRE_BLOCK_BYTES;
     if (version !== 3) {
@@ -236,20 +254,26 @@ export function decodeDslogEntries(
     if (length === CTRE_BLOCK_BYTES) {
       pdType[i] = PdType.ctre;
       pdCanId[i] = bytes[block];
-      c.pdFlags[i] = readCtreCurrents(bytes, block + 1, scratch);
-      for (let ch = 0; ch < 16; ch++) currents[ch][i] = scratch[ch];
+      pdFlags[i] = ctreIntoColumns(bytes, block + 1, currents, i);
+      for (let ch = CTRE_CHANNELS; ch < channelsOf; ch++) currents[ch][i] = Number.NaN;
       const tail = block + 1 + CTRE_CURRENT_BYTES;
-      c.pdResistance[i] = bytes[tail];
-      c.pdVoltage[i] = 0.05 * bytes[tail + 1] + 4;
-      c.pdTemperature[i] = 1.0325 * bytes[tail + 2] - 67.856;
-    } else if (length === REV_BLOCK_BYTES) {
-      pdType[i] = PdType.rev;
-      pdCanId[i] = bytes[block];
-      c.pdFlags[i] = readRevCurrents(bytes, block + 1, scratch) | (bytes[block + 32] << 16);
-      for (let ch = 0; ch < REV_CHANNELS; ch++) currents[ch][i] = scratch[ch];
-    } else if (length !== 0) {
-      pdType[i] = PdType.unknown;
-      c.unknownBlocks.set(firstIndex + i, bytes.slice(block, block + length));
+      pdResistance[i] = bytes[tail];
+      pdVoltage[i] = 0.05 * bytes[tail + 1] + 4;
+      pdTemperature[i] = 1.0325 * bytes[tail + 2] - 67.856;
+    } else {
+      if (length === REV_BLOCK_BYTES) {
+        pdType[i] = PdType.rev;
+        pdCanId[i] = bytes[block];
+        pdFlags[i] = revIntoColumns(bytes, block + 1, currents, i) | (bytes[block + 32] << 16);
+      } else {
+        for (let ch = 0; ch < channelsOf; ch++) currents[ch][i] = Number.NaN;
+        if (length !== 0) {
+          pdType[i] = PdType.unknown;
+          c.unknownBlocks.set(firstIndex + i, bytes.slice(block, block + length));
+        }
+      }
+      pdVoltage[i] = Number.NaN;
+      pdTemperature[i] = Number.NaN;
     }
     at = block + length;
   }
@@ -261,14 +285,22 @@ export function decodeDslogEntries(
 export function readDslog(bytes: Uint8Array): Dslog {
   const header = readLogHeader(bytes, DSLOG, DSLOG_VERSIONS);
   const scan = scanDslogEntries(bytes, HEADER_BYTES, header.version);
-  const columns = decodeDslogEntries(bytes, HEADER_BYTES, scan.count, header.version, 0);
+  const columns = decodeDslogEntries(
+    bytes,
+    HEADER_BYTES,
+    scan.count,
+    header.version,
+    0,
+    scan.rev > 0,
+  );
   const problems: LogProblem[] = [...scan.unknown];
   if (scan.problem) problems.push(scan.problem);
   const trailingBytes = bytes.length - scan.end;
   if (!scan.problem && trailingBytes > 0) {
     problems.push({ offset: scan.end, reason: `last ${trailingBytes} bytes are a partial entry` });
   }
-  return { ...header, ...columns, problems, trailingBytes };
+  // Assigned onto the columns (not spread) so the lazy ones stay lazy.
+  return Object.assign(columns, header, { problems, trailingBytes });
 }
 
 /** Follows a .dslog that is still being written: push bytes, get the new whole entries as columns. */
@@ -281,7 +313,7 @@ export class DslogFollower extends LogFollower<DslogColumns> {
   }
 
   protected none(): DslogColumns {
-    return allocate(0, this.count);
+    return allocate(0, this.count, false);
   }
 
   protected take(
@@ -291,7 +323,14 @@ export class DslogFollower extends LogFollower<DslogColumns> {
     base: number,
   ): Taken<DslogColumns> {
     const scan = scanDslogEntries(bytes, at, header.version, base);
-    const items = decodeDslogEntries(bytes, at, scan.count, header.version, this.count);
+    const items = decodeDslogEntries(
+      bytes,
+      at,
+      scan.count,
+      header.version,
+      this.count,
+      scan.rev > 0,
+    );
     this.count += scan.count;
     return { items, end: scan.end, problem: scan.problem };
   }

@@ -3,8 +3,12 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bytes } from '../test-support/fixtures.js';
 import {
+  CTRE_CHANNELS,
+  ctreIntoColumns,
+  REV_CHANNELS,
   readCtreCurrents,
   readRevCurrents,
+  revIntoColumns,
   writeCtreCurrents,
   writeRevCurrents,
 } from './pdp-packing.js';
@@ -68,6 +72,22 @@ describe('pdp packing', () => {
           expect(out).toEqual(currents);
         },
       ),
+    );
+  });
+
+  it("the log reader's column decoders agree with the per-channel ones on any bytes", () => {
+    const columns = Array.from({ length: REV_CHANNELS }, () => new Float32Array(3));
+    fc.assert(
+      fc.property(fc.uint8Array({ minLength: 40, maxLength: 40 }), fc.nat(8), (b, at) => {
+        const want = new Float64Array(REV_CHANNELS);
+        const padding = readCtreCurrents(b, at, want);
+        expect(ctreIntoColumns(b, at, columns, 1)).toBe(padding);
+        for (let c = 0; c < CTRE_CHANNELS; c++) expect(columns[c][1]).toBe(want[c]);
+        const flags = readRevCurrents(b, at, want);
+        expect(revIntoColumns(b, at, columns, 2)).toBe(flags);
+        for (let c = 0; c < REV_CHANNELS; c++) expect(columns[c][2]).toBe(want[c]);
+      }),
+      { numRuns: 5000 },
     );
   });
 });

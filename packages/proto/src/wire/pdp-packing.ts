@@ -18,6 +18,48 @@ const ctreByte = Int32Array.from(ctreBit, (bit) => bit >> 3);
 // bit & 7 is 0, 2, 4 or 6, so each 10-bit value lies within two bytes.
 const ctreShift = Int32Array.from(ctreBit, (bit) => 6 - (bit & 7));
 
+/** CTRE channel c's amps, from the 21 current bytes at `at`. */
+export function ctreCurrent(bytes: Uint8Array, at: number, c: number): number {
+  const i = at + ctreByte[c];
+  return ((((bytes[i] << 8) | bytes[i + 1]) >> ctreShift[c]) & 0x3ff) * 0.125;
+}
+
+/**
+ * For the .dslog reader's columns: entry i's 16 CTRE currents from `at` into columns[c][i]; returns
+ * the padding bits. The hot path of reading a log, so it reads the MSB-first stream 8 bytes (six
+ * channels) at a time instead of per channel; a property test holds it equal to ctreCurrent.
+ */
+export function ctreIntoColumns(
+  bytes: Uint8Array,
+  at: number,
+  columns: Float32Array[],
+  i: number,
+): number {
+  for (let g = 0; g < 3; g++) {
+    const q = at + 8 * g;
+    const hi = ((bytes[q] << 24) | (bytes[q + 1] << 16) | (bytes[q + 2] << 8) | bytes[q + 3]) >>> 0;
+    // Group 2 holds channels 12-15 only (5 bytes); its last 3 bytes are past the stream.
+    const lo =
+      g < 2
+        ? ((bytes[q + 4] << 24) | (bytes[q + 5] << 16) | (bytes[q + 6] << 8) | bytes[q + 7]) >>> 0
+        : bytes[q + 4] << 24;
+    const c = 6 * g;
+    columns[c][i] = (hi >>> 22) * 0.125;
+    columns[c + 1][i] = ((hi >>> 12) & 0x3ff) * 0.125;
+    columns[c + 2][i] = ((hi >>> 2) & 0x3ff) * 0.125;
+    columns[c + 3][i] = (((hi & 3) << 8) | (lo >>> 24)) * 0.125;
+    if (g === 2) break;
+    columns[c + 4][i] = ((lo >>> 14) & 0x3ff) * 0.125;
+    columns[c + 5][i] = ((lo >>> 4) & 0x3ff) * 0.125;
+  }
+  return ctrePadding(bytes, at);
+}
+
+/** The 8 padding bits of the CTRE stream (normally 0). */
+export function ctrePadding(bytes: Uint8Array, at: number): number {
+  return ((bytes[at + 7] & 0x0f) << 4) | (bytes[at + 15] & 0x0f);
+}
+
 /** Reads 16 CTRE currents (amps) into out[outAt..]; returns the 8 padding bits (normally 0). */
 export function readCtreCurrents(
   bytes: Uint8Array,
@@ -25,11 +67,8 @@ export function readCtreCurrents(
   out: { [i: number]: number },
   outAt = 0,
 ): number {
-  for (let c = 0; c < CTRE_CHANNELS; c++) {
-    const i = at + ctreByte[c];
-    out[outAt + c] = ((((bytes[i] << 8) | bytes[i + 1]) >> ctreShift[c]) & 0x3ff) * 0.125;
-  }
-  return ((bytes[at + 7] & 0x0f) << 4) | (bytes[at + 15] & 0x0f);
+  for (let c = 0; c < CTRE_CHANNELS; c++) out[outAt + c] = ctreCurrent(bytes, at, c);
+  return ctrePadding(bytes, at);
 }
 
 /** Writes 16 CTRE currents (amps, multiples of 1/8 up to 127.875) and the padding bits. */
@@ -55,28 +94,72 @@ export function writeCtreCurrents(
 }
 
 /**
- * Reads 24 REV currents (amps) into out[outAt..]; returns the flag bits that share the stream:
- * bits 0-11 the top two bits of groups 0-5, bits 12-15 the last group's spare bits.
+ * Where each REV channel lies from the current bytes' start: channels 0-19 are 10 bits at bit
+ * 32 x group + 10 x k (three to a group, 18-19 in group 6), read as a little-endian pair of
+ * bytes; 20-23 are one byte each after the 27-byte stream.
  */
+const revBit = Array.from({ length: 20 }, (_, c) =>
+  c < 18 ? 32 * Math.floor(c / 3) + 10 * (c % 3) : 32 * 6 + 10 * (c - 18),
+);
+const revByte = Int32Array.from({ length: REV_CHANNELS }, (_, c) =>
+  c < 20 ? revBit[c] >> 3 : REV_CURRENT_BYTES + c - 20,
+);
+const revShift = Int32Array.from({ length: 20 }, (_, c) => revBit[c] & 7);
+
+/** REV channel c's amps, from the current bytes at `at`. */
+export function revCurrent(bytes: Uint8Array, at: number, c: number): number {
+  const i = at + revByte[c];
+  if (c >= 20) return bytes[i] * 0.0625;
+  return (((bytes[i] | (bytes[i + 1] << 8)) >> revShift[c]) & 0x3ff) * 0.125;
+}
+
+/**
+ * For the .dslog reader's columns: entry i's 24 REV currents from `at` into columns[c][i], a
+ * 32-bit group at a time (the hot path of reading a log); returns the flags as revFlags does.
+ * A property test holds it equal to readRevCurrents.
+ */
+export function revIntoColumns(
+  bytes: Uint8Array,
+  at: number,
+  columns: Float32Array[],
+  i: number,
+): number {
+  let flags = 0;
+  for (let g = 0; g < 6; g++) {
+    const q = at + 4 * g;
+    const word = bytes[q] | (bytes[q + 1] << 8) | (bytes[q + 2] << 16) | (bytes[q + 3] << 24);
+    columns[3 * g][i] = (word & 0x3ff) * 0.125;
+    columns[3 * g + 1][i] = ((word >>> 10) & 0x3ff) * 0.125;
+    columns[3 * g + 2][i] = ((word >>> 20) & 0x3ff) * 0.125;
+    flags |= (word >>> 30) << (2 * g);
+  }
+  const last = bytes[at + 24] | (bytes[at + 25] << 8) | (bytes[at + 26] << 16);
+  columns[18][i] = (last & 0x3ff) * 0.125;
+  columns[19][i] = ((last >>> 10) & 0x3ff) * 0.125;
+  for (let c = 20; c < REV_CHANNELS; c++)
+    columns[c][i] = bytes[at + REV_CURRENT_BYTES + c - 20] * 0.0625;
+  return flags | (((last >>> 20) & 0x0f) << 12);
+}
+
+/**
+ * The flag bits that share the REV stream: bits 0-11 the top two bits of groups 0-5, bits 12-15
+ * the last group's spare bits.
+ */
+export function revFlags(bytes: Uint8Array, at: number): number {
+  let flags = 0;
+  for (let g = 0; g < 6; g++) flags |= (bytes[at + 4 * g + 3] >> 6) << (2 * g);
+  return flags | (((bytes[at + 26] >> 4) & 0x0f) << 12);
+}
+
+/** Reads 24 REV currents (amps) into out[outAt..]; returns the stream's flag bits (revFlags). */
 export function readRevCurrents(
   bytes: Uint8Array,
   at: number,
   out: { [i: number]: number },
   outAt = 0,
 ): number {
-  let flags = 0;
-  for (let g = 0; g < 7; g++) {
-    const i = at + 4 * g;
-    // Group 6 has only 3 bytes (channels 18, 19 and 4 spare bits).
-    const word =
-      (bytes[i] | (bytes[i + 1] << 8) | (bytes[i + 2] << 16) | (g < 6 ? bytes[i + 3] << 24 : 0)) >>>
-      0;
-    const count = g < 6 ? 3 : 2;
-    for (let k = 0; k < count; k++) out[outAt + 3 * g + k] = ((word >>> (10 * k)) & 0x3ff) * 0.125;
-    flags |= g < 6 ? (word >>> 30) << (2 * g) : ((word >>> 20) & 0x0f) << 12;
-  }
-  for (let c = 20; c < 24; c++) out[outAt + c] = bytes[at + REV_CURRENT_BYTES + c - 20] * 0.0625;
-  return flags;
+  for (let c = 0; c < REV_CHANNELS; c++) out[outAt + c] = revCurrent(bytes, at, c);
+  return revFlags(bytes, at);
 }
 
 /** Writes 24 REV currents and the stream's flag bits (readRevCurrents' return value). */

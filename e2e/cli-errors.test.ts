@@ -3,7 +3,7 @@
 // stderr line saying what is wrong, never a stack trace or a raw JavaScript message.
 import { spawn, spawnSync } from 'node:child_process';
 import { createSocket } from 'node:dgram';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -24,6 +24,15 @@ const aFile = join(work, 'not-a-folder');
 const fifo = join(work, 'pipe.dslog');
 writeFileSync(aFile, 'x');
 spawnSync('mkfifo', [fifo]);
+// Sparse files (no disk used): one a log reader must not read whole, one over the size limit.
+const sparse = (name: string, bytes: number) => {
+  const path = join(work, name);
+  writeFileSync(path, '');
+  truncateSync(path, bytes);
+  return path;
+};
+const zeros400M = sparse('zeros.dslog', 400 << 20);
+const zeros1G = sparse('huge.dslog', 1 << 30);
 
 /** Ports held by this test, so "in use" is real. */
 let heldTcp: Server;
@@ -98,6 +107,17 @@ const table: Record<Bin, Case[]> = {
       args: () => ['dslog', join(work, 'missing.dslog')],
       code: 1,
       says: /missing\.dslog: no such file/,
+    },
+    // The header is read first: 400 MB of zeros is refused after 20 bytes.
+    {
+      args: () => ['dslog', zeros400M],
+      code: 1,
+      says: /^frc-proto: dslog at byte 0: version 0 \(this reader knows 3 and 4\)$/,
+    },
+    {
+      args: () => ['dslog', zeros1G],
+      code: 1,
+      says: /huge\.dslog is 1073741824 bytes, over the \d+-byte limit/,
     },
     { args: () => ['dslog', fri('dslog'), 'extra'], code: 2, says: /unexpected argument 'extra'/ },
     { args: () => ['dslog', fri('dslog'), '--cvs'], code: 2, says: /unknown flag --cvs/ },

@@ -83,7 +83,7 @@ export {
   writeDslog,
   writeDslogEntry,
 } from './logs/dslog-writer.js';
-export type { LogHeader } from './logs/log-header.js';
+export { checkLogHeader, type LogHeader, logHeadCheck } from './logs/log-header.js';
 export { type PortName, ports } from './ports.js';
 export { teamToRobotAddress } from './team-address.js';
 export type * from './types.js';

@@ -48,6 +48,22 @@ export function inDateRange(seconds: number): boolean {
   return Number.isSafeInteger(seconds) && Math.abs(unixMs) <= 8.64e15 - 86_400_000;
 }
 
+/**
+ * The header of a .dslog or .dsevents (its first 20 bytes), or a DecodeError: what a reader checks
+ * before reading the rest of a file, so a file of another kind is refused at once.
+ */
+export function checkLogHeader(head: Uint8Array, kind: 'dslog' | 'dsevents'): LogHeader {
+  return readLogHeader(head.subarray(0, HEADER_BYTES), kind, [3, 4]);
+}
+
+/** The check a file reader runs on a log's first bytes before reading the rest. */
+export function logHeadCheck(kind: 'dslog' | 'dsevents'): {
+  bytes: number;
+  check(head: Uint8Array): void;
+} {
+  return { bytes: HEADER_BYTES, check: (head) => void checkLogHeader(head, kind) };
+}
+
 export function writeLogHeader(w: ByteWriter, version: number, start: LabviewTime): void {
   w.i32(version, 'version');
   w.i64(start.seconds, 'start.seconds');

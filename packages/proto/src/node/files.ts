@@ -4,6 +4,7 @@
 // async for the server (the event loop never waits on a disk). Node only: @frc-sim/proto/node.
 import { closeSync, constants, fstatSync, openSync, readSync, type Stats } from 'node:fs';
 import { open } from 'node:fs/promises';
+import { isDecodeError } from '../decode-error.js';
 import { CliError } from './cli-runner.js';
 
 /** Larger than any real DS log (a 2-hour .dslog is ~16 MB); a limit, not a target. */
@@ -34,19 +35,30 @@ function checkStat(stat: Stats, label: string, maxBytes: number): void {
     throw new CliError(`${label} is ${stat.size} bytes, over the ${maxBytes}-byte limit for a log`);
 }
 
-function readError(error: unknown, label: string): CliError {
-  if (error instanceof CliError) return error;
+/** A failure while reading, in words; a DecodeError from the head check stays what it is. */
+function readError(error: unknown, label: string): Error {
+  if (error instanceof CliError || isDecodeError(error)) return error;
   const code = (error as NodeJS.ErrnoException).code;
   return new CliError(
     `${label}: cannot read (${code === 'EISDIR' ? 'a folder' : (code ?? 'error')})`,
   );
 }
 
-/** The bytes of a regular file, read up to its stated size (a file that shrank gives what is there). */
+/** What to check in a file's first bytes before reading the rest (a log's header). */
+export interface HeadCheck {
+  bytes: number;
+  check(head: Uint8Array): void;
+}
+
+/**
+ * The bytes of a regular file, read up to its stated size (a file that shrank gives what is
+ * there). With `head`, its first bytes are checked before the rest is read.
+ */
 export function readRegularFile(
   path: string,
   label = path,
   maxBytes = DEFAULT_MAX_FILE_BYTES,
+  head?: HeadCheck,
 ): Uint8Array {
   let fd: number;
   try {
@@ -59,8 +71,15 @@ export function readRegularFile(
     checkStat(stat, label, maxBytes);
     const bytes = new Uint8Array(stat.size);
     let filled = 0;
-    for (let n = 1; filled < bytes.length && n > 0; filled += n)
-      n = readSync(fd, bytes, filled, bytes.length - filled, filled);
+    const fill = (upTo: number) => {
+      for (let n = 1; filled < upTo && n > 0; filled += n)
+        n = readSync(fd, bytes, filled, upTo - filled, filled);
+    };
+    if (head) {
+      fill(Math.min(head.bytes, bytes.length));
+      head.check(bytes.subarray(0, filled));
+    }
+    fill(bytes.length);
     return bytes.subarray(0, filled);
   } catch (error) {
     throw readError(error, label);
@@ -74,6 +93,7 @@ export async function readRegularFileAsync(
   path: string,
   label = path,
   maxBytes = DEFAULT_MAX_FILE_BYTES,
+  head?: HeadCheck,
 ): Promise<Uint8Array> {
   let file: Awaited<ReturnType<typeof open>>;
   try {
@@ -86,8 +106,15 @@ export async function readRegularFileAsync(
     checkStat(stat, label, maxBytes);
     const bytes = new Uint8Array(stat.size);
     let filled = 0;
-    for (let n = 1; filled < bytes.length && n > 0; filled += n)
-      n = (await file.read(bytes, filled, bytes.length - filled, filled)).bytesRead;
+    const fill = async (upTo: number) => {
+      for (let n = 1; filled < upTo && n > 0; filled += n)
+        n = (await file.read(bytes, filled, upTo - filled, filled)).bytesRead;
+    };
+    if (head) {
+      await fill(Math.min(head.bytes, bytes.length));
+      head.check(bytes.subarray(0, filled));
+    }
+    await fill(bytes.length);
     return bytes.subarray(0, filled);
   } catch (error) {
     throw readError(error, label);

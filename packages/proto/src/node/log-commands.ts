@@ -3,6 +3,7 @@ import { readdirSync, statSync } from 'node:fs';
 import { basename, extname, join } from 'node:path';
 import { readDsevents } from '../logs/dsevents.js';
 import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
+import { logHeadCheck } from '../logs/log-header.js';
 import { CliError } from './cli-runner.js';
 import { readRegularFile } from './files.js';
 import type { FlagValues } from './flags.js';
@@ -20,7 +21,8 @@ function readLog(path: string, command: 'dslog' | 'dsevents'): Uint8Array {
     throw new CliError(
       `${basename(path)} is a ${other} file: read it with frc-proto ${other.slice(1)}`,
     );
-  return readRegularFile(path, basename(path));
+  // The header is checked before the rest is read: a 400 MB file of another kind is refused at once.
+  return readRegularFile(path, basename(path), undefined, logHeadCheck(command));
 }
 
 /** The shortest decimal that reads back as the same float32 (12.2, not 12.199999809). */
@@ -153,14 +155,18 @@ function listLogs(folder: string, json: boolean, out: Out): number {
       problems: 0,
     };
     try {
-      const log = readDslog(readRegularFile(join(folder, name), name));
+      const log = readDslog(
+        readRegularFile(join(folder, name), name, undefined, logHeadCheck('dslog')),
+      );
       row.start = log.startIso;
       row.seconds = +(log.count * 0.02).toFixed(2);
       row.robot = log.battery.some((v) => !Number.isNaN(v));
       row.problems = log.problems.length;
       const events = join(folder, `${base}.dsevents`);
       if (statSync(events, { throwIfNoEntry: false })) {
-        const match = readDsevents(readRegularFile(events, `${base}.dsevents`)).match;
+        const match = readDsevents(
+          readRegularFile(events, `${base}.dsevents`, undefined, logHeadCheck('dsevents')),
+        ).match;
         if (match)
           row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;
       }

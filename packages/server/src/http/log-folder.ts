@@ -5,7 +5,7 @@
 // listing reads each log once.
 import { readdir, realpath, stat } from 'node:fs/promises';
 import { basename, join, sep } from 'node:path';
-import { isDecodeError, readDsevents, readDslog } from '@frc-sim/proto';
+import { isDecodeError, logHeadCheck, readDsevents, readDslog } from '@frc-sim/proto';
 import { CliError, readRegularFileAsync } from '@frc-sim/proto/node';
 
 /** A .dslog a request may make the server read (a 2-hour log is ~16 MB). */
@@ -59,7 +59,9 @@ export class LogFolder {
   /** A listed log's bytes, or null when the folder has no such file. */
   async read(name: string, maxBytes = MAX_LOG_BYTES): Promise<Uint8Array | null> {
     const path = await this.resolve(name);
-    return path === null ? null : readRegularFileAsync(path, name, maxBytes);
+    if (path === null) return null;
+    const kind = name.endsWith('.dslog') ? 'dslog' : 'dsevents';
+    return readRegularFileAsync(path, name, maxBytes, logHeadCheck(kind));
   }
 
   /** One line per .dslog: start, duration, match (from its .dsevents), robot. */

@@ -17,8 +17,11 @@ export interface AppOptions {
   dashboardDir?: string;
   /** Host names a request may name besides loopback (docs/security.md). */
   allowedHosts?: readonly string[];
-  /** WebSocket clients at once (default 64). */
+  /** WebSocket clients at once (default 64), and bytes queued for one before it is dropped. */
   maxWsClients?: number;
+  maxWsBufferBytes?: number;
+  /** The limits in force (flag name -> value), shown in /api/metrics. */
+  limits?: Record<string, number>;
   field?: FmsSource | null;
   /**
    * The per-run secret that control routes need (with a JSON body); without one, no endpoint
@@ -36,12 +39,17 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
   // Before every route and the WebSocket upgrade: Host and Origin (docs/security.md).
   app.addHook('onRequest', guardRequest(access));
   await app.register(websocket, { options: { maxPayload: 64 * 1024 } });
-  await app.register(websocketSink, { hub: options.hub, maxClients: options.maxWsClients });
+  await app.register(websocketSink, {
+    hub: options.hub,
+    maxClients: options.maxWsClients,
+    hardLimitBytes: options.maxWsBufferBytes,
+  });
   await app.register(apiRoutes, {
     hub: options.hub,
     sources: options.sources,
     logsDir: options.logsDir ?? null,
     startedAt: Date.now(),
+    limits: options.limits ?? {},
   });
   await app.register(fieldRoutes, { field: options.field ?? null, access });
   await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', token: access.token });

@@ -76,6 +76,8 @@ export async function main(argv: string[]): Promise<number | undefined> {
     consoleLines: v['console-lines'] as number,
     consoleBytes: v['console-bytes'] as number,
     consoleLineBytes: v['console-line-bytes'] as number,
+    snapshotConsoleLines: v['snapshot-console-lines'] as number,
+    snapshotConsoleBytes: v['snapshot-console-bytes'] as number,
   });
   const dsPorts = new DsPortsSource({
     host,
@@ -117,6 +119,13 @@ export async function main(argv: string[]): Promise<number | undefined> {
     dashboardDir,
     allowedHosts: allowedHosts(host, v['allow-host'] as string | undefined),
     maxWsClients: v['max-ws-clients'] as number,
+    maxWsBufferBytes: v['max-ws-buffer-bytes'] as number,
+    // Every limit a flag sets, for /api/metrics (flag name -> value).
+    limits: Object.fromEntries(
+      serverFlags
+        .filter((f) => /^(max-|console-|snapshot-|record-max|history)/.test(f.name))
+        .map((f) => [f.name, v[f.name] as number]),
+    ),
     field,
     controlToken,
   });

@@ -6,6 +6,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   {
     name: 'host',
     kind: 'string',
+    arg: 'address',
     default: '127.0.0.1',
     help: 'address for HTTP and the DS ports; 0.0.0.0 exposes them',
   },
@@ -18,12 +19,14 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   {
     name: 'ds-host',
     kind: 'string',
+    arg: 'address',
     default: '127.0.0.1',
     help: "the Driver Station's address (for its TCP 1742)",
   },
   {
     name: 'robot',
     kind: 'string',
+    arg: 'address',
     help: 'run a DS here against this robot (no NI DS needed)',
   },
   {
@@ -46,6 +49,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   {
     name: 'allow-host',
     kind: 'string',
+    arg: 'names',
     help: 'more host names requests may use, comma-separated (loopback always works)',
   },
   { name: 'event-code', kind: 'string', default: 'PRACTICE', help: 'event code the field sends' },
@@ -59,19 +63,42 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   {
     name: 'logs',
     kind: 'string',
+    arg: 'folder',
     help: 'a folder of .dslog/.dsevents for /api/logs',
   },
   {
     name: 'record',
     kind: 'string',
+    arg: 'folder',
     help: 'write every live session as .dslog/.dsevents here',
   },
   {
     name: 'record-max-bytes',
-    kind: 'integer',
+    kind: 'bytes',
     min: 4096,
     default: 256 * 1024 * 1024,
     help: 'a recording file that reaches this size continues in a new pair',
+  },
+  {
+    name: 'snapshot-console-lines',
+    kind: 'integer',
+    min: 0,
+    default: 2000,
+    help: 'console lines a new browser gets first',
+  },
+  {
+    name: 'snapshot-console-bytes',
+    kind: 'bytes',
+    min: 4096,
+    default: 1 << 20,
+    help: 'and at most this many bytes of them',
+  },
+  {
+    name: 'max-ws-buffer-bytes',
+    kind: 'bytes',
+    min: 65536,
+    default: 8 << 20,
+    help: 'bytes queued for a browser that does not keep up before it is dropped',
   },
   {
     name: 'max-ds-clients',
@@ -91,14 +118,14 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
   { name: 'console-lines', kind: 'integer', min: 1, default: 100_000, help: 'console lines kept' },
   {
     name: 'console-bytes',
-    kind: 'integer',
+    kind: 'bytes',
     min: 65536,
     default: 32 << 20,
     help: 'console text kept, bytes (the oldest lines go first)',
   },
   {
     name: 'console-line-bytes',
-    kind: 'integer',
+    kind: 'bytes',
     min: 256,
     default: 8 << 10,
     help: "a console line's text is cut past this many bytes",

@@ -3,7 +3,9 @@ import { describe, expect, it } from 'vitest';
 import {
   type FlagSpec,
   flagHelp,
+  formatBytes,
   formatDuration,
+  parseBytes,
   parseDuration,
   parseFlags,
   withEnv,
@@ -129,6 +131,25 @@ describe('flags', () => {
     expect(help).toMatch(/--scenario <normal\|brownout\|code-crash>\n {34}a fault to replay/);
     expect(help).toContain(
       '  --udp-port <port>               port (default 1110; env FRC_TEST_UDP_PORT)',
+    );
+  });
+
+  it('reads sizes with or without a unit and prints them with the largest that fits', () => {
+    expect(parseBytes('4096', '--b')).toBe(4096);
+    expect(parseBytes('64KiB', '--b')).toBe(65536);
+    expect(parseBytes('32MiB', '--b')).toBe(32 << 20);
+    expect(() => parseBytes('32MB', '--console-bytes')).toThrow(
+      "--console-bytes: '32MB' is not a size like 4096, 64KiB or 32MiB",
+    );
+    expect([33554432, 8192, 1000, 1 << 30].map(formatBytes)).toEqual([
+      '32MiB',
+      '8KiB',
+      '1000',
+      '1GiB',
+    ]);
+    const sized = [{ name: 'console-bytes', kind: 'bytes', min: 65536, help: 'h' }] as FlagSpec[];
+    expect(() => parseFlags(sized, ['--console-bytes', '10'], {})).toThrow(
+      "--console-bytes: '10' is below the least, 64KiB",
     );
   });
 });

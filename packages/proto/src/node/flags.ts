@@ -9,9 +9,21 @@ export interface FlagSpec {
   /**
    * port: a local port to bind, 0-65535 (0 = a free one, which the program prints);
    * remote-port: a port to send or connect to, 1-65535; team: an FRC team number, 1-25599;
-   * duration: with its unit (250ms, 2s, 5m, 1h), in milliseconds; choice: one of `choices`.
+   * duration: with its unit (250ms, 2s, 5m, 1h), in milliseconds; bytes: a size (4096, 64KiB,
+   * 32MiB, 1GiB); choice: one of `choices`.
    */
-  kind: 'string' | 'integer' | 'port' | 'remote-port' | 'team' | 'duration' | 'boolean' | 'choice';
+  kind:
+    | 'string'
+    | 'integer'
+    | 'port'
+    | 'remote-port'
+    | 'team'
+    | 'duration'
+    | 'bytes'
+    | 'boolean'
+    | 'choice';
+  /** What a string flag's value is, for help: 'folder', 'address'. */
+  arg?: string;
   /** A duration's default is in milliseconds (shown with its unit in help). */
   default?: string | number | boolean;
   help: string;
@@ -35,6 +47,23 @@ export function parseDuration(text: string, where: string): number {
   if (m) return Number(m[1]) * units[m[2]];
   const hint = /^\d+(\.\d+)?$/.test(text) ? ` (a unit is needed: ${text}s or ${text}ms)` : '';
   throw new FlagError(`${where}: '${text}' is not a duration like 250ms, 2s or 5m${hint}`);
+}
+
+const byteUnits: Record<string, number> = { '': 1, B: 1, KiB: 1024, MiB: 1 << 20, GiB: 1 << 30 };
+
+/** Bytes of '4096', '64KiB', '32MiB' or '1GiB'. */
+export function parseBytes(text: string, where: string): number {
+  const m = /^(\d+)(B|KiB|MiB|GiB)?$/.exec(text);
+  if (!m) throw new FlagError(`${where}: '${text}' is not a size like 4096, 64KiB or 32MiB`);
+  return Number(m[1]) * byteUnits[m[2] ?? ''];
+}
+
+/** A size with the largest unit that divides it: 33554432 -> '32MiB'. */
+export function formatBytes(bytes: number): string {
+  for (const unit of ['GiB', 'MiB', 'KiB'])
+    if (bytes >= byteUnits[unit] && bytes % byteUnits[unit] === 0)
+      return `${bytes / byteUnits[unit]}${unit}`;
+  return String(bytes);
 }
 
 /** The shortest text for a duration: 2000 -> '2s', 250 -> '250ms', 600000 -> '10m'. */
@@ -79,6 +108,12 @@ function convert(spec: FlagSpec, raw: string, where: string): string | number | 
     }
     case 'duration':
       return parseDuration(raw, where);
+    case 'bytes': {
+      const bytes = parseBytes(raw, where);
+      if (spec.min !== undefined && bytes < spec.min)
+        throw new FlagError(`${where}: '${raw}' is below the least, ${formatBytes(spec.min)}`);
+      return bytes;
+    }
     case 'choice':
       if (!spec.choices?.includes(raw))
         throw new FlagError(`${where}: '${raw}' is not one of ${spec.choices?.join(', ')}`);
@@ -171,12 +206,15 @@ function argPlaceholder(s: FlagSpec): string {
   if (s.kind === 'port' || s.kind === 'remote-port') return '<port>';
   if (s.kind === 'team') return '<team>';
   if (s.kind === 'integer') return '<n>';
-  return '<value>';
+  if (s.kind === 'bytes') return '<size>';
+  return `<${s.arg ?? 'value'}>`;
 }
 
 function defaultText(s: FlagSpec): string | undefined {
   if (s.default === undefined || s.kind === 'boolean') return undefined;
-  return s.kind === 'duration' ? formatDuration(s.default as number) : String(s.default);
+  if (s.kind === 'duration') return formatDuration(s.default as number);
+  if (s.kind === 'bytes') return formatBytes(s.default as number);
+  return String(s.default);
 }
 
 /** Help lines for a flags table: the flag and its form, then what it does, default and env var. */

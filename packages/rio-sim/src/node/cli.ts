@@ -19,6 +19,7 @@ const flags: FlagSpec[] = withEnv('FRC_SIM', [
   {
     name: 'host',
     kind: 'string',
+    arg: 'address',
     default: '127.0.0.1',
     help: 'address to bind; 0.0.0.0 lets a DS on another machine in',
   },
@@ -65,7 +66,7 @@ const flags: FlagSpec[] = withEnv('FRC_SIM', [
   },
   {
     name: 'max-tcp-queue-bytes',
-    kind: 'integer',
+    kind: 'bytes',
     min: 1024,
     default: 1 << 20,
     help: 'bytes waiting for a DS that does not read before it is disconnected',

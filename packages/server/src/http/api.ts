@@ -13,6 +13,7 @@ export interface ApiOptions {
   sources: () => { name: string; observer?: { recent: unknown } }[];
   logsDir: string | null;
   startedAt: number;
+  limits: Record<string, number>;
 }
 
 export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Promise<void> {
@@ -39,6 +40,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     historySamples: hub.historyLength,
     events: hub.lastEventNumber,
     console: hub.console,
+    limits: options.limits,
     memory: { rssBytes: process.memoryUsage.rss(), heapUsedBytes: process.memoryUsage().heapUsed },
   }));
 

@@ -37,6 +37,41 @@ describe('damaged .dslog', () => {
     expect(headerError(v9, readDslog).reason).toContain('version 9');
   });
 
+  it('a header time a JavaScript Date cannot hold is a DecodeError (both kinds), never a RangeError', () => {
+    for (const seconds of [2n ** 52n, -(2n ** 52n), 2n ** 62n]) {
+      for (const [file, read] of [
+        [sat, readDslog],
+        [sun, readDsevents],
+      ] as const) {
+        const bad = file.slice();
+        new DataView(bad.buffer).setBigInt64(4, seconds);
+        const e = headerError(bad, read);
+        expect(e.offset).toBe(4);
+        expect(e.reason).toMatch(/header time .* is out of range|i64 beyond 2\^53/);
+      }
+    }
+  });
+
+  it('holds about 3x its file in memory (columns sized to need), under 4x on every real file', () => {
+    for (const name of [
+      '2022_02_25 21_25_39 Fri',
+      '2022_02_27 15_17_59 Sun',
+      '2022_03_19 12_55_56 Sat',
+    ]) {
+      const bytes = readFixture(join(realLogs, `${name}.dslog`));
+      const log = readDslog(bytes);
+      const buffers = new Set<ArrayBufferLike>();
+      for (const d of Object.values(Object.getOwnPropertyDescriptors(log)))
+        for (const v of Array.isArray(d.value) ? d.value : [d.value])
+          if (ArrayBuffer.isView(v)) buffers.add(v.buffer);
+      const held = [...buffers].reduce((n, b) => n + b.byteLength, 0);
+      expect(held / bytes.length, name).toBeLessThan(4);
+      // The lazy columns still read right.
+      expect(log.time[1]).toBeCloseTo(0.02, 10);
+      expect(log.flags.dsDisabled[0]).toBe((log.status[0] & 0x08) === 0 ? 1 : 0);
+    }
+  });
+
   it('truncated at any point: exactly the whole entries before it, and the partial one reported', () => {
     fc.assert(
       fc.property(fc.integer({ min: 20, max: sat.length }), (n) => {

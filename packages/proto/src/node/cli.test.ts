@@ -17,6 +17,16 @@ function run(args: string[], input?: string) {
 }
 
 describe('frc-proto', () => {
+  it('decode | encode gives back the same bytes for floats JSON cannot carry (-0, NaN, Infinity)', () => {
+    for (const f32 of ['80000000', '7fc00000', '7f800000', 'ff800000', '7fa00001']) {
+      const hex = `0c1e0100310c38000f0e${f32}0000000000000001f280`;
+      const decoded = run(['decode', 'rio-to-ds', hex]);
+      expect(decoded.code).toBe(0);
+      const again = run(['encode', 'rio-to-ds', decoded.out.trim()]);
+      expect(again.out.trim()).toBe(hex);
+    }
+  });
+
   it('decodes a hex argument to JSON', () => {
     const r = run(['decode', 'ds-to-rio', '0c 8c 01 04 10 04']);
     expect(r.code).toBe(0);

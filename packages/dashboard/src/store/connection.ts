@@ -7,8 +7,8 @@ import type { Store } from './store.js';
 /** Events that did not match the wire schema, skipped (see the console for the first). */
 export const rejected = { events: 0, messages: 0 };
 
-/** The good events of an events message that failed as a whole. */
-function goodEvents(message: unknown): HubEvent[] | null {
+/** The good events of an events message that failed as a whole (null if it is not one). */
+export function goodEvents(message: unknown): HubEvent[] | null {
   const events = (message as { type?: unknown; events?: unknown })?.events;
   if ((message as { type?: unknown })?.type !== 'events' || !Array.isArray(events)) return null;
   const good: HubEvent[] = [];

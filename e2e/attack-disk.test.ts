@@ -3,80 +3,55 @@
 // a read-only one (EROFS). The server stays up, live data keeps flowing, recording stops with
 // one alarm line and a metric, and every file it left reads back as whole entries. The files are
 // read through /proc/<pid>/root, the namespace's own view. Also: the size cap rotates files.
-import { type ChildProcess, spawn } from 'node:child_process';
 import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import { afterEach, describe, expect, it } from 'vitest';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
-import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import {
+  type ServerProcess,
+  serverMetrics,
+  startServerProcess,
+  type Wrap,
+} from './attack-support.js';
 import { waitFor } from './support.js';
 
-const bin = join(repoRoot, 'packages/server/bin/frc-dashboard.js');
-const flags = ['--demo', '--port', '0', '--control-port', '0', '--status-port', '0'];
-const moreFlags = ['--dashboard-tcp-port', '0', '--ds-status-port', '1'];
-const children: ChildProcess[] = [];
+const servers: ServerProcess[] = [];
 const dirs: string[] = [];
 afterEach(() => {
-  for (const c of children.splice(0)) c.kill('SIGKILL');
+  for (const s of servers.splice(0)) s.child.kill('SIGKILL');
   for (const d of dirs.splice(0)) rmSync(d, { recursive: true, force: true });
 });
 
-interface Server {
-  child: ChildProcess;
-  out: () => string;
-  err: () => string;
-  http: () => Promise<string>;
-}
-
-function start(command: string, args: string[]): Server {
-  const child = spawn(command, args, { stdio: ['ignore', 'pipe', 'pipe'] });
-  children.push(child);
-  let out = '';
-  let err = '';
-  child.stdout?.on('data', (d) => {
-    out += d;
-  });
-  child.stderr?.on('data', (d) => {
-    err += d;
-  });
-  return {
-    child,
-    out: () => out,
-    err: () => err,
-    http: () => waitFor('the HTTP line', () => /http:\/\/127\.0\.0\.1:\d+/.exec(out)?.[0], 15_000),
-  };
+async function start(flags: string[], wrap?: Wrap): Promise<ServerProcess> {
+  const server = await startServerProcess(['--demo', ...flags], 256, wrap);
+  servers.push(server);
+  return server;
 }
 
 /** frc-dashboard inside `unshare -m` with a tmpfs (mount options given) as its recording folder. */
-function onTmpfs(dir: string, mountOptions: string): Server {
-  const script = `mount -t tmpfs -o ${mountOptions} frc-test "${dir}" && exec "${process.execPath}" "${bin}" ${[...flags, ...moreFlags, '--record', dir].join(' ')}`;
-  return start('unshare', ['-m', '--propagation', 'private', 'sh', '-c', script]);
-}
+const onTmpfs = (dir: string, mountOptions: string) =>
+  start(['--record', dir], (argv) => [
+    'unshare',
+    [
+      ...['-m', '--propagation', 'private', 'sh', '-c'],
+      `mount -t tmpfs -o ${mountOptions} frc-test "${dir}" && exec ${argv.map((a) => `"${a}"`).join(' ')}`,
+    ],
+  ]);
 
-async function liveSamples(http: string): Promise<number> {
-  const metrics = (await (await fetch(`${http}/api/metrics`)).json()) as {
-    sources: Record<string, { packets: number; failures: Record<string, number> }>;
-  };
-  return metrics.sources.demo?.packets ?? 0;
-}
-
-async function recorderFailures(http: string): Promise<number> {
-  const metrics = (await (await fetch(`${http}/api/metrics`)).json()) as {
-    sources: Record<string, { failures: Record<string, number> }>;
-  };
-  return metrics.sources.recorder?.failures['disk-error'] ?? 0;
-}
+const liveSamples = async (http: string) => (await serverMetrics(http)).sources.demo?.packets ?? 0;
+const recorderFailures = async (http: string) =>
+  (await serverMetrics(http)).sources.recorder?.failures['disk-error'] ?? 0;
 
 describeWith([external.privateMounts])('the recorder on a failing disk', () => {
   it('disk full: recording stops with an alarm, whole entries stay, live data goes on', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'frc-full-'));
     dirs.push(dir);
-    const server = onTmpfs(dir, 'size=12k');
-    const http = await server.http();
-    await waitFor('the disk-full alarm', () => server.err().includes('ENOSPC'), 30_000);
-    expect(server.err()).toMatch(
+    const server = await onTmpfs(dir, 'size=12k');
+    const { http } = server;
+    await waitFor('the disk-full alarm', () => server.stderr().includes('ENOSPC'), 30_000);
+    expect(server.stderr()).toMatch(
       /frc-dashboard: recorder: disk-error: recording stopped: ENOSPC \(the disk is full\)/,
     );
     expect(await recorderFailures(http)).toBeGreaterThanOrEqual(1);
@@ -101,10 +76,10 @@ describeWith([external.privateMounts])('the recorder on a failing disk', () => {
   it('read-only folder: the session never starts, one alarm, the server goes on', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'frc-ro-'));
     dirs.push(dir);
-    const server = onTmpfs(dir, 'ro,size=64k');
-    const http = await server.http();
-    await waitFor('the read-only alarm', () => server.err().includes('EROFS'), 20_000);
-    expect(server.err()).toMatch(/recording stopped: EROFS \(the folder is read-only\)/);
+    const server = await onTmpfs(dir, 'ro,size=64k');
+    const { http } = server;
+    await waitFor('the read-only alarm', () => server.stderr().includes('EROFS'), 20_000);
+    expect(server.stderr()).toMatch(/recording stopped: EROFS \(the folder is read-only\)/);
     // One alarm, not one per sample: it retries after the session gap, not at 50 Hz.
     await new Promise((r) => setTimeout(r, 1000));
     expect(await recorderFailures(http)).toBe(1);
@@ -117,16 +92,7 @@ describe('the recorder size cap', () => {
   it('rotates to a new pair of files when one reaches --record-max-bytes; each reads whole', async () => {
     const dir = mkdtempSync(join(tmpdir(), 'frc-cap-'));
     dirs.push(dir);
-    const server = start(process.execPath, [
-      bin,
-      ...flags,
-      ...moreFlags,
-      '--record',
-      dir,
-      '--record-max-bytes',
-      '4096',
-    ]);
-    await server.http();
+    const server = await start(['--record', dir, '--record-max-bytes', '4096']);
     const dslogs = await waitFor(
       'three .dslog files',
       () => {

@@ -14,21 +14,29 @@ export interface ServerProcess {
   stderr: () => string;
 }
 
-/** frc-dashboard on free ports with extra flags; its heap capped so a leak shows as a crash. */
-export async function startServerProcess(flags: string[], heapMiB = 256): Promise<ServerProcess> {
-  const child = spawn(
+/** Runs a command line inside another (`unshare ... sh -c`): the wrapper gets the argv. */
+export type Wrap = (argv: string[]) => [string, string[]];
+
+/**
+ * frc-dashboard on free ports with extra flags; its heap capped so a leak shows as a crash.
+ * `wrap` runs it inside something else (a private mount namespace).
+ */
+export async function startServerProcess(
+  flags: string[],
+  heapMiB = 256,
+  wrap: Wrap = ([command, ...args]) => [command, args],
+): Promise<ServerProcess> {
+  const [command, args] = wrap([
     process.execPath,
-    [
-      join(repoRoot, 'packages/server/bin/frc-dashboard.js'),
-      ...['--port', '0', '--control-port', '0', '--status-port', '0'],
-      ...['--dashboard-tcp-port', '0', '--ds-status-port', '1'],
-      ...flags,
-    ],
-    {
-      stdio: ['ignore', 'pipe', 'pipe'],
-      env: { ...process.env, NODE_OPTIONS: `--max-old-space-size=${heapMiB}` },
-    },
-  );
+    join(repoRoot, 'packages/server/bin/frc-dashboard.js'),
+    ...['--port', '0', '--control-port', '0', '--status-port', '0'],
+    ...['--dashboard-tcp-port', '0', '--ds-status-port', '1'],
+    ...flags,
+  ]);
+  const child = spawn(command, args, {
+    stdio: ['ignore', 'pipe', 'pipe'],
+    env: { ...process.env, NODE_OPTIONS: `--max-old-space-size=${heapMiB}` },
+  });
   let out = '';
   let err = '';
   child.stdout?.on('data', (d) => {

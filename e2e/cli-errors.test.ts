@@ -306,3 +306,36 @@ describe('the same flag in either form', () => {
     expect(head(b.out)).toBe(head(a.out));
   });
 });
+
+describe('frc-dashboard --robot beside the NI DS', () => {
+  it('says the NI DS may own UDP 1150 (its reply port) and keeps serving', async () => {
+    const child = spawn(
+      process.execPath,
+      [
+        join(repoRoot, bins['frc-dashboard']),
+        ...(quietPorts['frc-dashboard'] ?? []),
+        ...['--port', '0', '--robot', '127.0.0.1', '--robot-reply-port', String(udpPort)],
+      ],
+      { stdio: ['ignore', 'pipe', 'pipe'] },
+    );
+    let err = '';
+    let out = '';
+    child.stderr.on('data', (d) => {
+      err += d;
+    });
+    child.stdout.on('data', (d) => {
+      out += d;
+    });
+    try {
+      for (let i = 0; i < 300 && !(err.includes('\n') && out.includes('http://')); i++)
+        await new Promise((r) => setTimeout(r, 20));
+      expect(err.trim()).toBe(
+        `frc-dashboard: robot: port-in-use: UDP port ${udpPort} for the robot's replies is in use (the NI Driver Station may hold it); pick another with --robot-reply-port`,
+      );
+      const url = /http:\/\/127\.0\.0\.1:\d+/.exec(out)?.[0];
+      expect((await fetch(`${url}/api/health`)).status).toBe(200);
+    } finally {
+      child.kill('SIGKILL');
+    }
+  });
+});

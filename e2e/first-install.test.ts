@@ -14,6 +14,9 @@ import { waitFor } from './support.js';
 const work = mkdtempSync(join(tmpdir(), 'frc-first-install-'));
 afterAll(() => rmSync(work, { recursive: true, force: true }));
 
+/** npm and npx are .cmd files on Windows: spawned through the shell there. */
+const windows = process.platform === 'win32';
+
 /** Every published package and its command. */
 const published = [
   { dir: 'proto', bin: 'frc-proto' },
@@ -26,6 +29,7 @@ const published = [
 function npm(args: string[], cwd: string): string {
   const r = spawnSync('npm', [...args, '--no-audit', '--no-fund', '--prefer-offline'], {
     cwd,
+    shell: windows, // npm is npm.cmd there
     encoding: 'utf8',
     timeout: 240_000,
     env: { ...process.env, npm_config_loglevel: 'warn' },
@@ -39,6 +43,7 @@ function npm(args: string[], cwd: string): string {
 /** `npx <bin> --help` in a folder, without ever reaching the registry for it. */
 function npxHelp(bin: string, cwd: string) {
   return spawnSync('npx', ['--no-install', bin, '--help'], {
+    shell: windows,
     cwd,
     encoding: 'utf8',
     timeout: 30_000,
@@ -79,10 +84,7 @@ describe('the first hour', () => {
     const decoded = spawnSync(
       'npx',
       ['--no-install', 'frc-proto', 'decode', 'ds-to-rio', '0c8c01041004'],
-      {
-        cwd: app,
-        encoding: 'utf8',
-      },
+      { cwd: app, encoding: 'utf8', shell: windows },
     );
     expect(JSON.parse(decoded.stdout).control.mode).toBe('teleop');
     // The codec from a plain .mjs script, no TypeScript and no monorepo around it; types ship too.

@@ -20,7 +20,7 @@ import {
   type RioToDsFrame,
   type VersionInfoFrame,
 } from '@frc-sim/proto';
-import { bindUdp } from '@frc-sim/proto/node';
+import { bindUdp, type Clock, Metronome, systemClock } from '@frc-sim/proto/node';
 import { LinkMetrics } from './link-metrics.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
@@ -38,6 +38,8 @@ export interface DsOptions {
   /** POSIX TZ string sent with the date (WIRE-NOTES: e.g. PST8PDT). */
   timezone?: string;
   periodMs?: number;
+  /** The clock the control loop's deadlines follow (tests give it Windows' 15.6 ms grain). */
+  clock?: Clock;
   /** Without replies this long, comms are down (and enable drops). */
   commsTimeoutMs?: number;
   /** A version-info request burst (0x11 for 4 packets) this often; 0 = never. */
@@ -117,7 +119,8 @@ export class DriverStation extends EventEmitter<DsEvents> {
   readonly options: Required<DsOptions>;
   private socket: Socket | null = null;
   private tcp: ReconnectingTcpClient;
-  private loop: NodeJS.Timeout | null = null;
+  /** The control loop: fixed 20 ms deadlines, so 50 packets/s on any timer grain. */
+  private loop: Metronome | null = null;
   private keepalive: NodeJS.Timeout | null = null;
   private sequence = 0;
   private lastReplyMs = Number.NEGATIVE_INFINITY;
@@ -146,6 +149,7 @@ export class DriverStation extends EventEmitter<DsEvents> {
       alliance: options.alliance ?? { color: 'red', position: 1 },
       timezone: options.timezone ?? 'UTC',
       periodMs: options.periodMs ?? 20,
+      clock: options.clock ?? systemClock,
       commsTimeoutMs: options.commsTimeoutMs ?? 500,
       versionRequestEveryMs: options.versionRequestEveryMs ?? 5000,
     };
@@ -200,7 +204,8 @@ export class DriverStation extends EventEmitter<DsEvents> {
   async start(): Promise<void> {
     await this.bindReplies();
     this.startTcp();
-    this.loop = setInterval(() => this.tick(), this.options.periodMs);
+    this.loop = new Metronome(this.options.periodMs, () => void this.tick(), this.options.clock);
+    this.loop.start();
     this.keepalive = setInterval(
       () => this.tcp.write(encodeDsToRioFrame({ type: 'keepalive' })),
       KEEPALIVE_MS,
@@ -340,10 +345,15 @@ export class DriverStation extends EventEmitter<DsEvents> {
     this.disable();
   }
 
+  /** Stops the DS: a last control packet says disabled (the robot must not wait for silence). */
   async close(): Promise<void> {
     if (this.closed) return;
     this.closed = true;
-    if (this.loop) clearInterval(this.loop);
+    this.loop?.stop();
+    if (this.loop) {
+      this.disable();
+      await this.tick();
+    }
     if (this.keepalive) clearInterval(this.keepalive);
     this.tcp.stop();
     const socket = this.socket;
@@ -417,8 +427,9 @@ export class DriverStation extends EventEmitter<DsEvents> {
     return tags;
   }
 
-  private tick(): void {
-    if (!this.socket) return;
+  /** One control packet; resolves once the OS has taken it. */
+  private tick(): Promise<void> {
+    if (!this.socket) return Promise.resolve();
     const now = performance.now();
     const s = this.state;
     if (s.comms && now - this.lastReplyMs > this.options.commsTimeoutMs) {
@@ -447,8 +458,11 @@ export class DriverStation extends EventEmitter<DsEvents> {
     this.metrics.onSend(this.sequence, now);
     s.sent = this.metrics.sent;
     s.lostPercent = this.metrics.lostPercent(now);
-    this.socket.send(bytes, this.options.robotUdpPort, this.options.robot);
+    const sent = new Promise<void>((resolve) =>
+      this.socket?.send(bytes, this.options.robotUdpPort, this.options.robot, () => resolve()),
+    );
     this.emit('sent', bytes);
+    return sent;
   }
 
   private onReply(bytes: Uint8Array): void {

@@ -15,7 +15,7 @@ import {
   type StationStatus,
   type TournamentLevel,
 } from '@frc-sim/proto';
-import { bindUdp } from '@frc-sim/proto/node';
+import { bindUdp, Metronome } from '@frc-sim/proto/node';
 import type { DriverStation } from './driver-station.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
@@ -65,6 +65,8 @@ export class FmsLink {
   private readonly tcp: ReconnectingTcpClient;
   private udp: Socket | null = null;
   private timers: NodeJS.Timeout[] = [];
+  /** DS status to the FMS on fixed deadlines (the FMS counts them). */
+  private status: Metronome | null = null;
   private lastControlMs = Number.NEGATIVE_INFINITY;
   private sequence = 0;
   private lastSent = 0;
@@ -113,7 +115,8 @@ export class FmsLink {
     });
     this.tcp.on('frame', (f) => this.onFrame(f));
     this.tcp.start();
-    this.timers.push(setInterval(() => this.sendStatus(), this.options.statusEveryMs));
+    this.status = new Metronome(this.options.statusEveryMs, () => this.sendStatus());
+    this.status.start();
     this.timers.push(
       setInterval(() => this.tcp.write(encodeDsToFmsFrame({ type: 'dsKeepalive' })), KEEPALIVE_MS),
     );
@@ -131,6 +134,7 @@ export class FmsLink {
   async close(): Promise<void> {
     for (const t of this.timers) clearInterval(t);
     this.timers = [];
+    this.status?.stop();
     this.tcp.stop();
     const udp = this.udp;
     this.udp = null;

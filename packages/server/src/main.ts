@@ -7,9 +7,11 @@ import { fileURLToPath } from 'node:url';
 import {
   CliError,
   checkBindHost,
+  defaultLogFolder,
   FlagError,
   flagHelp,
   isAddressInUse,
+  onStop,
   parseFlags,
   runCli,
 } from '@frc-sim/proto/node';
@@ -69,6 +71,8 @@ export async function main(argv: string[]): Promise<number | undefined> {
   }
   const host = v.host as string;
   checkBindHost(host);
+  // On a Windows DS laptop the NI DS's log folder is the default, when it is there.
+  v.logs ??= defaultLogFolder();
   checkFolder(v.logs as string | undefined, '--logs', false);
   checkFolder(v.record as string | undefined, '--record', true);
   const hub = new Hub({
@@ -165,8 +169,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     for (const s of sources) await s.stop();
     process.exit(0);
   };
-  process.once('SIGINT', () => void stop());
-  process.once('SIGTERM', () => void stop());
+  onStop(stop); // Ctrl-C, kill, closing the console, Ctrl+Break
   return undefined;
 }
 

@@ -64,7 +64,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     name: 'logs',
     kind: 'string',
     arg: 'folder',
-    help: 'a folder of .dslog/.dsevents for /api/logs',
+    help: "a folder of .dslog/.dsevents for /api/logs (on Windows, the NI DS's Log Files folder if it exists)",
   },
   {
     name: 'record',

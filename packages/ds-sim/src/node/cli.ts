@@ -7,6 +7,7 @@ import {
   type FlagSpec,
   flagHelp,
   isAddressInUse,
+  onStop,
   parseFlags,
   runCli,
   withEnv,
@@ -138,7 +139,10 @@ const keyHelp =
   'keys: w/s drive, a/d turn, e enable/disable, t teleop, u autonomous, space e-stop, q quit';
 
 function keyboard(ds: DriverStation, quit: () => void): void {
-  if (!process.stdin.isTTY) throw new CliError('--joystick keyboard needs a terminal');
+  if (!process.stdin.isTTY)
+    throw new CliError(
+      '--joystick keyboard needs a terminal (under Git Bash on Windows, run it through winpty)',
+    );
   process.stdin.setRawMode(true);
   process.stdin.resume();
   console.log(`frc-ds: ${keyHelp}`);
@@ -159,26 +163,37 @@ function keyboard(ds: DriverStation, quit: () => void): void {
     a: [4, -127],
     d: [4, 127],
   };
-  process.stdin.on('data', (data: Buffer) => {
-    const key = data.toString();
-    if (key === 'q' || key === '\u0003') return quit();
+  /** One key; false if it is not one of ours. */
+  const onKey = (key: string): boolean => {
+    if (key === 'q' || key === '\u0003') {
+      quit();
+      return true;
+    }
     if (key === ' ') {
       ds.estop();
-      return console.log('frc-ds: E-STOPPED (reboot the robot or restart frc-ds to clear it)');
+      console.log('frc-ds: E-STOPPED (reboot the robot or restart frc-ds to clear it)');
+      return true;
     }
     if (key === 'e' || key === 't' || key === 'u') {
       const mode: Mode = key === 'u' ? 'autonomous' : key === 't' ? 'teleop' : ds.state.mode;
-      if (key === 'e' && ds.state.enabled) return ds.disable();
-      const why = ds.whyNotEnable();
-      if (why !== null) return console.log(`frc-ds: cannot enable: ${why}`);
-      ds.enable(mode);
-      return;
+      if (key === 'e' && ds.state.enabled) ds.disable();
+      else if (ds.whyNotEnable() !== null)
+        console.log(`frc-ds: cannot enable: ${ds.whyNotEnable()}`);
+      else ds.enable(mode);
+      return true;
     }
     const move = moves[key];
-    if (!move) return console.log(`frc-ds: ${keyHelp}`);
+    if (!move) return false;
     axes[move[0]] = move[1];
     releaseAt = Date.now() + 200;
     send();
+    return true;
+  };
+  // A held key arrives as several characters in one chunk ('www'): each one counts.
+  process.stdin.on('data', (data: Buffer) => {
+    let unknown = false;
+    for (const key of data.toString()) unknown = !onKey(key) || unknown;
+    if (unknown) console.log(`frc-ds: ${keyHelp}`);
   });
 }
 
@@ -296,8 +311,7 @@ async function main(argv: string[]): Promise<number | undefined> {
     process.exit(0);
   };
   if (v.joystick === 'keyboard') keyboard(ds, () => void stop());
-  process.once('SIGINT', () => void stop());
-  process.once('SIGTERM', () => void stop());
+  onStop(stop); // Ctrl-C, kill, closing the console, Ctrl+Break
   if (v.duration) setTimeout(() => void stop(), v.duration as number);
   return undefined;
 }

@@ -59,3 +59,23 @@ export function runCli(
     }
   }, fail);
 }
+
+/**
+ * Every way a user stops a program: Ctrl-C (SIGINT), kill (SIGTERM), closing the console window
+ * or terminal (SIGHUP; Windows sends it on close), Ctrl+Break on Windows (SIGBREAK). SIGTERM never
+ * fires on Windows, so handling only it would skip `stop` there. `stop` runs once.
+ */
+export const stopSignals = ['SIGINT', 'SIGTERM', 'SIGHUP', 'SIGBREAK'] as const;
+
+export function onStop(
+  stop: () => void | Promise<void>,
+  target: Pick<NodeJS.EventEmitter, 'once'> = process,
+): void {
+  let stopping = false;
+  for (const signal of stopSignals)
+    target.once(signal, () => {
+      if (stopping) return;
+      stopping = true;
+      void stop();
+    });
+}

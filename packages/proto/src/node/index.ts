@@ -3,5 +3,7 @@
 export * from './cli-runner.js';
 export * from './files.js';
 export * from './flags.js';
+export * from './log-folders.js';
 export * from './log-limiter.js';
+export * from './metronome.js';
 export * from './sockets.js';

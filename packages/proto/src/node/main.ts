@@ -10,6 +10,7 @@ import { CliError } from './cli-runner.js';
 import { runDemo } from './demo.js';
 import { FlagError, type FlagSpec, parseFlags } from './flags.js';
 import { type logCommands, runLogCommand } from './log-commands.js';
+import { defaultLogFolder, niLogFolderPath } from './log-folders.js';
 
 const help = `frc-proto: the FRC Driver Station protocol codec on the command line
 
@@ -20,7 +21,8 @@ Usage:
                                       '-' reads the JSON from stdin
   frc-proto dslog <file> [--csv]      print a .dslog as JSON lines (or a CSV table)
   frc-proto dsevents <file>           print a .dsevents as JSON lines, one per message
-  frc-proto logs <folder> [--json]    list the logs in a folder: start, duration, match, robot
+  frc-proto logs [folder] [--json]    list the logs in a folder: start, duration, match, robot
+                                      (on Windows, the NI DS's Log Files folder by default)
   frc-proto demo                      a short tour: packets encoded and decoded
   frc-proto --help
 
@@ -182,14 +184,15 @@ export async function main(
       runDemo(out);
       return 0;
     }
-    if (positionals.length === 0)
-      throw new FlagError(`${command} needs a ${command === 'logs' ? 'folder' : 'file'}`);
-    return await runLogCommand(
-      command as (typeof logCommands)[number],
-      positionals[0],
-      values,
-      out,
-    );
+    // `logs` with no folder reads the NI DS's (on a Windows DS laptop, when it is there).
+    const path = positionals[0] ?? (command === 'logs' ? defaultLogFolder() : undefined);
+    if (path === undefined)
+      throw new FlagError(
+        command === 'logs'
+          ? `logs needs a folder${niLogFolderPath() ? ` (none at ${niLogFolderPath()})` : ''}`
+          : `${command} needs a file`,
+      );
+    return await runLogCommand(command as (typeof logCommands)[number], path, values, out);
   } catch (error) {
     if (error instanceof FlagError) {
       process.stderr.write(`frc-proto: ${error.message} (see frc-proto --help)\n`);

@@ -22,4 +22,52 @@ describe('sockets', () => {
     expect(isAddressInUse(new Error('other'))).toBe(false);
     a.close();
   });
+
+  it('on Windows, a port held on the wildcard address is in use, though a loopback bind would work', async () => {
+    const probed: string[] = [];
+    /** A probe that records what it was asked and answers `free`. */
+    const answering = (label: string, free: boolean) => async (port: number, t: string) => {
+      probed.push(label === '' ? `${t} ${port}` : label);
+      return free;
+    };
+    const held = {
+      platform: 'win32' as const,
+      probe: answering('', false),
+    };
+    const udp = await bindUdp(1150, '127.0.0.1', held).catch((e) => e);
+    expect(isAddressInUse(udp)).toBe(true);
+    expect(udp.message).toBe('UDP port 1150 is held on all addresses by another program');
+    const tcp = await listen(createServer(), 1742, '127.0.0.1', held).catch((e) => e);
+    expect(isAddressInUse(tcp)).toBe(true);
+    expect(probed).toEqual(['udp 1150', 'tcp 1742']);
+    // A free wildcard port binds; port 0 and the wildcard itself are never probed; nor off Windows.
+    const free = {
+      platform: 'win32' as const,
+      probe: answering('free', true),
+    };
+    const socket = await bindUdp(0, '127.0.0.1', free);
+    socket.close();
+    const linux = { platform: 'linux' as const, probe: answering('linux', false) };
+    const other = await bindUdp(0, '127.0.0.1', linux);
+    other.close();
+    expect(probed).toEqual(['udp 1150', 'tcp 1742']);
+  });
+
+  it('the real wildcard probe sees a holder on 0.0.0.0 (run here as if on Windows)', async () => {
+    const holder = await bindUdp(0, '0.0.0.0');
+    const port = holder.address().port;
+    const error = await bindUdp(port, '127.0.0.1', { platform: 'win32' }).catch((e) => e);
+    holder.close();
+    expect(error.message).toBe(`UDP port ${port} is held on all addresses by another program`);
+    const tcpHolder = createServer();
+    await listen(tcpHolder, 0, '0.0.0.0');
+    const tcpPort = (tcpHolder.address() as { port: number }).port;
+    const tcpError = await listen(createServer(), tcpPort, '127.0.0.1', {
+      platform: 'win32',
+    }).catch((e) => e);
+    tcpHolder.close();
+    expect(tcpError.message).toBe(
+      `TCP port ${tcpPort} is held on all addresses by another program`,
+    );
+  });
 });

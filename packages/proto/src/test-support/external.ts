@@ -5,6 +5,7 @@
 // (set by .ci/run) turns that skip into a failure, so CI always runs everything.
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
+import { networkInterfaces } from 'node:os';
 import { join, resolve } from 'node:path';
 import { describe, it } from 'vitest';
 import { readFixture, repoRoot } from './fixtures.js';
@@ -57,14 +58,34 @@ export const external = {
   spec: file('the protocol spec text (frcture.txt)', 'spec/frcture.txt', notRedistributable),
   chromium: program(
     "Debian's Chromium",
-    ['/usr/bin/chromium', '/usr/bin/chromium-browser'],
+    [
+      ...(process.env.CHROMIUM_PATH ? [process.env.CHROMIUM_PATH] : []),
+      '/usr/bin/chromium',
+      '/usr/bin/chromium-browser',
+      '/Applications/Chromium.app/Contents/MacOS/Chromium',
+    ],
     'apt-get install -y chromium chromium-driver',
   ),
   wpilibPeer: program(
     "WPILib's simulated roboRIO",
-    [join(repoRoot, '.venv-peer', 'bin', 'python')],
+    [
+      join(repoRoot, '.venv-peer', 'bin', 'python'),
+      join(repoRoot, '.venv-peer', 'Scripts', 'python.exe'), // a Windows venv
+    ],
     "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'pyfrc>=2026,<2027' 'robotpy-halsim-ds-socket==2026.2.2'",
   ),
+  loopbackAliases: {
+    what: 'loopback addresses 127.0.0.2 and 127.0.0.3 (one per DS on a field)',
+    path: '127.0.0.2',
+    // Linux answers on all of 127/8; elsewhere (macOS) they must be added as aliases.
+    available:
+      process.platform === 'linux' ||
+      ['127.0.0.2', '127.0.0.3'].every((a) =>
+        Object.values(networkInterfaces()).some((list) => list?.some((i) => i.address === a)),
+      ),
+    missing:
+      'loopback addresses 127.0.0.2 and 127.0.0.3: on macOS, sudo ifconfig lo0 alias 127.0.0.2 up (and .3)',
+  },
   privateMounts: {
     what: 'a private mount namespace (for a disk that fills or is read-only)',
     path: 'unshare',

@@ -6,6 +6,7 @@ import {
   type FlagSpec,
   flagHelp,
   LogLimiter,
+  onStop,
   parseFlags,
   runCli,
   withEnv,
@@ -155,8 +156,7 @@ async function main(argv: string[]): Promise<number | undefined> {
     await robot.close();
     process.exit(0);
   };
-  process.once('SIGINT', stop);
-  process.once('SIGTERM', stop);
+  onStop(stop); // Ctrl-C, kill, closing the console, Ctrl+Break
   return undefined;
 }
 

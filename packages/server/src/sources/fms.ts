@@ -15,7 +15,7 @@ import {
   FrameSplitter,
   ports,
 } from '@frc-sim/proto';
-import { bindUdp, listen } from '@frc-sim/proto/node';
+import { bindUdp, listen, Metronome } from '@frc-sim/proto/node';
 import type { Hub } from '../hub/hub.js';
 import type { FieldEvent, Station } from '../wire/schema.js';
 import type { Source } from './source.js';
@@ -73,7 +73,8 @@ export class FmsSource implements Source {
   private readonly stations = new Map<string, StationState>();
   private server: Server | null = null;
   private udp: UdpSocket | null = null;
-  private timer: NodeJS.Timeout | null = null;
+  /** Control packets to every station on fixed deadlines, whatever the timer grain. */
+  private timer: Metronome | null = null;
   private hub: Hub | null = null;
   private sequence = 0;
   private phaseEndsMs = 0;
@@ -109,11 +110,12 @@ export class FmsSource implements Source {
     udp.on('message', (msg) => this.onStatus(new Uint8Array(msg)));
     this.udp = udp;
     this.bound.udp = udp.address().port;
-    this.timer = setInterval(() => this.tick(), this.options.controlEveryMs);
+    this.timer = new Metronome(this.options.controlEveryMs, () => this.tick());
+    this.timer.start();
   }
 
   async stop(): Promise<void> {
-    if (this.timer) clearInterval(this.timer);
+    this.timer?.stop();
     for (const s of this.stations.values()) s.socket?.destroy();
     const server = this.server;
     this.server = null;

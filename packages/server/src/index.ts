@@ -4,7 +4,7 @@ export { Hub, type HubOptions } from './hub/hub.js';
 export { type FailureKind, failureKinds, Metrics, type SourceCounters } from './hub/metrics.js';
 export { NumberRing, ObjectRing } from './hub/ring.js';
 export { serverFlags } from './options.js';
-export { logFileName, Recorder } from './sinks/recorder.js';
+export { logFileName, Recorder, type RecorderFs, type RecorderOptions } from './sinks/recorder.js';
 export { DemoSource } from './sources/demo.js';
 export { type DsPortsOptions, DsPortsSource } from './sources/ds-ports.js';
 export { type FmsOptions, FmsSource, type MatchPhase } from './sources/fms.js';

@@ -15,6 +15,7 @@ import {
 import { DashboardMirror } from '../dashboard-mirror.js';
 import { connect, type DriverStation } from '../driver-station.js';
 import { FmsLink } from '../fms-link.js';
+import { keyboard } from './keyboard.js';
 
 const modes = ['teleop', 'autonomous', 'test'] as const;
 const flags: FlagSpec[] = withEnv('FRC_DS', [
@@ -133,68 +134,6 @@ function station(name: string): Alliance {
     color: name.startsWith('red') ? 'red' : 'blue',
     position: Number(name.at(-1)) as 1 | 2 | 3,
   };
-}
-
-const keyHelp =
-  'keys: w/s drive, a/d turn, e enable/disable, t teleop, u autonomous, space e-stop, q quit';
-
-function keyboard(ds: DriverStation, quit: () => void): void {
-  if (!process.stdin.isTTY)
-    throw new CliError(
-      '--joystick keyboard needs a terminal (under Git Bash on Windows, run it through winpty)',
-    );
-  process.stdin.setRawMode(true);
-  process.stdin.resume();
-  console.log(`frc-ds: ${keyHelp}`);
-  const axes = [0, 0, 0, 0, 0, 0];
-  const buttons = new Array(10).fill(false);
-  let releaseAt = 0;
-  const send = () => ds.setJoystick(0, { axes: [...axes], buttons, povs: [-1] });
-  ds.setJoystick(0, { axes, buttons, povs: [-1] }, { name: 'frc-ds keyboard', joystickType: 20 });
-  setInterval(() => {
-    if (Date.now() > releaseAt && axes.some((a) => a !== 0)) {
-      axes.fill(0);
-      send();
-    }
-  }, 50);
-  const moves: Record<string, [number, number]> = {
-    w: [1, -127],
-    s: [1, 127],
-    a: [4, -127],
-    d: [4, 127],
-  };
-  /** One key; false if it is not one of ours. */
-  const onKey = (key: string): boolean => {
-    if (key === 'q' || key === '\u0003') {
-      quit();
-      return true;
-    }
-    if (key === ' ') {
-      ds.estop();
-      console.log('frc-ds: E-STOPPED (reboot the robot or restart frc-ds to clear it)');
-      return true;
-    }
-    if (key === 'e' || key === 't' || key === 'u') {
-      const mode: Mode = key === 'u' ? 'autonomous' : key === 't' ? 'teleop' : ds.state.mode;
-      if (key === 'e' && ds.state.enabled) ds.disable();
-      else if (ds.whyNotEnable() !== null)
-        console.log(`frc-ds: cannot enable: ${ds.whyNotEnable()}`);
-      else ds.enable(mode);
-      return true;
-    }
-    const move = moves[key];
-    if (!move) return false;
-    axes[move[0]] = move[1];
-    releaseAt = Date.now() + 200;
-    send();
-    return true;
-  };
-  // A held key arrives as several characters in one chunk ('www'): each one counts.
-  process.stdin.on('data', (data: Buffer) => {
-    let unknown = false;
-    for (const key of data.toString()) unknown = !onKey(key) || unknown;
-    if (unknown) console.log(`frc-ds: ${keyHelp}`);
-  });
 }
 
 /** One status line: time, station (and whether a field is in charge), mode, code, battery, link. */

@@ -7,7 +7,7 @@
 // read-only, the folder gone, a file locked by another program) stops the recording with an
 // alarm and a metric, cut back to its last whole entry; live data goes on, and the next session
 // tries again.
-import { closeSync, existsSync, ftruncateSync, mkdirSync, openSync, writeSync } from 'node:fs';
+import * as nodeFs from 'node:fs';
 import { join } from 'node:path';
 import {
   dslogStatusByte,
@@ -37,9 +37,16 @@ export function logFileName(ms: number): string {
 const finite = (v: number | null | undefined, fallback: number): number =>
   v !== null && v !== undefined && Number.isFinite(v) ? v : fallback;
 
+/** The file calls the recorder makes (node:fs); tests hand it one that fails like a locked file. */
+export type RecorderFs = Pick<
+  typeof nodeFs,
+  'closeSync' | 'existsSync' | 'ftruncateSync' | 'mkdirSync' | 'openSync' | 'writeSync'
+>;
+
 export interface RecorderOptions {
   /** A file that would pass this size rotates to a new pair (default 256 MiB). */
   maxFileBytes?: number;
+  fs?: RecorderFs;
 }
 
 /** One open log file: its descriptor and how much of it is whole. */
@@ -70,6 +77,7 @@ export class Recorder {
   private unsubscribe: (() => void) | null = null;
   private hub: Hub | null = null;
   private readonly maxFileBytes: number;
+  private readonly fs: RecorderFs;
   /** After a failure, no new session before this (Unix ms): one alarm, not one per sample. */
   private retryAfterMs = 0;
 
@@ -78,6 +86,7 @@ export class Recorder {
     options: RecorderOptions = {},
   ) {
     this.maxFileBytes = options.maxFileBytes ?? 256 * 1024 * 1024;
+    this.fs = options.fs ?? nodeFs;
   }
 
   start(hub: Hub): void {
@@ -141,16 +150,20 @@ export class Recorder {
   }
 
   private open(t: number): void {
-    mkdirSync(this.dir, { recursive: true });
+    this.fs.mkdirSync(this.dir, { recursive: true });
     let base = join(this.dir, logFileName(t));
     // A rotation within the same second gets a numbered name rather than overwriting.
-    for (let n = 2; existsSync(`${base}.dslog`) || existsSync(`${base}.dsevents`); n++)
+    for (
+      let n = 2;
+      this.fs.existsSync(`${base}.dslog`) || this.fs.existsSync(`${base}.dsevents`);
+      n++
+    )
       base = join(this.dir, `${logFileName(t)} (${n})`);
     const start = unixMsToLabview(t);
     const file = (path: string, header: Uint8Array): LogFile => {
-      const fd = openSync(path, 'wx');
+      const fd = this.fs.openSync(path, 'wx');
       const f = { path, fd, bytes: 0 };
-      writeWhole(f, header);
+      writeWhole(this.fs, f, header);
       return f;
     };
     const dslog = file(`${base}.dslog`, encodeDslogHeader(start));
@@ -158,7 +171,7 @@ export class Recorder {
     try {
       dsevents = file(`${base}.dsevents`, encodeDseventsHeader(start));
     } catch (error) {
-      closeSync(dslog.fd);
+      this.fs.closeSync(dslog.fd);
       throw error;
     }
     this.current = { base, startMs: t, written: 0, dslog, dsevents };
@@ -174,7 +187,7 @@ export class Recorder {
       this.open(now);
     }
     const session = this.current as NonNullable<typeof this.current>;
-    writeWhole(session[kind], bytes);
+    writeWhole(this.fs, session[kind], bytes);
   }
 
   /** Closes the session's files; after a failure, each is cut back to its last whole entry. */
@@ -184,10 +197,10 @@ export class Recorder {
     if (!session) return;
     for (const f of [session.dslog, session.dsevents]) {
       try {
-        if (failed) ftruncateSync(f.fd, f.bytes);
+        if (failed) this.fs.ftruncateSync(f.fd, f.bytes);
       } catch {}
       try {
-        closeSync(f.fd);
+        this.fs.closeSync(f.fd);
       } catch {}
     }
   }
@@ -276,10 +289,10 @@ const diskErrors: Record<string, string> = {
 
 /** Writes all of `bytes` at the end of the file; on a short or failed write, throws (the caller
  * cuts the file back to `f.bytes`, the end of its last whole entry). */
-function writeWhole(f: LogFile, bytes: Uint8Array): void {
+function writeWhole(fs: RecorderFs, f: LogFile, bytes: Uint8Array): void {
   let done = 0;
   while (done < bytes.length) {
-    const n = writeSync(f.fd, bytes, done, bytes.length - done, f.bytes + done);
+    const n = fs.writeSync(f.fd, bytes, done, bytes.length - done, f.bytes + done);
     if (n <= 0) throw Object.assign(new Error('short write'), { code: 'EIO' });
     done += n;
   }

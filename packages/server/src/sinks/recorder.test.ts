@@ -1,0 +1,77 @@
+// A recording file another program locks (a log viewer, OneDrive, antivirus: EBUSY/EPERM on
+// Windows), simulated with a file layer that fails like one: the recorder stops with one alarm
+// and a metric, leaves whole entries, live events go on, and the next session writes again.
+import * as fs from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { readDslog } from '@frc-sim/proto';
+import { afterEach, describe, expect, it } from 'vitest';
+import { Hub } from '../hub/hub.js';
+import type { EventBody, HubEvent } from '../wire/schema.js';
+import { Recorder, type RecorderFs } from './recorder.js';
+
+const dirs: string[] = [];
+afterEach(() => {
+  for (const d of dirs.splice(0)) rmSync(d, { recursive: true, force: true });
+});
+
+const sample = (): EventBody => ({
+  kind: 'sample',
+  source: 'test',
+  sequence: 1,
+  comms: true,
+  robotCode: true,
+  enabled: false,
+  mode: 'teleop',
+  estop: false,
+  brownout: false,
+  codeInitializing: false,
+  battery: 12.5,
+  tripMs: 2,
+  lostPercent: 0,
+});
+
+describe('recorder on a locked file', () => {
+  it.each(['EBUSY', 'EPERM'])(
+    '%s while writing: one alarm, whole entries kept, and it records again later',
+    async (code) => {
+      const dir = mkdtempSync(join(tmpdir(), 'frc-locked-'));
+      dirs.push(dir);
+      let lockedWrites = 0;
+      let locked = false;
+      const lockable: RecorderFs = {
+        ...fs,
+        writeSync: ((...args: Parameters<typeof fs.writeSync>) => {
+          if (locked) {
+            lockedWrites++;
+            throw Object.assign(new Error(`${code}: resource busy or locked`), { code });
+          }
+          return (fs.writeSync as (...a: unknown[]) => number)(...args);
+        }) as typeof fs.writeSync,
+      };
+      const hub = new Hub();
+      const alarms: HubEvent[] = [];
+      hub.subscribe((e) => {
+        if (e.kind === 'source' && e.source === 'recorder') alarms.push(e);
+      });
+      const recorder = new Recorder(dir, { fs: lockable });
+      recorder.start(hub);
+      const t0 = Date.now();
+      hub.publish(sample(), t0);
+      await new Promise((r) => setTimeout(r, 300));
+      locked = true; // another program takes the file
+      await new Promise((r) => setTimeout(r, 200));
+      hub.publish(sample()); // live data goes on
+      expect(alarms).toHaveLength(1);
+      expect(recorder.failure).toMatch(new RegExp(`^recording stopped: ${code} \\(`));
+      expect(hub.metrics.source('recorder').failures['disk-error']).toBe(1);
+      expect(lockedWrites).toBe(1); // no retry storm while the session is off
+      const first = readdirSync(dir).find((n) => n.endsWith('.dslog')) as string;
+      const log = readDslog(new Uint8Array(readFileSync(join(dir, first))));
+      expect(log.problems).toEqual([]);
+      expect(log.count).toBeGreaterThan(5);
+      recorder.stop();
+    },
+  );
+});

@@ -104,6 +104,8 @@ export class FmsLink {
     this.udp = udp;
     this.tcp.on('connect', () => {
       this.state.tcpConnected = true;
+      // A new connection is a new match: the last one's game data must not reach the robot.
+      if (this.ds.state.gameData !== '') this.ds.setGameData('');
       // The DS must send its team number first (WIRE-NOTES).
       this.tcp.write(
         encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: this.ds.options.teamNumber }),
@@ -150,8 +152,11 @@ export class FmsLink {
     }
     if (frame.type === 'stationInfo') {
       this.state.stationStatus = frame.stationStatus;
-      this.ds.setAlliance(frame.alliance);
-      if (frame.stationStatus === 'waiting') this.tcp.redial(WAITING_REDIAL_MS);
+      if (frame.stationStatus === 'waiting') {
+        // Station byte 0 here means "no station", not Red 1; and the match is over.
+        if (this.ds.state.gameData !== '') this.ds.setGameData('');
+        this.tcp.redial(WAITING_REDIAL_MS);
+      } else this.ds.setAlliance(frame.alliance);
     } else if (frame.type === 'eventCode') {
       this.state.eventCode = frame.eventCode;
       this.ds.setMatchInfo({ ...this.ds.state.matchInfo, competition: frame.eventCode });
@@ -192,6 +197,8 @@ export class FmsLink {
         matchNumber: packet.matchNumber,
         replay: packet.playNumber,
       });
+      // Another match (or play): the game data of the last one is not this one's.
+      if (this.ds.state.gameData !== '') this.ds.setGameData('');
     }
   }
 

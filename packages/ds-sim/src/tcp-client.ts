@@ -24,6 +24,8 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
   private timer: NodeJS.Timeout | null = null;
   private backoffMs = MIN_BACKOFF_MS;
   private stopped = false;
+  /** A redial's pause, kept for the close handler (which would otherwise use the backoff). */
+  private redialMs: number | null = null;
   connected = false;
 
   /** `channel` names the frame channel for errors; 'lines' framing reads newline-ended text. */
@@ -49,8 +51,9 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
 
   /** Closes this connection and dials again after a pause (the FMS "waiting" answer needs this). */
   redial(afterMs: number): void {
-    this.socket?.destroy();
-    this.schedule(afterMs);
+    this.redialMs = afterMs;
+    if (this.socket) this.socket.destroy(); // its close handler schedules the redial
+    else this.schedule(afterMs);
   }
 
   stop(): void {
@@ -109,7 +112,8 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
       this.connected = false;
       this.socket = null;
       if (was) this.emit('close');
-      if (!this.stopped) this.schedule(this.backoffMs);
+      if (!this.stopped) this.schedule(this.redialMs ?? this.backoffMs);
+      this.redialMs = null;
       this.backoffMs = Math.min(MAX_BACKOFF_MS, this.backoffMs * 2);
     });
   }

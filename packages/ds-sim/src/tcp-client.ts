@@ -52,7 +52,8 @@ export class ReconnectingTcpClient extends EventEmitter<TcpClientEvents> {
   /** Closes this connection and dials again after a pause (the FMS "waiting" answer needs this). */
   redial(afterMs: number): void {
     this.redialMs = afterMs;
-    if (this.socket) this.socket.destroy(); // its close handler schedules the redial
+    if (this.socket)
+      this.socket.destroy(); // its close handler schedules the redial
     else this.schedule(afterMs);
   }
 

@@ -40,6 +40,10 @@ export interface FmsOptions {
 }
 
 export const stationNames = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
+/** TCP 1750 connections at once: the six stations and as many waiting. */
+const MAX_CONNECTIONS = 12;
+/** A DS sends its team number first (WIRE-NOTES); one that does not within this is dropped. */
+const TEAM_WAIT_MS = 5000;
 const NAME = 'fms';
 const LINK_TIMEOUT_MS = 1000;
 
@@ -71,6 +75,7 @@ export class FmsSource implements Source {
   phase: MatchPhase = 'pre';
   private readonly options: Required<FmsOptions>;
   private readonly stations = new Map<string, StationState>();
+  private readonly connections = new Set<Socket>();
   private server: Server | null = null;
   private udp: UdpSocket | null = null;
   /** Control packets to every station on fixed deadlines, whatever the timer grain. */
@@ -116,7 +121,7 @@ export class FmsSource implements Source {
 
   async stop(): Promise<void> {
     this.timer?.stop();
-    for (const s of this.stations.values()) s.socket?.destroy();
+    for (const s of this.connections) s.destroy();
     const server = this.server;
     this.server = null;
     if (server) await new Promise<void>((r) => server.close(() => r()));
@@ -260,8 +265,30 @@ export class FmsSource implements Source {
 
   private accept(socket: Socket): void {
     const metrics = this.hub!.metrics;
+    // Bounded: six stations and as many DSes waiting or redialling; a connection that names no
+    // team within TEAM_WAIT_MS is dropped, so idle sockets cannot pile up.
+    if (this.connections.size >= MAX_CONNECTIONS) {
+      socket.on('error', () => {});
+      socket.destroy();
+      metrics.failure(
+        NAME,
+        'client-dropped',
+        `a DS connection was refused: ${MAX_CONNECTIONS} are open`,
+      );
+      return;
+    }
+    this.connections.add(socket);
     const splitter = new FrameSplitter('ds-to-fms-tcp');
     let station: StationState | null = null;
+    const silent = setTimeout(() => {
+      if (station) return;
+      metrics.failure(
+        NAME,
+        'client-dropped',
+        'a DS connection that sent no team number was closed',
+      );
+      socket.destroy();
+    }, TEAM_WAIT_MS);
     socket.setNoDelay(true);
     socket.on('data', (chunk) => {
       metrics.packet(NAME, chunk.length);
@@ -306,6 +333,8 @@ export class FmsSource implements Source {
     });
     socket.on('error', () => socket.destroy());
     socket.on('close', () => {
+      clearTimeout(silent);
+      this.connections.delete(socket);
       const s = station as StationState | null;
       if (s && s.socket === socket) Object.assign(s, this.emptyStation(s.station));
     });

@@ -233,6 +233,22 @@ const table: Record<Bin, Case[]> = {
       says: /--host: 192\.0\.2\.1 is not an address/,
     },
     { args: () => ['--port', '70000'], code: 2, says: /--port: '70000' is not a port/ },
+    {
+      args: () => ['--field', '--stations', '254=purple9'],
+      code: 2,
+      says: /--stations: 'purple9' is not a station \(red1, red2, red3, blue1, blue2, blue3\)/,
+    },
+    {
+      args: () => ['--field', '--stations', '254=red1,254=blue1'],
+      code: 2,
+      says: /--stations: team 254 is listed twice/,
+    },
+    {
+      args: () => ['--field', '--stations', '254=red1,1503=red1'],
+      code: 2,
+      says: /--stations: red1 has two teams, 254 and 1503/,
+    },
+    { args: () => ['--stations', '254=red1'], code: 2, says: /--stations needs --field/ },
     { args: () => ['--history', '10'], code: 2, says: /--history: '10' is not a duration/ },
     {
       args: () => ['--console-lines', '0'],

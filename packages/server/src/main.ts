@@ -22,7 +22,7 @@ import { serverFlags } from './options.js';
 import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
-import { FmsSource } from './sources/fms.js';
+import { FmsSource, stationNames } from './sources/fms.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
 
@@ -54,6 +54,24 @@ function allowedHosts(host: string, allow: string | undefined): string[] {
   return names;
 }
 
+/** `254=blue2,1503=red1` -> { 254: 'blue2', 1503: 'red1' }; every team and station once. */
+function parseRoster(text: string | undefined): Record<number, string> {
+  const roster: Record<number, string> = {};
+  for (const pair of (text ?? '').split(',').filter(Boolean)) {
+    const m = /^(\d{1,5})=(\w+)$/.exec(pair.trim());
+    const team = Number(m?.[1]);
+    if (!m || team < 1 || team > 25599)
+      throw new FlagError(`--stations: '${pair}' is not team=station (e.g. 254=blue2)`);
+    if (!(stationNames as readonly string[]).includes(m[2]))
+      throw new FlagError(`--stations: '${m[2]}' is not a station (${stationNames.join(', ')})`);
+    if (roster[team]) throw new FlagError(`--stations: team ${team} is listed twice`);
+    const taken = Object.entries(roster).find(([, s]) => s === m[2]);
+    if (taken) throw new FlagError(`--stations: ${m[2]} has two teams, ${taken[0]} and ${team}`);
+    roster[team] = m[2];
+  }
+  return roster;
+}
+
 /** A FlagError unless `path` is a folder (or, for --record, can become one). */
 function checkFolder(path: string | undefined, flag: string, mayCreate: boolean): void {
   if (path === undefined) return;
@@ -75,6 +93,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
   v.logs ??= defaultLogFolder();
   checkFolder(v.logs as string | undefined, '--logs', false);
   checkFolder(v.record as string | undefined, '--record', true);
+  if (v.stations !== undefined && !v.field) throw new FlagError('--stations needs --field');
   const hub = new Hub({
     historySeconds: (v.history as number) / 1000,
     consoleLines: v['console-lines'] as number,
@@ -104,6 +123,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
         tcpPort: v['fms-tcp-port'] as number,
         udpPort: v['fms-udp-port'] as number,
         eventCode: v['event-code'] as string,
+        teams: parseRoster(v.stations as string | undefined),
       })
     : null;
   if (field) sources.push(field);

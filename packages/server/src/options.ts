@@ -53,6 +53,12 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     help: 'more host names requests may use, comma-separated (loopback always works)',
   },
   { name: 'event-code', kind: 'string', default: 'PRACTICE', help: 'event code the field sends' },
+  {
+    name: 'stations',
+    kind: 'string',
+    arg: 'team=station,...',
+    help: 'with --field: the roster, e.g. 254=blue2,1503=red1 (only these teams get stations)',
+  },
   { name: 'fms-tcp-port', kind: 'port', default: ports.fmsTcp, help: 'FMS TCP port for DSes' },
   {
     name: 'fms-udp-port',

@@ -29,7 +29,10 @@ export interface FmsOptions {
   /** The DS's control port (1121; 1120 for the offseason FMS). */
   dsControlPort?: number;
   eventCode?: string;
-  /** Team -> station ('red1'...'blue3'); teams not listed take the first free station. */
+  /**
+   * Team -> station ('red1'...'blue3'): the roster. With one, only its teams get stations (no one
+   * else can squat an empty one); without, a DS takes the first free station.
+   */
   teams?: Record<number, string>;
   gameData?: string;
   /** Seconds per period. */
@@ -341,12 +344,18 @@ export class FmsSource implements Source {
   }
 
   private assign(teamNumber: number, socket: Socket): StationState | null {
-    const wanted = this.options.teams[teamNumber];
-    const free = [...this.stations.values()].find((s) =>
-      wanted
-        ? s.station === wanted
-        : !s.socket && !Object.values(this.options.teams).includes(s.station),
-    );
+    const stations = [...this.stations.values()];
+    const roster = this.options.teams;
+    const wanted = roster[teamNumber];
+    // A team that is already at a station (a DS reconnecting) keeps it: never two stations.
+    const held = stations.find((s) => s.socket && s.teamNumber === teamNumber);
+    const free =
+      held ??
+      (wanted
+        ? stations.find((s) => s.station === wanted)
+        : Object.keys(roster).length > 0
+          ? undefined // a roster is set and this team is not on it: it waits
+          : stations.find((s) => !s.socket));
     if (!free || (free.socket && free.teamNumber !== teamNumber)) return null;
     free.socket?.destroy();
     Object.assign(free, {

@@ -1,0 +1,75 @@
+// The practice field's roster (--stations 254=blue2): a listed team gets its station, a team not
+// on it waits (no squatting an empty station), and a team's second DS takes over its station,
+// never a second one. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
+// `00 03 19 04 00` (blue 2, good) and `00 03 19 00 02` (waiting).
+import { connect, type Socket } from 'node:net';
+import { encodeDsToFmsFrame, toHex } from '@frc-sim/proto';
+import { FmsSource, Hub } from '@frc-sim/server';
+import { afterEach, describe, expect, it } from 'vitest';
+import { waitFor } from './support.js';
+
+const cleanups: (() => Promise<void> | void)[] = [];
+afterEach(async () => {
+  for (const c of cleanups.splice(0).reverse()) await c();
+});
+
+/** A DS that names its team and keeps what the field answers, as hex. */
+async function join(port: number, team: number) {
+  const socket: Socket = connect(port, '127.0.0.1');
+  socket.on('error', () => {});
+  let heard = '';
+  let closed = false;
+  socket.on('data', (d) => {
+    heard += toHex(new Uint8Array(d));
+  });
+  socket.on('close', () => {
+    closed = true;
+  });
+  await new Promise<void>((r) => socket.once('connect', () => r()));
+  socket.write(encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: team }));
+  cleanups.push(() => {
+    socket.destroy();
+  });
+  return { heard: () => heard, closed: () => closed };
+}
+
+describe('the field roster', () => {
+  it('places listed teams, makes others wait, and gives a team one station only', async () => {
+    expect(toHex(encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: 254 }))).toBe('00031800fe');
+    const hub = new Hub();
+    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC', teams: { 254: 'blue2' } });
+    await fms.start(hub);
+    cleanups.push(() => fms.stop());
+    const port = fms.bound.tcp as number;
+    const first = await join(port, 254);
+    await waitFor('blue 2, good', () => first.heard().startsWith('0003190400'));
+    const stranger = await join(port, 999);
+    await waitFor('waiting', () => stranger.heard().startsWith('0003190002'));
+    expect(fms.state().stations.find((s) => s.teamNumber === 999)).toBeUndefined();
+    // 254's second DS takes blue 2 over; the first connection is closed; 254 holds one station.
+    const second = await join(port, 254);
+    await waitFor('blue 2 again', () => second.heard().startsWith('0003190400'));
+    await waitFor('the first closed', () => first.closed());
+    expect(
+      fms
+        .state()
+        .stations.filter((s) => s.teamNumber === 254)
+        .map((s) => s.station),
+    ).toEqual(['blue2']);
+  });
+
+  it('without a roster a DS takes the first free station, and a reconnecting team keeps its own', async () => {
+    const hub = new Hub();
+    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC' });
+    await fms.start(hub);
+    cleanups.push(() => fms.stop());
+    const port = fms.bound.tcp as number;
+    const a = await join(port, 1);
+    await waitFor('red 1', () => a.heard().startsWith('0003190000'));
+    const b = await join(port, 2);
+    await waitFor('red 2', () => b.heard().startsWith('0003190100'));
+    const a2 = await join(port, 1);
+    await waitFor('red 1 again', () => a2.heard().startsWith('0003190000'));
+    expect(fms.state().stations.filter((s) => s.teamNumber === 1)).toHaveLength(1);
+  });
+});

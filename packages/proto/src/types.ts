@@ -303,8 +303,14 @@ export interface FmsToDs {
   /** The FMS's local time, month 1-12 (WIRE-NOTES). */
   date: DateFields;
   remainingSeconds: number;
-  tags: UnknownTag[];
+  tags: FmsToDsTag[];
 }
+/** 0x20 (the newer FMS handshake): the match's game data in every control packet. */
+export interface FmsGameDataTag extends TagExtras {
+  type: 'gameData';
+  gameData: string;
+}
+export type FmsToDsTag = FmsGameDataTag | UnknownTag;
 
 // ---- DS -> FMS UDP 1160 (frcture 1.3.1) ----
 export interface DsFmsStatus extends ReservedBits {
@@ -420,6 +426,16 @@ export interface DsPingFrame extends TagExtras {
 export interface DsKeepaliveFrame extends TagExtras {
   type: 'dsKeepalive';
 }
+/**
+ * 0x1e, the newer FMS handshake's hello: the UDP port the DS takes control on (the FMS then
+ * sends there, not to 1121), a flags byte, and the team number as length-prefixed ASCII.
+ */
+export interface DsHelloFrame extends TagExtras {
+  type: 'dsHello';
+  udpPort: number;
+  flags: number;
+  teamNumber: number;
+}
 export type DsToFmsFrame =
   | VersionFrame
   | FmsUsageReportFrame
@@ -429,6 +445,7 @@ export type DsToFmsFrame =
   | ChallengeResponseFrame
   | DsPingFrame
   | DsKeepaliveFrame
+  | DsHelloFrame
   | KeepaliveFrame
   | UnknownTag;
 

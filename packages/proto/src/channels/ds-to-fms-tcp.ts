@@ -1,5 +1,5 @@
 // DS -> FMS TCP 1750 frames (frcture 1.3.2, WIRE-NOTES "FMS <-> DS": the team number goes first).
-import type { DsToFmsFrame, ErrorAndEventMessage, LogDataFrame } from '../types.js';
+import type { DsHelloFrame, DsToFmsFrame, ErrorAndEventMessage, LogDataFrame } from '../types.js';
 import type { ByteReader } from '../wire/byte-reader.js';
 import { decodeFrame, encodeFrame } from '../wire/frames.js';
 import { defineTags } from '../wire/tags.js';
@@ -34,10 +34,32 @@ function decodeLogData(r: ByteReader): Omit<LogDataFrame, 'type'> {
   };
 }
 
-/** Ids: frcture 1.3.2 "Tags"; 0x1d is Cheesy Arena's DS keepalive (WIRE-NOTES). */
+/** 0x1e: u16 UDP port, u8 flags, u8 length + the team number in ASCII (canonical: no leading 0). */
+function decodeDsHello(r: ByteReader): Omit<DsHelloFrame, 'type'> {
+  const udpPort = r.u16();
+  const flags = r.u8();
+  const text = r.text8();
+  if (!/^[1-9]\d{0,4}$/.test(text))
+    r.fail(`team number '${text}' is not a number in canonical form`);
+  return { udpPort, flags, teamNumber: Number(text) };
+}
+
+/**
+ * Ids: frcture 1.3.2 "Tags"; 0x1d is Cheesy Arena's DS keepalive (WIRE-NOTES); 0x1e the newer
+ * handshake's hello (e.g. `00 08 1e 04 7e 00 03 32 35 34`: port 1150, flags 0, team 254).
+ */
 export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive' }>>({
   ...versionFrameSpecs,
   21: { type: 'usageReport', ...usageReportPayload },
+  30: {
+    type: 'dsHello',
+    decode: decodeDsHello,
+    encode: (w, t) => {
+      w.u16(t.udpPort, 'udpPort');
+      w.u8(t.flags, 'flags');
+      w.text8(String(t.teamNumber), 'teamNumber');
+    },
+  },
   22: {
     type: 'logData',
     decode: decodeLogData,

@@ -1,5 +1,5 @@
 // FMS -> DS control, UDP 1121 every 500 ms (frcture 1.4.1, WIRE-NOTES "FMS <-> DS").
-import type { FmsToDs, TournamentLevel, UnknownTag } from '../types.js';
+import type { FmsGameDataTag, FmsToDs, FmsToDsTag, TournamentLevel } from '../types.js';
 import { ByteReader } from '../wire/byte-reader.js';
 import { withWriter } from '../wire/byte-writer.js';
 import { decodeUdpTags, defineTags, encodeUdpTags } from '../wire/tags.js';
@@ -27,7 +27,14 @@ export const tournamentLevels: readonly TournamentLevel[] = [
 ];
 
 /** No tags are defined; newer FMSes send 0x20 (game data), kept as unknown (WIRE-NOTES). */
-export const fmsToDsTags = defineTags<UnknownTag>({});
+/** Ids: 0x20 game data (the newer FMS handshake; `... 02 20 52` is game data R). */
+export const fmsToDsTags = defineTags<FmsGameDataTag>({
+  32: {
+    type: 'gameData',
+    decode: (r) => ({ gameData: r.textRest() }),
+    encode: (w, t) => w.text(t.gameData, 'gameData'),
+  },
+});
 
 export function decodeFmsToDs(bytes: Uint8Array): FmsToDs {
   const r = new ByteReader(bytes, channel);
@@ -42,7 +49,7 @@ export function decodeFmsToDs(bytes: Uint8Array): FmsToDs {
     playNumber: r.u8(),
     date: decodeDate(r),
     remainingSeconds: r.u16(),
-    tags: decodeUdpTags(r, fmsToDsTags) as UnknownTag[],
+    tags: decodeUdpTags(r, fmsToDsTags) as FmsToDsTag[],
   };
 }
 

@@ -34,13 +34,16 @@ describe('fms-to-ds', () => {
     expect(encodeFmsToDs(decodeFmsToDs(b))).toEqual(b);
   });
 
-  it('decodes A-stop 0x40 in auto (0x42) and keeps a newer FMS tag 0x20 as unknown', () => {
+  it('decodes A-stop 0x40 in auto (0x42), game data 0x20, and keeps a tag it does not know', () => {
     const b = bytes(
-      '00 01 00 42 00 00 02 00 01 01 00 00 00 00 00 00 00 01 00 7e 00 0f 03 20 41 42',
+      '00 01 00 42 00 00 02 00 01 01 00 00 00 00 00 00 00 01 00 7e 00 0f 03 20 41 42 02 21 07',
     );
     const p = decodeFmsToDs(b);
     expect(p.control).toEqual({ estop: false, astop: true, enabled: false, mode: 'autonomous' });
-    expect(p.tags).toEqual([{ type: 'unknown', id: 0x20, data: '4142' }]);
+    expect(p.tags).toEqual([
+      { type: 'gameData', gameData: 'AB' },
+      { type: 'unknown', id: 0x21, data: '07' },
+    ]);
     expect(encodeFmsToDs(p)).toEqual(b);
   });
 });
@@ -121,5 +124,26 @@ describe('FMS TCP 1750', () => {
       ],
     });
     expect(encodeDsToFmsFrame(decodeDsToFmsFrame(e))).toEqual(e);
+  });
+
+  it("decodes the newer handshake's DS hello (0x1e): UDP port 1150, flags 0, team 254 in ASCII", () => {
+    const b = bytes('00 08 1e 04 7e 00 03 32 35 34');
+    expect(decodeDsToFmsFrame(b)).toEqual({
+      type: 'dsHello',
+      udpPort: 1150,
+      flags: 0,
+      teamNumber: 254,
+    });
+    expect(encodeDsToFmsFrame(decodeDsToFmsFrame(b))).toEqual(b);
+    // A team number not in canonical ASCII cannot be re-encoded exactly: a DecodeError.
+    expect(() => decodeDsToFmsFrame(bytes('00 08 1e 04 7e 00 03 30 35 34'))).toThrow(/canonical/);
+  });
+});
+
+describe('fms-to-ds tags', () => {
+  it('decodes game data (0x20) in a control packet: 02 20 52 is R', () => {
+    const b = bytes('01 02 00 06 00 04 02 00 2a 01 00 01 e2 40 05 1e 0e 0f 03 7e 00 0c 02 20 52');
+    expect(decodeFmsToDs(b).tags).toEqual([{ type: 'gameData', gameData: 'R' }]);
+    expect(encodeFmsToDs(decodeFmsToDs(b))).toEqual(b);
   });
 });

@@ -305,7 +305,13 @@ const fmsToDs = fc.record({
   playNumber: u8,
   date,
   remainingSeconds: u16,
-  tags: fc.array(unknownTag([0x20, 0x01]), { maxLength: 3 }),
+  tags: fc.array(
+    fc.oneof(
+      fc.record({ type: fc.constant('gameData' as const), gameData: text(20) }),
+      unknownTag([0x21, 0x01]),
+    ),
+    { maxLength: 3 },
+  ),
 });
 
 const dsToFms = fc.record({
@@ -389,8 +395,14 @@ const dsToFmsTcp = fc.oneof(
   fc.record({ type: fc.constant('challengeResponse' as const), response: text() }),
   fc.constant({ type: 'dsPing' as const }),
   fc.constant({ type: 'dsKeepalive' as const }),
+  fc.record({
+    type: fc.constant('dsHello' as const),
+    udpPort: u16,
+    flags: u8,
+    teamNumber: fc.integer({ min: 1, max: 25599 }),
+  }),
   keepalive,
-  unknownTag([0x1e, 0x10]),
+  unknownTag([0x30, 0x10]),
 );
 
 const fmsToDsTcp = fc.oneof(

@@ -12,6 +12,7 @@ import {
   encodeFmsToDsFrame,
   type FmsToDs,
   FrameSplitter,
+  toHex,
 } from '@frc-sim/proto';
 import { describe, expect, it } from 'vitest';
 import { robotAndDs, waitFor } from './support.js';
@@ -115,6 +116,12 @@ describe('DS <-> FMS', () => {
         'teleop with game data',
         () => robot.state.mode === 'teleop' && robot.state.gameData === 'RBR',
       );
+      // The newer handshake's game data rides in every control packet (tag 0x20).
+      const tagged = { ...control(++seq, { enabled: true, mode: 'teleop' }, 130) };
+      tagged.tags = [{ type: 'gameData', gameData: 'LLR' }];
+      expect(toHex(encodeFmsToDs(tagged)).endsWith('04204c4c52')).toBe(true);
+      fmsUdp.send(encodeFmsToDs(tagged), fms.controlPort, '127.0.0.1');
+      await waitFor('game data from the control tag', () => robot.state.gameData === 'LLR');
       // A-stop disables; e-stop latches.
       sendControl({ enabled: true, mode: 'autonomous', astop: true }, 10);
       await waitFor('A-stop disables', () => !robot.state.enabled);

@@ -200,6 +200,10 @@ export class FmsLink {
       // Another match (or play): the game data of the last one is not this one's.
       if (this.ds.state.gameData !== '') this.ds.setGameData('');
     }
+    // The newer handshake repeats the match's game data in every control packet (tag 0x20).
+    const gameData = packet.tags.find((t) => t.type === 'gameData');
+    if (gameData?.type === 'gameData' && gameData.gameData !== this.ds.state.gameData)
+      this.ds.setGameData(gameData.gameData);
   }
 
   private sendStatus(): void {

@@ -2,11 +2,11 @@
 // while the robot prints, more connections than it allows, and a flood of bad datagrams. It
 // stays within its limits: non-readers are disconnected, extra connections refused, memory flat,
 // a real DS keeps its link, and the flood is a few stderr lines with counts, not one per datagram.
-import { spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { connect, type Socket } from 'node:net';
 import { afterEach, describe, expect, it } from 'vitest';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { spawnKept } from '../packages/proto/src/test-support/processes.js';
 import { robotAndDs, sleep, waitFor } from './support.js';
 
 const cleanups: (() => Promise<void> | void)[] = [];
@@ -50,33 +50,16 @@ describe('frc-sim under attack', () => {
   }, 30_000);
 
   it('a flood of bad datagrams is a few stderr lines with counts, and frc-sim stays up', async () => {
-    const child = spawn(
-      process.execPath,
-      [
-        `${repoRoot}/packages/rio-sim/bin/frc-sim.js`,
-        '--udp-port',
-        '0',
-        '--fms-udp-port',
-        '0',
-        '--tcp-port',
-        '0',
-        '--reply-port',
-        '9',
-      ],
-      { stdio: ['ignore', 'pipe', 'pipe'] },
-    );
+    const sim = spawnKept(process.execPath, [
+      `${repoRoot}/packages/rio-sim/bin/frc-sim.js`,
+      ...['--udp-port', '0', '--fms-udp-port', '0', '--tcp-port', '0', '--reply-port', '9'],
+    ]);
     cleanups.push(() => {
-      child.kill('SIGKILL');
+      sim.child.kill('SIGKILL');
     });
-    let out = '';
-    let err = '';
-    child.stdout.on('data', (d) => {
-      out += d;
-    });
-    child.stderr.on('data', (d) => {
-      err += d;
-    });
-    const port = Number(await waitFor('its UDP port', () => /UDP (\d+)/.exec(out)?.[1], 10_000));
+    const out = () => sim.out();
+    const err = () => sim.err();
+    const port = Number(await waitFor('its UDP port', () => /UDP (\d+)/.exec(out())?.[1], 10_000));
     const udp = createSocket('udp4');
     cleanups.push(() => {
       udp.close();
@@ -89,12 +72,12 @@ describe('frc-sim under attack', () => {
       await sleep(10);
     }
     await sleep(1200);
-    const lines = err.trim().split('\n').filter(Boolean);
+    const lines = err().trim().split('\n').filter(Boolean);
     console.log(`frc-sim: ${sent} bad datagrams -> ${lines.length} stderr lines`);
     expect(sent).toBeGreaterThan(5000);
     expect(lines.length).toBeGreaterThanOrEqual(1);
     expect(lines.length).toBeLessThanOrEqual(6);
-    expect(err).toMatch(/and \d+ more like it since the last line/);
-    expect(child.exitCode).toBeNull();
+    expect(err()).toMatch(/and \d+ more like it since the last line/);
+    expect(sim.child.exitCode).toBeNull();
   }, 30_000);
 });

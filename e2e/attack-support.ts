@@ -1,9 +1,10 @@
 // The attacks of e2e/attack-tcp.test.ts as functions, so bench/attack.ts measures the same thing:
 // a real frc-dashboard process, /api/health polled while an attack runs, and the floods.
-import { type ChildProcess, spawn } from 'node:child_process';
+import type { ChildProcess } from 'node:child_process';
 import { connect, type Socket } from 'node:net';
 import { join } from 'node:path';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { spawnKept } from '../packages/proto/src/test-support/processes.js';
 import { sleep, waitFor } from './support.js';
 
 export interface ServerProcess {
@@ -33,27 +34,22 @@ export async function startServerProcess(
     ...['--dashboard-tcp-port', '0', '--ds-status-port', '1'],
     ...flags,
   ]);
-  const child = spawn(command, args, {
-    stdio: ['ignore', 'pipe', 'pipe'],
+  const p = spawnKept(command, args, {
     env: { ...process.env, NODE_OPTIONS: `--max-old-space-size=${heapMiB}` },
-  });
-  let out = '';
-  let err = '';
-  child.stdout?.on('data', (d) => {
-    out += d;
-  });
-  child.stderr?.on('data', (d) => {
-    err += d;
   });
   const http = await waitFor(
     'the HTTP line',
-    () => /http:\/\/127\.0\.0\.1:\d+/.exec(out)?.[0],
+    () => /http:\/\/127\.0\.0\.1:\d+/.exec(p.out())?.[0],
     15_000,
   );
   const dsTcpPort = Number(
-    await waitFor('the DS port line', () => /TCP (\d+) \(DS dashboard TCP\)/.exec(out)?.[1], 5000),
+    await waitFor(
+      'the DS port line',
+      () => /TCP (\d+) \(DS dashboard TCP\)/.exec(p.out())?.[1],
+      5000,
+    ),
   );
-  return { child, http, dsTcpPort, stdout: () => out, stderr: () => err };
+  return { child: p.child, http, dsTcpPort, stdout: p.out, stderr: p.err };
 }
 
 export interface ServerMetrics {

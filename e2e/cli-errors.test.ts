@@ -1,7 +1,7 @@
 // Every CLI refuses bad input cleanly: one table per CLI of bad invocations, each run as a user
 // runs it (the built bin in a child process), each ending with its exit code and exactly one
 // stderr line saying what is wrong, never a stack trace or a raw JavaScript message.
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { mkdtempSync, rmSync, truncateSync, writeFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:net';
@@ -9,6 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { spawnKept } from '../packages/proto/src/test-support/processes.js';
 
 const bins = {
   'frc-proto': 'packages/proto/bin/frc-proto.js',
@@ -271,24 +272,13 @@ const table: Record<Bin, Case[]> = {
 
 /** Runs a bin until it exits (bounded: 15 s), with the given extra environment. */
 function run(bin: Bin, args: string[], env: Record<string, string> = {}) {
-  return new Promise<{ code: number | null; err: string; out: string }>((resolve) => {
-    const child = spawn(process.execPath, [join(repoRoot, bins[bin]), ...args], {
-      env: { ...process.env, ...env, FRC_DEBUG: '' },
-      stdio: ['ignore', 'pipe', 'pipe'],
-    });
-    let err = '';
-    let out = '';
-    child.stderr.on('data', (d) => {
-      err += d;
-    });
-    child.stdout.on('data', (d) => {
-      out += d;
-    });
-    const timer = setTimeout(() => child.kill('SIGKILL'), 15_000);
-    child.once('exit', (code) => {
-      clearTimeout(timer);
-      resolve({ code, err, out });
-    });
+  const p = spawnKept(process.execPath, [join(repoRoot, bins[bin]), ...args], {
+    env: { ...process.env, ...env, FRC_DEBUG: '' },
+  });
+  const timer = setTimeout(() => p.child.kill('SIGKILL'), 15_000);
+  return p.exited.then((code) => {
+    clearTimeout(timer);
+    return { code, err: p.err(), out: p.out() };
   });
 }
 
@@ -325,33 +315,23 @@ describe('the same flag in either form', () => {
 
 describe('frc-dashboard --robot beside the NI DS', () => {
   it('says the NI DS may own UDP 1150 (its reply port) and keeps serving', async () => {
-    const child = spawn(
-      process.execPath,
-      [
-        join(repoRoot, bins['frc-dashboard']),
-        ...(quietPorts['frc-dashboard'] ?? []),
-        ...['--port', '0', '--robot', '127.0.0.1', '--robot-reply-port', String(udpPort)],
-      ],
-      { stdio: ['ignore', 'pipe', 'pipe'] },
-    );
-    let err = '';
-    let out = '';
-    child.stderr.on('data', (d) => {
-      err += d;
-    });
-    child.stdout.on('data', (d) => {
-      out += d;
-    });
+    const server = spawnKept(process.execPath, [
+      join(repoRoot, bins['frc-dashboard']),
+      ...(quietPorts['frc-dashboard'] ?? []),
+      ...['--port', '0', '--robot', '127.0.0.1', '--robot-reply-port', String(udpPort)],
+    ]);
+    const err = () => server.err();
+    const out = () => server.out();
     try {
-      for (let i = 0; i < 300 && !(err.includes('\n') && out.includes('http://')); i++)
+      for (let i = 0; i < 300 && !(err().includes('\n') && out().includes('http://')); i++)
         await new Promise((r) => setTimeout(r, 20));
-      expect(err.trim()).toBe(
+      expect(err().trim()).toBe(
         `frc-dashboard: robot: port-in-use: UDP port ${udpPort} for the robot's replies is in use (the NI Driver Station may hold it); pick another with --robot-reply-port`,
       );
-      const url = /http:\/\/127\.0\.0\.1:\d+/.exec(out)?.[0];
+      const url = /http:\/\/127\.0\.0\.1:\d+/.exec(out())?.[0];
       expect((await fetch(`${url}/api/health`)).status).toBe(200);
     } finally {
-      child.kill('SIGKILL');
+      server.child.kill('SIGKILL');
     }
   });
 });

@@ -1,24 +1,14 @@
-// The field story: the server's FMS source runs a practice match for two DSes (ds-sim, each with
-// its own rio-sim); match control only with a control token (and then only with it and JSON).
-import { createSocket } from 'node:dgram';
 import { FmsLink } from '@frc-sim/ds-sim';
 import { buildApp, type FieldEvent, FmsSource, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith } from '../packages/proto/src/test-support/external.js';
+import { freeUdpPort } from '../packages/proto/src/test-support/processes.js';
 import { robotAndDs, waitFor } from './support.js';
 
 const cleanups: (() => Promise<void> | void)[] = [];
 afterEach(async () => {
   for (const c of cleanups.splice(0).reverse()) await c();
 });
-
-async function freeUdpPort(): Promise<number> {
-  const s = createSocket('udp4');
-  await new Promise<void>((r) => s.bind(0, '127.0.0.1', () => r()));
-  const port = s.address().port;
-  await new Promise<void>((r) => s.close(() => r()));
-  return port;
-}
 
 const TOKEN = 'field-test-token';
 

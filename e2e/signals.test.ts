@@ -3,21 +3,13 @@
 // robot disabled by silence counts a comms fault; one disabled by the DS's last packet does not.
 // SIGBREAK (Ctrl+Break) exists only on Windows: onStop's table is tested with an emitter.
 import { spawn } from 'node:child_process';
-import { createSocket } from 'node:dgram';
 import { EventEmitter } from 'node:events';
 import { startRobot } from '@frc-sim/rio-sim';
 import { describe, expect, it } from 'vitest';
 import { onStop, stopSignals } from '../packages/proto/src/node/cli-runner.js';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { freeUdpPort } from '../packages/proto/src/test-support/processes.js';
 import { sleep, waitFor } from './support.js';
-
-async function freeUdpPort(): Promise<number> {
-  const s = createSocket('udp4');
-  await new Promise<void>((r) => s.bind(0, '127.0.0.1', () => r()));
-  const port = s.address().port;
-  await new Promise<void>((r) => s.close(() => r()));
-  return port;
-}
 
 describe('stopping frc-ds', () => {
   it.each(['SIGINT', 'SIGTERM', 'SIGHUP'] as const)(

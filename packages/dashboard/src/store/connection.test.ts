@@ -2,26 +2,17 @@
 // value the robot sent as NaN arrives as null (missing) and is valid, shown as missing.
 import { serverMessageSchema } from '@frc-sim/server/wire';
 import { describe, expect, it } from 'vitest';
+import { sampleEvent } from '../../../server/src/test-support/events.js';
 import { goodEvents, rejected } from './connection.js';
-import { Store } from './store.js';
 
+/** Sample n as it arrives on the wire: numbered and stamped. */
 const sample = (n: number, battery: number | null) => ({
+  ...sampleEvent({ source: 'ds-ports', sequence: n, battery, tripMs: null }),
   n,
   t: 1_700_000_000_000 + n * 20,
-  kind: 'sample',
-  source: 'ds-ports',
-  sequence: n,
-  comms: true,
-  robotCode: true,
-  enabled: false,
-  mode: 'teleop',
-  estop: false,
-  brownout: false,
-  codeInitializing: false,
-  battery,
-  tripMs: null,
-  lostPercent: 0,
 });
+
+import { Store } from './store.js';
 
 describe('connection', () => {
   it('a NaN that JSON made null is a valid, missing value', () => {

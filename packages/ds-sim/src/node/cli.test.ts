@@ -4,16 +4,9 @@ import { createSocket } from 'node:dgram';
 import { join } from 'node:path';
 import { startRobot } from '@frc-sim/rio-sim';
 import { describe, expect, it } from 'vitest';
+import { freeUdpPort } from '../../../proto/src/test-support/processes.js';
 
 const bin = join(import.meta.dirname, '../../dist/node/cli.js');
-
-async function freeUdpPort(): Promise<number> {
-  const s = createSocket('udp4');
-  await new Promise<void>((r) => s.bind(0, '127.0.0.1', () => r()));
-  const port = s.address().port;
-  await new Promise<void>((r) => s.close(() => r()));
-  return port;
-}
 
 describe('frc-ds', () => {
   it('drives a robot: enables on --enable once code runs, prints its stdout and a status line, stops at --duration', async () => {

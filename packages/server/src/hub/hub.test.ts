@@ -1,38 +1,24 @@
 // The hub: numbered events, bounded rings, snapshots a new client can start from.
 import { describe, expect, it } from 'vitest';
+import { sampleEvent } from '../test-support/events.js';
 import type { EventBody } from '../wire/schema.js';
 import { snapshotSchema } from '../wire/schema.js';
 import { Hub } from './hub.js';
 import { NumberRing, ObjectRing } from './ring.js';
-
-const sample = (battery: number): EventBody => ({
-  kind: 'sample',
-  source: 't',
-  sequence: 1,
-  comms: true,
-  robotCode: true,
-  enabled: false,
-  mode: 'teleop',
-  estop: false,
-  brownout: false,
-  codeInitializing: false,
-  battery,
-  tripMs: 1,
-  lostPercent: 0,
-});
 
 describe('hub', () => {
   it('numbers events in order and hands them to subscribers', () => {
     const hub = new Hub();
     const seen: number[] = [];
     hub.subscribe((e) => seen.push(e.n));
-    for (let i = 0; i < 5; i++) hub.publish(sample(12));
+    for (let i = 0; i < 5; i++) hub.publish(sampleEvent({ battery: 12 }));
     expect(seen).toEqual([1, 2, 3, 4, 5]);
   });
 
   it('keeps a fixed history: the oldest samples fall out, memory does not grow', () => {
     const hub = new Hub({ historySeconds: 1, snapshotSeconds: 10, consoleLines: 3 });
-    for (let i = 0; i < 120; i++) hub.publish(sample(10 + i / 100), 1000 + i * 20);
+    for (let i = 0; i < 120; i++)
+      hub.publish(sampleEvent({ battery: 10 + i / 100 }), 1000 + i * 20);
     expect(hub.historyLength).toBe(50);
     for (let i = 0; i < 5; i++)
       hub.publish({

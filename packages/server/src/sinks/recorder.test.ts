@@ -8,28 +8,13 @@ import { join } from 'node:path';
 import { readDslog } from '@frc-sim/proto';
 import { afterEach, describe, expect, it } from 'vitest';
 import { Hub } from '../hub/hub.js';
-import type { EventBody, HubEvent } from '../wire/schema.js';
+import { sampleEvent } from '../test-support/events.js';
+import type { HubEvent } from '../wire/schema.js';
 import { Recorder, type RecorderFs } from './recorder.js';
 
 const dirs: string[] = [];
 afterEach(() => {
   for (const d of dirs.splice(0)) rmSync(d, { recursive: true, force: true });
-});
-
-const sample = (): EventBody => ({
-  kind: 'sample',
-  source: 'test',
-  sequence: 1,
-  comms: true,
-  robotCode: true,
-  enabled: false,
-  mode: 'teleop',
-  estop: false,
-  brownout: false,
-  codeInitializing: false,
-  battery: 12.5,
-  tripMs: 2,
-  lostPercent: 0,
 });
 
 describe('recorder on a locked file', () => {
@@ -58,11 +43,11 @@ describe('recorder on a locked file', () => {
       const recorder = new Recorder(dir, { fs: lockable });
       recorder.start(hub);
       const t0 = Date.now();
-      hub.publish(sample(), t0);
+      hub.publish(sampleEvent({ tripMs: 2 }), t0);
       await new Promise((r) => setTimeout(r, 300));
       locked = true; // another program takes the file
       await new Promise((r) => setTimeout(r, 200));
-      hub.publish(sample()); // live data goes on
+      hub.publish(sampleEvent()); // live data goes on
       expect(alarms).toHaveLength(1);
       expect(recorder.failure).toMatch(new RegExp(`^recording stopped: ${code} \\(`));
       expect(hub.metrics.source('recorder').failures['disk-error']).toBe(1);

@@ -83,6 +83,33 @@ export {
   writeDslog,
   writeDslogEntry,
 } from './logs/dslog-writer.js';
+export {
+  readWpilog,
+  type Wpilog,
+  WpilogBuilder,
+  WpilogTopic,
+  WpilogWriter,
+  wpilogTopics,
+} from './logs/wpilog.js';
+export {
+  encodeWpilogControl,
+  encodeWpilogHeader,
+  encodeWpilogRecord,
+  nextWpilogRecord,
+  parseWpilogControl,
+  readWpilogHeader,
+  WPILOG_MAX_RECORD_BYTES,
+  type WpilogControl,
+  type WpilogHeader,
+  type WpilogRecord,
+  WpilogRecordStream,
+} from './logs/wpilog-records.js';
+export {
+  decodeWpilogValue,
+  encodeWpilogValue,
+  type WpilogValue,
+  wpilogValueTypes,
+} from './logs/wpilog-values.js';
 export { checkLogHeader, type LogHeader, logHeadCheck } from './logs/log-header.js';
 export { type PortName, ports } from './ports.js';
 export { teamToRobotAddress } from './team-address.js';

@@ -4,11 +4,19 @@ import { basename, extname, join } from 'node:path';
 import { readDsevents } from '../logs/dsevents.js';
 import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
 import { logHeadCheck } from '../logs/log-header.js';
+import {
+  checkWpilogHead,
+  parseWpilogControl,
+  WPILOG_HEAD_BYTES,
+  WpilogRecordStream,
+} from '../logs/wpilog-records.js';
+import { decodeWpilogValue, type WpilogValue } from '../logs/wpilog-values.js';
+import { toHex } from '../wire/hex.js';
 import { CliError } from './cli-runner.js';
 import { readRegularFile } from './files.js';
 import type { FlagValues } from './flags.js';
 
-export const logCommands = ['dslog', 'dsevents', 'logs'] as const;
+export const logCommands = ['dslog', 'dsevents', 'logs', 'wpilog'] as const;
 
 type Out = (line: string) => void;
 const statusFlags = Object.keys(dslogStatusBits) as (keyof typeof dslogStatusBits)[];
@@ -126,7 +134,90 @@ export async function runLogCommand(
     printProblems(log.problems);
     return log.problems.length > 0 ? 1 : 0;
   }
+  if (command === 'wpilog') return printWpilog(path, flags, out);
   return listLogs(path, flags.json === true, out);
+}
+
+/** A .wpilog value as JSON: int64 a number when exact (else a string), bytes as hex. */
+function jsonValue(v: WpilogValue): unknown {
+  if (typeof v === 'bigint') return Number.isSafeInteger(Number(v)) ? Number(v) : v.toString();
+  if (v instanceof Uint8Array) return toHex(v);
+  if (Array.isArray(v)) return (v as WpilogValue[]).map(jsonValue);
+  return typeof v === 'number' && !Number.isFinite(v) ? String(v) : v;
+}
+
+/** A CSV cell: quoted when it holds a comma, quote or line break. */
+function csvText(v: unknown): string {
+  const s = typeof v === 'string' ? v : JSON.stringify(v);
+  return /[",\n\r]/.test(s) ? `"${s.replaceAll('"', '""')}"` : s;
+}
+
+/**
+ * `frc-proto wpilog <file> [--csv] [--topic PREFIX]`: every data record in file order, with
+ * its entry's name and type. Records stream through (nothing is kept but the entry names).
+ */
+function printWpilog(path: string, flags: FlagValues, out: Out): number {
+  const ext = extname(path).toLowerCase();
+  if (ext === '.dslog' || ext === '.dsevents')
+    throw new CliError(
+      `${basename(path)} is a ${ext} file: read it with frc-proto ${ext.slice(1)}`,
+    );
+  const bytes = readRegularFile(path, basename(path), undefined, {
+    bytes: WPILOG_HEAD_BYTES,
+    check: checkWpilogHead,
+  });
+  const prefix = (flags.topic as string | undefined) ?? '';
+  const stream = new WpilogRecordStream(Number.POSITIVE_INFINITY);
+  const entries = new Map<number, { name: string; type: string }>();
+  const problems: { offset: number; reason: string }[] = [];
+  const records = stream.push(bytes);
+  const header = stream.header;
+  if (flags.csv) out('time,topic,type,value');
+  else
+    out(
+      JSON.stringify({
+        version: `${(header?.version ?? 0) >> 8}.${(header?.version ?? 0) & 0xff}`,
+        extraHeader: header?.extraHeader ?? '',
+      }),
+    );
+  for (const r of records) {
+    if (r.entry === 0) {
+      const c = parseWpilogControl(r.payload);
+      if (typeof c === 'string') problems.push({ offset: r.offset, reason: c });
+      else if (c.control === 'start') entries.set(c.entry, { name: c.name, type: c.type });
+      else if (c.control === 'finish') entries.delete(c.entry);
+      continue;
+    }
+    const entry = entries.get(r.entry);
+    if (!entry) {
+      problems.push({
+        offset: r.offset,
+        reason: `a record for entry ${r.entry}, which is not started`,
+      });
+      continue;
+    }
+    if (!entry.name.startsWith(prefix)) continue;
+    const value = decodeWpilogValue(entry.type, r.payload);
+    if (value === null) {
+      problems.push({
+        offset: r.offset,
+        reason: `${r.payload.length} bytes cannot be a ${entry.type} (${entry.name})`,
+      });
+      continue;
+    }
+    const time = r.timestampUs / 1e6;
+    if (flags.csv)
+      out([time, csvText(entry.name), entry.type, csvText(jsonValue(value))].join(','));
+    else
+      out(JSON.stringify({ time, topic: entry.name, type: entry.type, value: jsonValue(value) }));
+  }
+  const damage = stream.end();
+  if (damage)
+    problems.push({ offset: damage.offset, reason: `${damage.reason}; the rest is not read` });
+  printProblems(problems.slice(0, 100));
+  if (problems.length > 100)
+    process.stderr.write(`frc-proto: and ${problems.length - 100} more problems\n`);
+  return problems.length > 0 ? 1 : 0;
 }
 
 /** One line per .dslog in a folder: start, duration, match (from its .dsevents), robot. */

@@ -1,4 +1,4 @@
-// frc-proto: decode and encode any channel, read .dslog/.dsevents files (DESIGN "CLI frc-proto").
+// frc-proto: decode and encode any channel, read .dslog/.dsevents/.wpilog files (DESIGN "CLI frc-proto").
 // The one place in this package that may import node:* modules.
 import { createInterface } from 'node:readline';
 import { type ChannelCodec, channelNames, channels, isChannelName } from '../channels/index.js';
@@ -21,6 +21,9 @@ Usage:
                                       '-' reads the JSON from stdin
   frc-proto dslog <file> [--csv]      print a .dslog as JSON lines (or a CSV table)
   frc-proto dsevents <file>           print a .dsevents as JSON lines, one per message
+  frc-proto wpilog <file> [--csv] [--topic PREFIX]
+                                      print a .wpilog (WPILib DataLog, the FIRST DS's logs) as
+                                      JSON lines, one per value (or a CSV table)
   frc-proto logs [folder] [--json]    list the logs in a folder: start, duration, match, robot
                                       (on Windows, the NI DS's Log Files folder by default)
   frc-proto demo                      a short tour: packets encoded and decoded
@@ -139,6 +142,13 @@ const commandFlags: Record<string, { flags: FlagSpec[]; positionals: number }> =
   encode: { flags: [], positionals: 2 },
   dslog: { flags: [{ name: 'csv', kind: 'boolean', help: 'a CSV table' }], positionals: 1 },
   dsevents: { flags: [], positionals: 1 },
+  wpilog: {
+    flags: [
+      { name: 'csv', kind: 'boolean', help: 'a CSV table' },
+      { name: 'topic', kind: 'string', arg: 'prefix', help: 'only topics whose names start so' },
+    ],
+    positionals: 1,
+  },
   logs: { flags: [{ name: 'json', kind: 'boolean', help: 'JSON lines' }], positionals: 1 },
   demo: { flags: [], positionals: 0 },
 };

@@ -1,0 +1,285 @@
+// .wpilog reader (columnar, one topic per started entry) and writer (WPILib DataLog 1.0, allwpilib
+// wpiutil/doc/datalog.adoc). A damaged file is read up to the damage, which is a `problems` entry;
+// only a file that is not a .wpilog at all is a DecodeError. Memory: timestamps and fixed-size
+// values in typed arrays, everything else as its bytes in one pool per topic (decoded on
+// `valueAt`), so a topic costs at most ~3x its records' bytes.
+import type { LogProblem } from './dslog.js';
+import {
+  encodeWpilogControl,
+  encodeWpilogHeader,
+  encodeWpilogRecord,
+  parseWpilogControl,
+  WPILOG_MAX_RECORD_BYTES,
+  type WpilogHeader,
+  type WpilogRecord,
+  WpilogRecordStream,
+} from './wpilog-records.js';
+import { decodeWpilogValue, encodeWpilogValue, type WpilogValue } from './wpilog-values.js';
+
+/** Problems kept in full; past this they are only counted. */
+const MAX_PROBLEMS = 100;
+
+type Fixed = Uint8Array | Float32Array | Float64Array | BigInt64Array;
+/** The scalar types kept in a typed array: its constructor and the payload size. */
+const fixedColumns: Record<string, { make: (n: number) => Fixed; size: number }> = {
+  boolean: { make: (n) => new Uint8Array(n), size: 1 },
+  float: { make: (n) => new Float32Array(n), size: 4 },
+  double: { make: (n) => new Float64Array(n), size: 8 },
+  int64: { make: (n) => new BigInt64Array(n), size: 8 },
+};
+
+function grow<T extends Fixed | Float64Array>(a: T, n: number): T {
+  if (n <= a.length) return a;
+  const next = new (a.constructor as new (n: number) => T)(Math.max(n, a.length * 2, 16));
+  next.set(a as never);
+  return next;
+}
+
+/** One entry from its Start record to its Finish (an id reused after Finish is a new topic). */
+export class WpilogTopic {
+  count = 0;
+  timestamps = new Float64Array(0);
+  finishUs: number | null = null;
+  private fixed: Fixed | null;
+  private pool = new Uint8Array(0);
+  private poolBytes = 0;
+  /** Pool offsets: value i is pool[ends[i-1] .. ends[i]). */
+  private ends = new Float64Array(0);
+
+  constructor(
+    readonly entry: number,
+    readonly name: string,
+    readonly type: string,
+    public metadata: string,
+    readonly startUs: number,
+  ) {
+    const kind = fixedColumns[type];
+    this.fixed = kind ? kind.make(0) : null;
+  }
+
+  /** Adds a value's payload; false when it cannot be of this type (the caller says so). */
+  add(timestampUs: number, payload: Uint8Array): boolean {
+    const i = this.count;
+    if (this.fixed) {
+      const kind = fixedColumns[this.type];
+      if (payload.length !== kind.size) return false;
+      this.fixed = grow(this.fixed, i + 1);
+      const v = decodeWpilogValue(this.type, payload) as number | bigint | boolean;
+      (this.fixed as { [k: number]: number | bigint })[i] = typeof v === 'boolean' ? Number(v) : v;
+    } else {
+      // Arrays of fixed elements and string[] are checked now, so valueAt never fails.
+      if (this.type.endsWith('[]') && decodeWpilogValue(this.type, payload) === null) return false;
+      this.pool = grow(this.pool, this.poolBytes + payload.length);
+      this.pool.set(payload, this.poolBytes);
+      this.poolBytes += payload.length;
+      this.ends = grow(this.ends, i + 1);
+      this.ends[i] = this.poolBytes;
+    }
+    this.timestamps = grow(this.timestamps, i + 1);
+    this.timestamps[i] = timestampUs;
+    this.count++;
+    return true;
+  }
+
+  /** Value i: boolean, bigint (int64), number, string, bytes, or an array of them. */
+  valueAt(i: number): WpilogValue {
+    if (i < 0 || i >= this.count) throw new RangeError(`${this.name}: no value ${i}`);
+    if (this.fixed) {
+      const v = this.fixed[i];
+      return this.type === 'boolean' ? v !== 0 : v;
+    }
+    return decodeWpilogValue(this.type, this.payloadAt(i)) as WpilogValue;
+  }
+
+  /** The bytes of value i as written. */
+  payloadAt(i: number): Uint8Array {
+    if (this.fixed) return encodeWpilogValue(this.type, this.valueAt(i));
+    return this.pool.subarray(i === 0 ? 0 : this.ends[i - 1], this.ends[i]);
+  }
+
+  /** Numeric types as numbers (booleans 0/1, int64 rounded past 2^53); null for others. */
+  numbers(): Float64Array | null {
+    if (!this.fixed) return null;
+    const out = new Float64Array(this.count);
+    for (let i = 0; i < this.count; i++) out[i] = Number(this.fixed[i]);
+    return out;
+  }
+
+  /** Trims the columns to their length (called once the file is read). */
+  seal(): void {
+    this.timestamps = this.timestamps.subarray(0, this.count);
+    if (this.fixed) this.fixed = this.fixed.subarray(0, this.count);
+    else {
+      this.ends = this.ends.subarray(0, this.count);
+      this.pool = this.pool.subarray(0, this.poolBytes);
+    }
+  }
+}
+
+export interface Wpilog {
+  header: WpilogHeader;
+  /** Every started entry, in the order of their Start records. */
+  topics: WpilogTopic[];
+  /** Records read (control records included). */
+  records: number;
+  /** Earliest and latest record time, µs (0 when there is none). */
+  firstUs: number;
+  lastUs: number;
+  problems: LogProblem[];
+  /** All problems, including those past the first 100. */
+  problemCount: number;
+}
+
+/** Builds a Wpilog from chunks (or one whole file). */
+export class WpilogBuilder {
+  private readonly stream: WpilogRecordStream;
+  private readonly open = new Map<number, WpilogTopic>();
+  private readonly topics: WpilogTopic[] = [];
+  private readonly problems: LogProblem[] = [];
+  private problemCount = 0;
+  private records = 0;
+  private firstUs = Number.POSITIVE_INFINITY;
+  private lastUs = 0;
+
+  constructor(maxRecordBytes = WPILOG_MAX_RECORD_BYTES) {
+    this.stream = new WpilogRecordStream(maxRecordBytes);
+  }
+
+  /** Chunks are not copied until their records are read: do not reuse their memory. */
+  push(chunk: Uint8Array): void {
+    for (const r of this.stream.push(chunk)) this.take(r);
+  }
+
+  end(): Wpilog {
+    const damage = this.stream.end();
+    if (damage) this.problem(damage.offset, `${damage.reason}; the rest is not read`);
+    for (const t of this.topics) t.seal();
+    return {
+      header: this.stream.header as WpilogHeader,
+      topics: this.topics,
+      records: this.records,
+      firstUs: this.records ? this.firstUs : 0,
+      lastUs: this.lastUs,
+      problems: this.problems,
+      problemCount: this.problemCount,
+    };
+  }
+
+  private problem(offset: number, reason: string): void {
+    if (this.problemCount++ < MAX_PROBLEMS) this.problems.push({ offset, reason });
+  }
+
+  private take(r: WpilogRecord): void {
+    this.records++;
+    if (r.timestampUs < this.firstUs) this.firstUs = r.timestampUs;
+    if (r.timestampUs > this.lastUs) this.lastUs = r.timestampUs;
+    if (r.entry !== 0) {
+      const topic = this.open.get(r.entry);
+      if (!topic) this.problem(r.offset, `a record for entry ${r.entry}, which is not started`);
+      else if (!topic.add(r.timestampUs, r.payload))
+        this.problem(
+          r.offset,
+          `${r.payload.length} bytes cannot be a ${topic.type} (${topic.name})`,
+        );
+      return;
+    }
+    const c = parseWpilogControl(r.payload);
+    if (typeof c === 'string') return this.problem(r.offset, c);
+    if (c.entry === 0)
+      return this.problem(r.offset, `a ${c.control} record for entry 0 (reserved)`);
+    const topic = this.open.get(c.entry);
+    if (c.control === 'start') {
+      // The spec leaves a second Start unspecified; the newer one wins from here on.
+      if (topic) this.problem(r.offset, `entry ${c.entry} started again without a finish`);
+      const t = new WpilogTopic(c.entry, c.name, c.type, c.metadata, r.timestampUs);
+      this.open.set(c.entry, t);
+      this.topics.push(t);
+    } else if (!topic) {
+      this.problem(r.offset, `a ${c.control} record for entry ${c.entry}, which is not started`);
+    } else if (c.control === 'finish') {
+      topic.finishUs = r.timestampUs;
+      this.open.delete(c.entry);
+    } else {
+      topic.metadata = c.metadata;
+    }
+  }
+}
+
+/** A whole .wpilog; a file that is not one is a DecodeError, damage is in `problems`. */
+export function readWpilog(bytes: Uint8Array): Wpilog {
+  const b = new WpilogBuilder(Number.POSITIVE_INFINITY);
+  b.push(bytes);
+  return b.end();
+}
+
+/** The topics whose names start with prefix, in Start order. */
+export function wpilogTopics(log: Wpilog, prefix = ''): WpilogTopic[] {
+  return log.topics.filter((t) => t.name.startsWith(prefix));
+}
+
+/**
+ * A .wpilog writer: entries are started, appended to, finished; `take()` hands over the bytes
+ * written since the last take (a file can be written as it grows).
+ */
+export class WpilogWriter {
+  private chunks: Uint8Array[] = [];
+  private readonly types = new Map<number, string>();
+  private nextEntry = 1;
+
+  constructor(extraHeader = '') {
+    this.chunks.push(encodeWpilogHeader(extraHeader));
+  }
+
+  /** Starts an entry and returns its id. */
+  start(name: string, type: string, metadata = '', timestampUs = 0): number {
+    const entry = this.nextEntry++;
+    this.types.set(entry, type);
+    this.control({ control: 'start', entry, name, type, metadata }, timestampUs);
+    return entry;
+  }
+
+  finish(entry: number, timestampUs = 0): void {
+    this.typeOf(entry);
+    this.types.delete(entry);
+    this.control({ control: 'finish', entry }, timestampUs);
+  }
+
+  setMetadata(entry: number, metadata: string, timestampUs = 0): void {
+    this.typeOf(entry);
+    this.control({ control: 'setMetadata', entry, metadata }, timestampUs);
+  }
+
+  /** Appends a value, encoded by the entry's type. */
+  append(entry: number, value: WpilogValue, timestampUs: number): void {
+    this.appendPayload(entry, encodeWpilogValue(this.typeOf(entry), value), timestampUs);
+  }
+
+  /** Appends bytes as they are (raw, proto:, struct: entries, or a value already encoded). */
+  appendPayload(entry: number, payload: Uint8Array, timestampUs: number): void {
+    this.typeOf(entry);
+    this.chunks.push(encodeWpilogRecord(entry, timestampUs, payload));
+  }
+
+  /** The bytes written since the last take. */
+  take(): Uint8Array {
+    const total = this.chunks.reduce((n, c) => n + c.length, 0);
+    const out = new Uint8Array(total);
+    let at = 0;
+    for (const c of this.chunks) {
+      out.set(c, at);
+      at += c.length;
+    }
+    this.chunks = [];
+    return out;
+  }
+
+  private typeOf(entry: number): string {
+    const type = this.types.get(entry);
+    if (type === undefined) throw new RangeError(`wpilog: entry ${entry} is not started`);
+    return type;
+  }
+
+  private control(c: Parameters<typeof encodeWpilogControl>[0], timestampUs: number): void {
+    this.chunks.push(encodeWpilogRecord(0, timestampUs, encodeWpilogControl(c)));
+  }
+}

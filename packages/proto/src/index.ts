@@ -83,6 +83,7 @@ export {
   writeDslog,
   writeDslogEntry,
 } from './logs/dslog-writer.js';
+export { checkLogHeader, type LogHeader, logHeadCheck } from './logs/log-header.js';
 export {
   readWpilog,
   type Wpilog,
@@ -110,7 +111,6 @@ export {
   type WpilogValue,
   wpilogValueTypes,
 } from './logs/wpilog-values.js';
-export { checkLogHeader, type LogHeader, logHeadCheck } from './logs/log-header.js';
 export { type PortName, ports } from './ports.js';
 export { teamToRobotAddress } from './team-address.js';
 export type * from './types.js';

@@ -29,6 +29,12 @@ export const ports = {
   fmsTcp: 1750,
   /** WPILib's simulated robot announces itself here (WIRE-NOTES "Simulation side channel"). */
   simAnnounceUdp: 1135,
+  /** The FIRST Driver Station's NetworkTables 4 server, with every DS value under /Dscomm/. */
+  firstDsNt: 6767,
+  /** The FIRST DS's web page and its /ip JSON (FIRST DS docs, DashboardInterface.md). */
+  firstDsHttp: 6768,
+  /** The FIRST DS sends dashboards a JSON line here on every change: robot IP, FMS, docked height. */
+  firstDsDashboardTcp: 6770,
   /** frc-dashboard HTTP + WebSocket. */
   dashboardHttp: 5800,
 } as const;

@@ -22,6 +22,7 @@ import { serverFlags } from './options.js';
 import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
+import { FirstDsSource } from './sources/first-ds/first-ds.js';
 import { FmsSource, stationNames } from './sources/fms.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
@@ -33,7 +34,9 @@ Usage: frc-dashboard [flags]
 ${flagHelp(serverFlags)}
 
 It listens where the NI DS sends dashboard traffic (UDP 1164/1166, TCP 1741) and reads the DS's
-status line (TCP 1742), keeps the state and a bounded history, and streams it on ws://HOST:PORT/ws.
+status line (TCP 1742); it reads the FIRST DS (2027 on) from its NetworkTables server (6767) and
+its dashboard line (6770), never writing to it. It keeps the state and a bounded history, and
+streams it on ws://HOST:PORT/ws.
 A port already in use is one line, and everything else keeps serving.
 A port of 0 picks a free one, which it prints.
 Exit codes: 0 ok, 1 the HTTP port in use or another failure, 2 usage error.`;
@@ -111,7 +114,17 @@ export async function main(argv: string[]): Promise<number | undefined> {
     dsStatusPort: v['ds-status-port'] as number,
     maxTcpClients: v['max-ds-clients'] as number,
   });
-  const sources: Source[] = [dsPorts];
+  const which = v.source as 'auto' | 'ni-ds' | 'first-ds';
+  const sources: Source[] = which === 'first-ds' ? [] : [dsPorts];
+  const firstDs =
+    which === 'ni-ds'
+      ? null
+      : new FirstDsSource({
+          host: v['first-ds-host'] as string,
+          ntPort: v['first-ds-port'] as number,
+          infoPort: v['first-ds-info-port'] as number,
+        });
+  if (firstDs) sources.push(firstDs);
   const robot = v.robot
     ? new RobotSource({ robot: v.robot as string, replyPort: v['robot-reply-port'] as number })
     : null;
@@ -166,9 +179,14 @@ export async function main(argv: string[]): Promise<number | undefined> {
   const httpPort = typeof address === 'object' && address ? address.port : port;
   console.log(`frc-dashboard: http://${host}:${httpPort} (WebSocket /ws)`);
   const b = dsPorts.bound;
-  console.log(
-    `frc-dashboard: DS ports on ${host}: UDP ${b.control ?? 'off'} (control copies), UDP ${b.status ?? 'off'} (reply copies), TCP ${b.tcp ?? 'off'} (DS dashboard TCP); DS status from ${v['ds-host']}:${v['ds-status-port']}`,
-  );
+  if (which !== 'first-ds')
+    console.log(
+      `frc-dashboard: NI DS ports on ${host}: UDP ${b.control ?? 'off'} (control copies), UDP ${b.status ?? 'off'} (reply copies), TCP ${b.tcp ?? 'off'} (DS dashboard TCP); DS status from ${v['ds-host']}:${v['ds-status-port']}`,
+    );
+  if (firstDs)
+    console.log(
+      `frc-dashboard: FIRST DS from ${v['first-ds-host']}: NT4 ${firstDs.bound.ntPort}, dashboard line ${firstDs.bound.infoPort} (read-only; retried until it answers)`,
+    );
   if (robot?.ds.replyPort)
     console.log(
       `frc-dashboard: driving robot ${v.robot} with a built-in DS (replies on UDP ${robot.ds.replyPort})`,

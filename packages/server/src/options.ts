@@ -24,6 +24,32 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     help: "the Driver Station's address (for its TCP 1742)",
   },
   {
+    name: 'source',
+    kind: 'choice',
+    choices: ['auto', 'ni-ds', 'first-ds'],
+    default: 'auto',
+    help: 'which Driver Station to read: the NI DS (ports 1164/1166/1741/1742), the FIRST DS (NT4 on 6767, 6770), or both (auto: whichever answers)',
+  },
+  {
+    name: 'first-ds-host',
+    kind: 'string',
+    arg: 'address',
+    default: '127.0.0.1',
+    help: 'where the FIRST DS runs (it serves only its own machine)',
+  },
+  {
+    name: 'first-ds-port',
+    kind: 'remote-port',
+    default: ports.firstDsNt,
+    help: "the FIRST DS's NetworkTables 4 port",
+  },
+  {
+    name: 'first-ds-info-port',
+    kind: 'remote-port',
+    default: ports.firstDsDashboardTcp,
+    help: "the FIRST DS's dashboard JSON port (robot IP, FMS, docked height)",
+  },
+  {
     name: 'robot',
     kind: 'string',
     arg: 'address',

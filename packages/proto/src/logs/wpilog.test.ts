@@ -10,7 +10,7 @@ import { describe, expect, it } from 'vitest';
 import { DecodeError, isDecodeError } from '../decode-error.js';
 import { external, itWith } from '../test-support/external.js';
 import { bytes, readFixture, repoRoot } from '../test-support/fixtures.js';
-import { readWpilog, WpilogBuilder, WpilogWriter, type WpilogTopic } from './wpilog.js';
+import { readWpilog, WpilogBuilder, type WpilogTopic, WpilogWriter } from './wpilog.js';
 import {
   encodeWpilogControl,
   encodeWpilogHeader,

@@ -184,9 +184,14 @@ export class WpilogBuilder {
       return;
     }
     const c = parseWpilogControl(r.payload);
-    if (typeof c === 'string') return this.problem(r.offset, c);
-    if (c.entry === 0)
-      return this.problem(r.offset, `a ${c.control} record for entry 0 (reserved)`);
+    if (typeof c === 'string') {
+      this.problem(r.offset, c);
+      return;
+    }
+    if (c.entry === 0) {
+      this.problem(r.offset, `a ${c.control} record for entry 0 (reserved)`);
+      return;
+    }
     const topic = this.open.get(c.entry);
     if (c.control === 'start') {
       // The spec leaves a second Start unspecified; the newer one wins from here on.

@@ -98,6 +98,7 @@ export class DsPortsSource implements Source {
             fmsConnected: s.fmsConnected,
             robotConnected: s.robotConnected,
             robotCode: s.robotCode,
+            driverStation: 'ni',
           });
         } catch (error) {
           hub.metrics.failure(NAME, 'decode-error', `ds-status: ${(error as Error).message}`);

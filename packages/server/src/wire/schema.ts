@@ -102,6 +102,14 @@ export const dsStatusSchema = z.object({
   fmsConnected: z.boolean(),
   robotConnected: z.boolean(),
   robotCode: z.boolean(),
+  /** Which Driver Station: the NI DS (its 1742 status line) or the FIRST DS (NT4 on 6767). */
+  driverStation: z.enum(['ni', 'first']).optional(),
+  /** The FIRST DS only: its alliance station, the height it docks at (px, 0 undocked), the laptop. */
+  station: z.string().optional(),
+  dockedHeight: z.number().optional(),
+  dsCpuPercent: measured.optional(),
+  dsMemoryPercent: measured.optional(),
+  dsBatteryPercent: measured.optional(),
 });
 export const sourceSchema = z.object({
   kind: z.literal('source'),

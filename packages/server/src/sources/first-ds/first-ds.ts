@@ -1,0 +1,155 @@
+// Source 'first-ds': the FIRST Driver Station (2027 on) as a live source. Its NT4 server on 6767
+// mirrors every DS value under /Dscomm/ and the protobuf schemas under /.schema/; its TCP 6770
+// sends a JSON line {robotIP, fmsControlled, dockedHeight} on every change (FIRST DS docs,
+// LoggingKeys.md and DashboardInterface.md). Read-only: nothing is ever published to the DS.
+import { ReconnectingTcpClient } from '@frc-sim/ds-sim';
+import { ports } from '@frc-sim/proto';
+import type { Hub } from '../../hub/hub.js';
+import type { Source } from '../source.js';
+import { DSCOMM, FIRST_DS, FirstDsMap } from './first-ds-map.js';
+import { Nt4Client, type Nt4Topic } from './nt4-client.js';
+import { ProtoSchemas, SCHEMA_PREFIX } from './proto-schemas.js';
+
+export interface FirstDsOptions {
+  /** Where the FIRST DS runs (it serves loopback only). */
+  host?: string;
+  ntPort?: number;
+  /** Its dashboard JSON port; false to not connect. */
+  infoPort?: number | false;
+}
+
+/** Bytes a value costs on the wire, roughly, for the packet counters. */
+const sizeOf = (v: unknown): number =>
+  v instanceof Uint8Array
+    ? v.length
+    : typeof v === 'string'
+      ? v.length
+      : Array.isArray(v)
+        ? v.length * 8
+        : 8;
+
+export class FirstDsSource implements Source {
+  readonly name = FIRST_DS;
+  readonly bound: { ntPort: number; infoPort: number | false };
+  private nt: Nt4Client | null = null;
+  private info: ReconnectingTcpClient | null = null;
+  private map = new FirstDsMap();
+  private schemas = new ProtoSchemas();
+  /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
+  private readonly waiting = new Map<string, { topic: Nt4Topic; value: Uint8Array }>();
+  private readonly host: string;
+
+  constructor(options: FirstDsOptions = {}) {
+    this.host = options.host ?? '127.0.0.1';
+    this.bound = {
+      ntPort: options.ntPort ?? ports.firstDsNt,
+      infoPort: options.infoPort ?? ports.firstDsDashboardTcp,
+    };
+  }
+
+  async start(hub: Hub): Promise<void> {
+    hub.metrics.source(FIRST_DS);
+    const nt = new Nt4Client({
+      host: this.host,
+      port: this.bound.ntPort,
+      prefixes: [DSCOMM, SCHEMA_PREFIX],
+    });
+    nt.on('open', (protocol) => {
+      // A new connection is a new DS session as far as state goes (topic ids start over too).
+      this.map = new FirstDsMap();
+      this.schemas = new ProtoSchemas();
+      this.waiting.clear();
+      hub.publish({
+        kind: 'source',
+        source: FIRST_DS,
+        up: true,
+        detail: `FIRST DS: NT4 at ${this.host}:${this.bound.ntPort} (${protocol.startsWith('v4.1') ? '4.1' : '4.0'})`,
+      });
+    });
+    nt.on('close', (reason) =>
+      hub.publish({ kind: 'source', source: FIRST_DS, up: false, detail: `FIRST DS: ${reason}` }),
+    );
+    nt.on('garbage', (reason) => hub.metrics.failure(FIRST_DS, 'decode-error', `nt4: ${reason}`));
+    nt.on('value', (topic, _time, value) => {
+      hub.metrics.packet(FIRST_DS, sizeOf(value));
+      this.value(hub, topic, value);
+    });
+    nt.start();
+    this.nt = nt;
+    if (this.bound.infoPort !== false) {
+      const info = new ReconnectingTcpClient(
+        this.host,
+        this.bound.infoPort,
+        'first-ds-info',
+        'lines',
+      );
+      info.on('line', (line) => {
+        hub.metrics.packet(FIRST_DS, line.length + 1);
+        const parsed = parseDashboardInfo(line);
+        if (typeof parsed === 'string')
+          return hub.metrics.failure(FIRST_DS, 'decode-error', parsed);
+        for (const e of this.map.dashboardInfo(parsed)) hub.publish(e);
+      });
+      info.on('garbage', (reason) => hub.metrics.failure(FIRST_DS, 'decode-error', reason));
+      info.start();
+      this.info = info;
+    }
+  }
+
+  async stop(): Promise<void> {
+    this.nt?.stop();
+    this.info?.stop();
+  }
+
+  private value(hub: Hub, topic: Nt4Topic, value: unknown): void {
+    if (ProtoSchemas.isSchemaTopic(topic.name, topic.type)) {
+      if (!this.schemas.add(value as Uint8Array)) {
+        hub.metrics.failure(FIRST_DS, 'decode-error', `${topic.name}: not a FileDescriptorProto`);
+        return;
+      }
+      const ready = [...this.waiting.values()].filter((w) => this.schemas.knows(w.topic.type));
+      for (const w of ready) {
+        this.waiting.delete(w.topic.name);
+        this.value(hub, w.topic, w.value);
+      }
+      return;
+    }
+    let mapped: unknown = value;
+    if (topic.type.startsWith('proto:')) {
+      const decoded = this.schemas.decode(topic.type, value as Uint8Array);
+      if (decoded === undefined) {
+        this.waiting.set(topic.name, { topic, value: value as Uint8Array });
+        return;
+      }
+      if (decoded === null) {
+        hub.metrics.failure(FIRST_DS, 'decode-error', `${topic.name}: not a ${topic.type}`);
+        return;
+      }
+      mapped = decoded;
+    }
+    for (const e of this.map.apply(topic.name, mapped)) hub.publish(e);
+  }
+}
+
+/** The 6770 line: {robotIP, fmsControlled, dockedHeight} (the live DS spells it robotIp). */
+export function parseDashboardInfo(
+  line: string,
+): { dockedHeight?: number; robotIp?: string; fmsControlled?: boolean } | string {
+  let v: unknown;
+  try {
+    v = JSON.parse(line);
+  } catch {
+    return 'first-ds-info: a line that is not JSON';
+  }
+  if (typeof v !== 'object' || v === null || Array.isArray(v))
+    return 'first-ds-info: not a JSON object';
+  const o = v as Record<string, unknown>;
+  const ip = o.robotIP ?? o.robotIp;
+  return {
+    ...(typeof o.dockedHeight === 'number' && o.dockedHeight >= 0
+      ? { dockedHeight: o.dockedHeight }
+      : {}),
+    ...(typeof ip === 'string' ? { robotIp: ip } : {}),
+    ...(typeof o.fmsControlled === 'boolean' ? { fmsControlled: o.fmsControlled } : {}),
+  };
+}

@@ -1,5 +1,6 @@
 // Picks the view; nothing else. Hidden views are not mounted, so they cost nothing.
 import { useEffect, useState } from 'react';
+import { useStore } from './react/use-store.js';
 import { Console } from './views/console/Console.js';
 import { Field } from './views/field/Field.js';
 import { Header } from './views/header/Header.js';
@@ -12,7 +13,28 @@ import { Robot } from './views/robot/Robot.js';
 export const views = ['overview', 'power', 'console', 'robot', 'logs', 'field', 'packets'] as const;
 type View = (typeof views)[number];
 
+/**
+ * How many px of this window the FIRST DS covers when it docks at the bottom of the screen
+ * (its dashboard line's dockedHeight, in CSS px): the window's bottom edge below the DS's top.
+ */
+function useDockedOverlap(): number {
+  const docked = useStore((st) => st.dsStatus?.dockedHeight ?? 0);
+  const [overlap, setOverlap] = useState(0);
+  useEffect(() => {
+    const measure = () => {
+      const dsTop = window.screen.height - docked;
+      const bottom = window.screenY + window.outerHeight;
+      setOverlap(docked > 0 ? Math.max(0, Math.min(window.innerHeight / 2, bottom - dsTop)) : 0);
+    };
+    measure();
+    window.addEventListener('resize', measure);
+    return () => window.removeEventListener('resize', measure);
+  }, [docked]);
+  return overlap;
+}
+
 export function App() {
+  const overlap = useDockedOverlap();
   const [view, setView] = useState<View>('overview');
   const [dark, setDark] = useState(
     () => window.matchMedia?.('(prefers-color-scheme: dark)').matches ?? false,
@@ -33,7 +55,12 @@ export function App() {
     return () => window.removeEventListener('keydown', onKey);
   }, []);
   return (
-    <div className="app">
+    <div
+      className="app"
+      data-docked-overlap={overlap}
+      // Above a docked FIRST DS: the page ends where the DS begins and scrolls inside.
+      style={overlap > 0 ? { height: `calc(100vh - ${overlap}px)`, overflow: 'auto' } : undefined}
+    >
       <Header />
       <nav>
         {views.map((v, i) => (

@@ -93,12 +93,14 @@ export {
   wpilogTopics,
 } from './logs/wpilog.js';
 export {
+  checkWpilogHead,
   encodeWpilogControl,
   encodeWpilogHeader,
   encodeWpilogRecord,
   nextWpilogRecord,
   parseWpilogControl,
   readWpilogHeader,
+  WPILOG_HEAD_BYTES,
   WPILOG_MAX_RECORD_BYTES,
   type WpilogControl,
   type WpilogHeader,

@@ -143,12 +143,12 @@ describe(".wpilog: files from WPILib's DataLog writer", () => {
     expect(topic(log, 'systemTime').valueAt(0)).toBe(1_765_900_000_000_000n);
   });
 
-  const withWriter = itWith([external.wpilibPeer]);
+  const withWriter = itWith([external.firstDsPeer]);
   withWriter(
     'the real writer, run now, writes exactly the committed fixtures',
     () => {
       const dir = mkdtempSync(join(tmpdir(), 'wpilog-'));
-      const python = external.wpilibPeer.path;
+      const python = external.firstDsPeer.path;
       execFileSync(python, [
         join(repoRoot, 'fixtures/wpilog/make_every_type.py'),
         join(dir, 'e.wpilog'),
@@ -348,7 +348,7 @@ describe('.wpilog: damage', () => {
     expect(log.problems.at(-1)?.offset).toBe(withBadControl.length);
   });
 
-  it('mutated files: only DecodeError, never a hang, columns no larger than 3x the input', () => {
+  it('mutated files: only DecodeError, never a hang, columns no larger than 4x the input', () => {
     const files = [everyType, session];
     fc.assert(
       fc.property(
@@ -364,8 +364,8 @@ describe('.wpilog: damage', () => {
           try {
             const log = readWpilog(b);
             let held = 0;
-            for (const t of log.topics) held += t.timestamps.byteLength + t.count * 8;
-            expect(held).toBeLessThanOrEqual(3 * b.length + 1024);
+            for (const t of log.topics) held += t.byteLength;
+            expect(held).toBeLessThanOrEqual(4 * b.length);
           } catch (e) {
             if (!isDecodeError(e)) throw e;
           }

@@ -1,8 +1,9 @@
 // .wpilog reader (columnar, one topic per started entry) and writer (WPILib DataLog 1.0, allwpilib
 // wpiutil/doc/datalog.adoc). A damaged file is read up to the damage, which is a `problems` entry;
-// only a file that is not a .wpilog at all is a DecodeError. Memory: timestamps and fixed-size
-// values in typed arrays, everything else as its bytes in one pool per topic (decoded on
-// `valueAt`), so a topic costs at most ~3x its records' bytes.
+// only a file that is not a .wpilog at all is a DecodeError. Memory: timestamps, record numbers
+// and fixed-size values in typed arrays, everything else as its bytes in one pool per topic
+// (decoded on `valueAt`), so a topic holds at most 4x its records' bytes (a 4-byte record, the
+// smallest, costs 16).
 import type { LogProblem } from './dslog.js';
 import {
   encodeWpilogControl,
@@ -28,7 +29,7 @@ const fixedColumns: Record<string, { make: (n: number) => Fixed; size: number }>
   int64: { make: (n) => new BigInt64Array(n), size: 8 },
 };
 
-function grow<T extends Fixed | Float64Array>(a: T, n: number): T {
+function grow<T extends Fixed | Uint32Array>(a: T, n: number): T {
   if (n <= a.length) return a;
   const next = new (a.constructor as new (n: number) => T)(Math.max(n, a.length * 2, 16));
   next.set(a as never);
@@ -39,12 +40,14 @@ function grow<T extends Fixed | Float64Array>(a: T, n: number): T {
 export class WpilogTopic {
   count = 0;
   timestamps = new Float64Array(0);
+  /** Each value's record number in the file: the order the writer wrote them (ties in time). */
+  records = new Uint32Array(0);
   finishUs: number | null = null;
   private fixed: Fixed | null;
   private pool = new Uint8Array(0);
   private poolBytes = 0;
   /** Pool offsets: value i is pool[ends[i-1] .. ends[i]). */
-  private ends = new Float64Array(0);
+  private ends = new Uint32Array(0);
 
   constructor(
     readonly entry: number,
@@ -58,7 +61,7 @@ export class WpilogTopic {
   }
 
   /** Adds a value's payload; false when it cannot be of this type (the caller says so). */
-  add(timestampUs: number, payload: Uint8Array): boolean {
+  add(timestampUs: number, payload: Uint8Array, record = this.count): boolean {
     const i = this.count;
     if (this.fixed) {
       const kind = fixedColumns[this.type];
@@ -69,6 +72,7 @@ export class WpilogTopic {
     } else {
       // Arrays of fixed elements and string[] are checked now, so valueAt never fails.
       if (this.type.endsWith('[]') && decodeWpilogValue(this.type, payload) === null) return false;
+      if (this.poolBytes + payload.length > 0xffffffff) return false; // offsets are u32
       this.pool = grow(this.pool, this.poolBytes + payload.length);
       this.pool.set(payload, this.poolBytes);
       this.poolBytes += payload.length;
@@ -77,6 +81,8 @@ export class WpilogTopic {
     }
     this.timestamps = grow(this.timestamps, i + 1);
     this.timestamps[i] = timestampUs;
+    this.records = grow(this.records, i + 1);
+    this.records[i] = record;
     this.count++;
     return true;
   }
@@ -105,9 +111,19 @@ export class WpilogTopic {
     return out;
   }
 
+  /** Bytes the columns hold. */
+  get byteLength(): number {
+    return (
+      this.timestamps.byteLength +
+      this.records.byteLength +
+      (this.fixed ? this.fixed.byteLength : this.ends.byteLength + this.pool.byteLength)
+    );
+  }
+
   /** Trims the columns to their length (called once the file is read). */
   seal(): void {
     this.timestamps = this.timestamps.subarray(0, this.count);
+    this.records = this.records.subarray(0, this.count);
     if (this.fixed) this.fixed = this.fixed.subarray(0, this.count);
     else {
       this.ends = this.ends.subarray(0, this.count);
@@ -176,7 +192,7 @@ export class WpilogBuilder {
     if (r.entry !== 0) {
       const topic = this.open.get(r.entry);
       if (!topic) this.problem(r.offset, `a record for entry ${r.entry}, which is not started`);
-      else if (!topic.add(r.timestampUs, r.payload))
+      else if (!topic.add(r.timestampUs, r.payload, this.records - 1))
         this.problem(
           r.offset,
           `${r.payload.length} bytes cannot be a ${topic.type} (${topic.name})`,

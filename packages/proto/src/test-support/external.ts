@@ -4,7 +4,7 @@
 // skipped with one line saying what is missing and how to get it, and FRC_SIM_REQUIRE_ALL=1
 // (set by .ci/run) turns that skip into a failure, so CI always runs everything.
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
+import { existsSync, readdirSync } from 'node:fs';
 import { networkInterfaces } from 'node:os';
 import { join, resolve } from 'node:path';
 import { describe, it } from 'vitest';
@@ -33,6 +33,24 @@ function file(what: string, relative: string, how: string): Requirement {
 function program(what: string, candidates: string[], how: string): Requirement {
   const path = candidates.find((p) => existsSync(p)) ?? candidates[0];
   return { what, path, available: existsSync(path), missing: `${what}: no ${path} (${how})` };
+}
+
+/** Python packages in the peer venv, found by their folders (no interpreter started). */
+function pythonModules(what: string, modules: string[], how: string): Requirement {
+  const venv = join(repoRoot, '.venv-peer');
+  const libs = [join(venv, 'Lib', 'site-packages')]; // a Windows venv
+  const lib = join(venv, 'lib');
+  if (existsSync(lib)) for (const py of readdirSync(lib)) libs.push(join(lib, py, 'site-packages'));
+  const site = libs.find((l) => modules.every((m) => existsSync(join(l, m))));
+  const python = [join(venv, 'bin', 'python'), join(venv, 'Scripts', 'python.exe')].find((p) =>
+    existsSync(p),
+  );
+  return {
+    what,
+    path: python ?? join(venv, 'bin', 'python'),
+    available: site !== undefined && python !== undefined,
+    missing: `${what}: not all of ${modules.join(', ')} in ${venv} (${how})`,
+  };
 }
 
 const notRedistributable =
@@ -73,6 +91,12 @@ export const external = {
       join(repoRoot, '.venv-peer', 'Scripts', 'python.exe'), // a Windows venv
     ],
     "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'pyfrc>=2026,<2027' 'robotpy-halsim-ds-socket==2026.2.2'",
+  ),
+  /** The FIRST DS stand-in: pyntcore (in the WPILib install) and protobuf's runtime and compiler. */
+  firstDsPeer: pythonModules(
+    'the FIRST DS stand-in (pyntcore, protobuf, grpcio-tools)',
+    ['ntcore', 'google/protobuf', 'grpc_tools'],
+    "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'protobuf>=6,<8' 'grpcio-tools>=1.70,<2'",
   ),
   loopbackAliases: {
     what: 'loopback addresses 127.0.0.2 and 127.0.0.3 (one per DS on a field)',

@@ -1,7 +1,8 @@
 // GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
-import { readDsevents, readDslog } from '@frc-sim/proto';
+import { readDsevents, readDslog, readWpilog } from '@frc-sim/proto';
 import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
+import { replayEvents, replayWpilogEvents, wpilogReplayInfo } from '../sources/replay.js';
 import { LogFolder, publicError } from './log-folder.js';
 import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js';
 
@@ -65,18 +66,55 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     try {
       const log = readDslog(dslog);
       const events = dsevents ? readDsevents(dsevents) : null;
-      return reply.type('application/json').send(replayStream(log, events, slot.release));
+      return reply
+        .type('application/json')
+        .send(
+          replayStream(
+            { start: log.startIso, problems: log.problems },
+            replayEvents(log, events),
+            slot.release,
+          ),
+        );
     } catch (error) {
       slot.release();
       return reply.code(400).send({ error: publicError(error) });
     }
   };
 
-  // The same events the live stream carries, for a log pair of the folder (by its base name).
+  /** A FIRST DS .wpilog, replayed the same way (its clock from systemTime, else its file time). */
+  const sendWpilog = (reply: FastifyReply, bytes: Uint8Array, fileUnixMs: number) => {
+    const slot = replaySlot();
+    if (!slot)
+      return reply.code(503).send({ error: `busy: ${MAX_ACTIVE_REPLAYS} replays are being sent` });
+    try {
+      const log = readWpilog(bytes);
+      const info = wpilogReplayInfo(log, fileUnixMs);
+      const head = {
+        start: new Date(info.startUnixMs).toISOString(),
+        problems: log.problems,
+        clock: info.clock,
+        missingSchemas: info.missingSchemas,
+      };
+      return reply
+        .type('application/json')
+        .send(replayStream(head, replayWpilogEvents(log, fileUnixMs), slot.release));
+    } catch (error) {
+      slot.release();
+      return reply.code(400).send({ error: publicError(error) });
+    }
+  };
+
+  // The same events the live stream carries, for a log pair of the folder (by its base name),
+  // or for a .wpilog of the folder (by its whole name).
   app.get<{ Params: { base: string } }>('/api/replay/:base', async (request, reply) => {
     if (!folder) return reply.code(404).send(noFolder);
     const base = request.params.base;
     try {
+      if (base.endsWith('.wpilog')) {
+        const file = await folder.readWithTime(base);
+        if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
+        return sendWpilog(reply, file.bytes, file.mtimeMs);
+      }
       const dslog = await folder.read(`${base}.dslog`);
       if (!dslog) return reply.code(404).send({ error: 'no such log in the folder' });
       return sendReplay(reply, dslog, await folder.read(`${base}.dsevents`).catch(() => null));
@@ -85,18 +123,21 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     }
   });
 
-  // An uploaded pair, as base64 in JSON ({ dslog, dsevents? }): the same events.
-  app.post<{ Body: { dslog?: unknown; dsevents?: unknown } }>(
+  // An uploaded pair, as base64 in JSON ({ dslog, dsevents? }), or a FIRST DS log ({ wpilog }):
+  // the same events.
+  app.post<{ Body: { dslog?: unknown; dsevents?: unknown; wpilog?: unknown } }>(
     '/api/replay',
     { bodyLimit: MAX_REPLAY_BODY_BYTES },
     async (request, reply) => {
-      const { dslog, dsevents } = request.body ?? {};
-      if (typeof dslog !== 'string' || (dsevents !== undefined && typeof dsevents !== 'string')) {
-        return reply
-          .code(400)
-          .send({ error: 'send { "dslog": base64, "dsevents": base64 (optional) }' });
-      }
+      const { dslog, dsevents, wpilog } = request.body ?? {};
       const bytes = (text: string) => new Uint8Array(Buffer.from(text, 'base64'));
+      if (typeof wpilog === 'string' && dslog === undefined && dsevents === undefined)
+        return sendWpilog(reply, bytes(wpilog), Date.now());
+      if (typeof dslog !== 'string' || (dsevents !== undefined && typeof dsevents !== 'string')) {
+        return reply.code(400).send({
+          error: 'send { "dslog": base64, "dsevents": base64 (optional) } or { "wpilog": base64 }',
+        });
+      }
       return sendReplay(reply, bytes(dslog), typeof dsevents === 'string' ? bytes(dsevents) : null);
     },
   );

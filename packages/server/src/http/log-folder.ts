@@ -5,14 +5,27 @@
 // listing reads each log once.
 import { readdir, realpath, stat } from 'node:fs/promises';
 import { basename, join, sep } from 'node:path';
-import { isDecodeError, logHeadCheck, readDsevents, readDslog } from '@frc-sim/proto';
+import {
+  checkWpilogHead,
+  isDecodeError,
+  logHeadCheck,
+  readDsevents,
+  readDslog,
+  readWpilog,
+  WPILOG_HEAD_BYTES,
+} from '@frc-sim/proto';
 import { CliError, readRegularFileAsync } from '@frc-sim/proto/node';
+import { wpilogSummary } from '../sources/replay.js';
 
 /** A .dslog a request may make the server read (a 2-hour log is ~16 MB). */
 export const MAX_LOG_BYTES = 64 << 20;
+/** A FIRST DS .wpilog logs every DS value at 50 Hz: a long session is larger than a .dslog. */
+export const MAX_WPILOG_BYTES = 256 << 20;
 
 export interface LogSummary {
   name: string;
+  /** 'wpilog' for a FIRST DS log; absent for a .dslog pair. */
+  kind?: 'wpilog';
   start?: string;
   seconds?: number;
   robot?: boolean;
@@ -44,7 +57,7 @@ export class LogFolder {
     const entries = await readdir(this.dir).catch(() => {
       throw new CliError('the log folder cannot be read (was it moved or deleted?)');
     });
-    return entries.filter((n) => /\.(dslog|dsevents)$/.test(n)).sort();
+    return entries.filter((n) => /\.(dslog|dsevents|wpilog)$/.test(n)).sort();
   }
 
   /** The path of a file the folder listed, if it (or its symlink's target) is inside the folder. */
@@ -60,16 +73,31 @@ export class LogFolder {
   async read(name: string, maxBytes = MAX_LOG_BYTES): Promise<Uint8Array | null> {
     const path = await this.resolve(name);
     if (path === null) return null;
+    if (name.endsWith('.wpilog'))
+      return readRegularFileAsync(path, name, Math.max(maxBytes, MAX_WPILOG_BYTES), {
+        bytes: WPILOG_HEAD_BYTES,
+        check: checkWpilogHead,
+      });
     const kind = name.endsWith('.dslog') ? 'dslog' : 'dsevents';
     return readRegularFileAsync(path, name, maxBytes, logHeadCheck(kind));
   }
 
-  /** One line per .dslog: start, duration, match (from its .dsevents), robot. */
+  /** A listed log's bytes and modification time (a .wpilog without systemTime is placed by it). */
+  async readWithTime(name: string): Promise<{ bytes: Uint8Array; mtimeMs: number } | null> {
+    const path = await this.resolve(name);
+    if (path === null) return null;
+    const info = await stat(path);
+    const bytes = await this.read(name);
+    return bytes ? { bytes, mtimeMs: info.mtimeMs } : null;
+  }
+
+  /** One line per .dslog (start, duration, match from its .dsevents, robot) and per .wpilog. */
   async list(): Promise<LogSummary[]> {
     const names = await this.names();
     const out: LogSummary[] = [];
-    for (const name of names.filter((n) => n.endsWith('.dslog'))) {
-      const base = basename(name, '.dslog');
+    for (const name of names.filter((n) => /\.(dslog|wpilog)$/.test(n))) {
+      // A .wpilog is listed by its whole name (it has no pair); a .dslog by its base.
+      const base = name.endsWith('.dslog') ? basename(name, '.dslog') : name;
       const path = await this.resolve(name);
       if (path === null) {
         out.push({ name: base, error: 'outside the log folder (a symlink), not served' });
@@ -91,6 +119,20 @@ export class LogFolder {
 
   private async summarize(name: string, base: string, names: string[]): Promise<LogSummary> {
     try {
+      if (name.endsWith('.wpilog')) {
+        const file = await this.readWithTime(name);
+        const log = readWpilog(file?.bytes as Uint8Array);
+        const s = wpilogSummary(log, file?.mtimeMs ?? 0);
+        return {
+          name: base,
+          kind: 'wpilog',
+          start: s.start,
+          seconds: s.seconds,
+          robot: s.robot,
+          match: s.match,
+          problems: log.problemCount,
+        };
+      }
       const log = readDslog((await this.read(name)) as Uint8Array);
       const events = names.includes(`${base}.dsevents`)
         ? await this.read(`${base}.dsevents`)

@@ -3,8 +3,7 @@
 // backpressure respected, so a 2-hour log never holds its whole answer in memory and never
 // stalls /api/health. At most MAX_ACTIVE replays are sent at once; more get 503.
 import { Readable } from 'node:stream';
-import type { Dsevents, Dslog } from '@frc-sim/proto';
-import { replayEvents } from '../sources/replay.js';
+import type { HubEvent } from '../wire/schema.js';
 
 const PIECE_EVENTS = 2000;
 export const MAX_ACTIVE_REPLAYS = 2;
@@ -23,13 +22,18 @@ export function replaySlot(): { release: () => void } | null {
   };
 }
 
-export function replayStream(log: Dslog, dsevents: Dsevents | null, release: () => void): Readable {
+/** The answer: what the reader says of the log (start, problems, ...), then its events. */
+export function replayStream(
+  head: { start: string; problems: unknown[] } & Record<string, unknown>,
+  events: Iterable<HubEvent>,
+  release: () => void,
+): Readable {
   async function* pieces() {
     try {
-      yield `{"start":${JSON.stringify(log.startIso)},"problems":${JSON.stringify(log.problems)},"events":[`;
+      yield `${JSON.stringify(head).slice(0, -1)},"events":[`;
       let piece: string[] = [];
       let first = true;
-      for (const event of replayEvents(log, dsevents)) {
+      for (const event of events) {
         piece.push(JSON.stringify(event));
         if (piece.length === PIECE_EVENTS) {
           yield (first ? '' : ',') + piece.join(',');

@@ -132,6 +132,10 @@ export class Hub {
     const event = { ...body, n: ++this.n, t } as HubEvent;
     if (event.kind === 'console') {
       this.keepConsole(event);
+    } else if (event.kind === 'diagnostics') {
+      // Each diagnostics event carries what one tag or topic said (CPU, RAM, disk, CAN): the
+      // latest keeps every field, so a new client sees them all.
+      this.latest.diagnostics = { ...this.latest.diagnostics, ...event };
     } else {
       this.latest[event.kind] = event;
     }

@@ -5,6 +5,13 @@ import type { Dsevents, Dslog } from '@frc-sim/proto';
 import { dslogFlag, PdType } from '@frc-sim/proto';
 import type { EventBody, HubEvent } from '../wire/schema.js';
 
+export {
+  replayWpilogEvents,
+  type WpilogReplayInfo,
+  wpilogReplayInfo,
+  wpilogSummary,
+} from './first-ds/wpilog-replay.js';
+
 const NAME = 'replay';
 
 /** Events of a log, numbered from 1 and stamped with the log's own times. */

@@ -17,6 +17,10 @@ export function Header() {
     dsStatus: st.dsStatus,
   }));
   const sample = s.sample;
+  // Which Driver Station this is: its status line says, else the source of its samples.
+  const ds =
+    s.dsStatus?.driverStation ??
+    (sample?.source === 'first-ds' ? 'first' : sample?.source === 'ds-ports' ? 'ni' : null);
   const battery = sample?.comms ? sample.battery : null;
   const remaining = s.field?.remainingSeconds;
   return (
@@ -25,6 +29,12 @@ export function Header() {
         on={s.connection === 'open' || s.connection === 'replay'}
         label={s.connection === 'replay' ? 'replay' : 'server'}
       />
+      {ds && (
+        <span className="driver-station" data-testid="driver-station">
+          {ds === 'first' ? 'FIRST DS' : 'NI DS'}
+          {s.dsStatus?.station ? ` ${s.dsStatus.station}` : ''}
+        </span>
+      )}
       <Light on={Boolean(sample?.comms)} label="comms" />
       <Light on={Boolean(sample?.robotCode)} label="robot code" />
       <Light on={Boolean(s.dsStatus?.fmsConnected || s.field)} label="FMS" />

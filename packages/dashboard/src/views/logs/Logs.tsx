@@ -7,6 +7,7 @@ import { importLogFiles, toCsv } from './import-logs.js';
 
 interface ListedLog {
   name: string;
+  kind?: 'wpilog';
   start?: string;
   seconds?: number;
   robot?: boolean;
@@ -34,12 +35,13 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
         [...(list ?? [])].map(async (f) => ({
           name: f.name,
           bytes: new Uint8Array(await f.arrayBuffer()),
+          lastModified: f.lastModified,
         })),
       );
       const log = importLogFiles(files);
       open(
         log.events,
-        `${log.name}: ${log.entries} entries from ${log.start}${log.problems.length ? `; ${log.problems.join('; ')}` : ''}`,
+        `${log.name}: ${log.entries} ${log.name.endsWith('.wpilog') ? 'values' : 'entries'} from ${log.start}${log.problems.length ? `; ${log.problems.join('; ')}` : ''}`,
       );
     } catch (error) {
       setStatus((error as Error).message);
@@ -65,11 +67,11 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
           void openFiles(e.dataTransfer.files);
         }}
       >
-        Drop a .dslog and its .dsevents here, or pick them:{' '}
+        Drop a .dslog and its .dsevents (NI DS) or a .wpilog (FIRST DS) here, or pick them:{' '}
         <input
           type="file"
           multiple
-          accept=".dslog,.dsevents"
+          accept=".dslog,.dsevents,.wpilog"
           data-testid="log-files"
           onChange={(e) => void openFiles(e.target.files)}
         />
@@ -92,6 +94,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
                 <td>{l.seconds} s</td>
                 <td>{l.match ? `${l.match.matchType} ${l.match.matchNumber}` : '-'}</td>
                 <td>{l.robot ? 'robot' : 'no robot'}</td>
+                <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
                 <td>
                   <button
                     type="button"

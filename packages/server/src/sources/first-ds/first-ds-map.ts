@@ -56,7 +56,8 @@ type Handler = (s: DsState, v: DsValue, out: EventBody[]) => void;
 
 const fields = (v: DsValue): ProtoFields =>
   typeof v === 'object' && v !== null ? (v as ProtoFields) : {};
-const list = (v: unknown): ProtoFields[] => (Array.isArray(v) ? (v as ProtoFields[]) : []);
+const list = (v: unknown): ProtoFields[] =>
+  Array.isArray(v) ? v.filter((x): x is ProtoFields => typeof x === 'object' && x !== null) : [];
 
 /** The console line of an error or warning (ErrorInfo), a crash, or a plain print. */
 function consoleLine(

@@ -226,7 +226,12 @@ export class Nt4Client extends EventEmitter<Nt4ClientEvents> {
           this.emit('garbage', `${topic.name}: a value that is not its type ${topic.type}`);
           continue;
         }
-        this.emit('value', topic, Number(time), value);
+        // Bytes as a plain Uint8Array (MessagePack hands out views of Node's Buffer).
+        const plain =
+          value instanceof Uint8Array
+            ? new Uint8Array(value.buffer, value.byteOffset, value.byteLength)
+            : value;
+        this.emit('value', topic, Number(time), plain);
       }
     } catch (error) {
       this.emit('garbage', `a binary frame that is not MessagePack (${(error as Error).message})`);

@@ -94,8 +94,10 @@ describeWith([external.firstDsPeer])('FIRST DS live (pyntcore NT4 server)', () =
       };
       await startPeer(ports);
       const { dash, http, ws } = await startDashboard(ports, 'first-ds');
-      expect(dash.out()).toContain(
-        `FIRST DS from 127.0.0.1: NT4 ${ports.nt}, dashboard line ${ports.info}`,
+      await waitFor('its FIRST DS line', () =>
+        dash
+          .out()
+          .includes(`FIRST DS from 127.0.0.1: NT4 ${ports.nt}, dashboard line ${ports.info}`),
       );
       expect(dash.out()).not.toContain('NI DS ports');
       const client = await wsClient(ws);

@@ -38,6 +38,8 @@ export class FirstDsSource implements Source {
   /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
   private readonly waiting = new Map<string, { topic: Nt4Topic; value: Uint8Array }>();
   private readonly host: string;
+  /** The last dashboard line: it outlives an NT reconnect (it comes on its own connection). */
+  private info6770: { dockedHeight?: number } = {};
 
   constructor(options: FirstDsOptions = {}) {
     this.host = options.host ?? '127.0.0.1';
@@ -57,6 +59,7 @@ export class FirstDsSource implements Source {
     nt.on('open', (protocol) => {
       // A new connection is a new DS session as far as state goes (topic ids start over too).
       this.map = new FirstDsMap();
+      this.map.dashboardInfo(this.info6770);
       this.schemas = new ProtoSchemas();
       this.waiting.clear();
       hub.publish({
@@ -77,6 +80,7 @@ export class FirstDsSource implements Source {
     nt.start();
     this.nt = nt;
     if (this.bound.infoPort !== false) {
+      // Its own connection, so it may answer before or after the NT server.
       const info = new ReconnectingTcpClient(
         this.host,
         this.bound.infoPort,
@@ -88,6 +92,7 @@ export class FirstDsSource implements Source {
         const parsed = parseDashboardInfo(line);
         if (typeof parsed === 'string')
           return hub.metrics.failure(FIRST_DS, 'decode-error', parsed);
+        this.info6770 = parsed;
         for (const e of this.map.dashboardInfo(parsed)) hub.publish(e);
       });
       info.on('garbage', (reason) => hub.metrics.failure(FIRST_DS, 'decode-error', reason));

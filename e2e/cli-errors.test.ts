@@ -34,6 +34,7 @@ const sparse = (name: string, bytes: number) => {
 };
 const zeros400M = sparse('zeros.dslog', 400 << 20);
 const zeros1G = sparse('huge.dslog', 1 << 30);
+const zerosWpilog = sparse('zeros.wpilog', 400 << 20);
 
 /** Ports held by this test, so "in use" is real. */
 let heldTcp: Server;
@@ -122,6 +123,20 @@ const table: Record<Bin, Case[]> = {
     },
     { args: () => ['dslog', fri('dslog'), 'extra'], code: 2, says: /unexpected argument 'extra'/ },
     { args: () => ['dslog', fri('dslog'), '--cvs'], code: 2, says: /unknown flag --cvs/ },
+    {
+      args: () => ['wpilog', fri('dslog')],
+      code: 1,
+      says: /Fri\.dslog is a \.dslog file: read it with frc-proto dslog/,
+    },
+    // A .wpilog that is not one: refused after its 12-byte header, whatever its size.
+    {
+      args: () => ['wpilog', zerosWpilog],
+      code: 1,
+      says: /^frc-proto: wpilog at byte 0: not a \.wpilog \(it does not start with WPILOG\)$/,
+    },
+    { args: () => ['wpilog', '/dev/zero'], code: 1, says: /zero is a device, not a file/ },
+    { args: () => ['wpilog'], code: 2, says: /wpilog needs a file/ },
+    { args: () => ['wpilog', aFile, '--topic'], code: 2, says: /--topic needs/ },
     { args: () => ['logs', join(work, 'nowhere')], code: 1, says: /no such folder/ },
     { args: () => ['logs', aFile], code: 1, says: /not-a-folder is a file, not a folder/ },
   ],

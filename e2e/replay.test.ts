@@ -1,13 +1,15 @@
 // The replay story: real logs and the real capture through the server give the live path's events.
 
 import { createSocket } from 'node:dgram';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { connect } from 'node:net';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import { buildApp, eventSchema, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith, readCapture } from '../packages/proto/src/test-support/external.js';
-import { readFixture, realLogs } from '../packages/proto/src/test-support/fixtures.js';
+import { readFixture, realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
 import { startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
@@ -63,6 +65,65 @@ describe('replay', () => {
       url: `/api/logs/${encodeURIComponent('2022_02_28 21_49_43 Mon.dslog')}`,
     });
     expect(raw.rawPayload.length).toBe(3100);
+  });
+
+  it("serves a FIRST DS .wpilog of the --logs folder (WPILib's real writer's file) as the same events", async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'wpilog-folder-'));
+    cleanups.push(() => rmSync(dir, { recursive: true, force: true }));
+    const session = readFixture(join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog'));
+    writeFileSync(join(dir, 'FIRST_DS_20251216.wpilog'), session);
+    writeFileSync(join(dir, 'cut.wpilog'), session.subarray(0, 20_000));
+    writeFileSync(join(dir, 'fake.wpilog'), 'not a log at all');
+    const hub = new Hub();
+    const app = await buildApp({ hub, sources: () => [], logsDir: dir });
+    cleanups.push(() => app.close());
+    const list = (await app.inject({ method: 'GET', url: '/api/logs' })).json();
+    expect(list.logs).toEqual([
+      {
+        name: 'FIRST_DS_20251216.wpilog',
+        kind: 'wpilog',
+        start: '2025-12-16T15:46:40.000Z',
+        seconds: 6,
+        robot: true,
+        match: { matchType: 'qualification', matchNumber: 12 },
+        problems: 0,
+      },
+      expect.objectContaining({ name: 'cut.wpilog', kind: 'wpilog', problems: 1 }),
+      { name: 'fake.wpilog', error: 'not a log this reader can read (at byte 0)' },
+    ]);
+    const r = await app.inject({ method: 'GET', url: '/api/replay/FIRST_DS_20251216.wpilog' });
+    expect(r.statusCode).toBe(200);
+    const body = r.json();
+    expect(body).toMatchObject({
+      start: '2025-12-16T15:46:40.000Z',
+      problems: [],
+      clock: 'systemTime',
+      missingSchemas: [],
+    });
+    for (const e of body.events) eventSchema.parse(e);
+    const samples = body.events.filter((e: { kind: string }) => e.kind === 'sample');
+    expect(samples).toHaveLength(301);
+    expect(
+      samples.some((e: { enabled: boolean; battery: number }) => e.enabled && e.battery === 11.6),
+    ).toBe(true);
+    // The same file uploaded: the same events.
+    const posted = await app.inject({
+      method: 'POST',
+      url: '/api/replay',
+      payload: { wpilog: Buffer.from(session).toString('base64') },
+    });
+    expect(posted.json().events).toEqual(body.events);
+    // A cut file replays up to the cut and says so; a file that is not one is a 400 in words.
+    const cut = (await app.inject({ method: 'GET', url: '/api/replay/cut.wpilog' })).json();
+    expect(cut.problems[0].reason).toContain('the file ends inside a record');
+    expect(cut.events.filter((e: { kind: string }) => e.kind === 'sample').length).toBeGreaterThan(
+      10,
+    );
+    const fake = await app.inject({ method: 'GET', url: '/api/replay/fake.wpilog' });
+    expect([fake.statusCode, fake.json().error]).toEqual([
+      400,
+      'not a log this reader can read (at byte 0)',
+    ]);
   });
 
   itWith([external.capture])(

@@ -1,7 +1,8 @@
 // frc-proto as users run it: the built bin, with arguments and with stdin (run `npm run build` first;
 // `npm test` does).
 import { spawnSync } from 'node:child_process';
-import { join } from 'node:path';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { realLogs, repoRoot } from '../test-support/fixtures.js';
 
@@ -15,6 +16,61 @@ function run(args: string[], input?: string) {
   });
   return { code: r.status, out: r.stdout, err: r.stderr };
 }
+
+describe('frc-proto wpilog', () => {
+  const session = join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog');
+  const everyType = join(repoRoot, 'fixtures/wpilog/every-type.wpilog');
+
+  it('prints every value as a JSON line: its time, topic, type and value (int64 exact, bytes hex)', () => {
+    const r = run(['wpilog', everyType, '--topic', '/t/int64']);
+    expect([r.code, r.err]).toEqual([0, '']);
+    expect(
+      r.out
+        .trim()
+        .split('\n')
+        .map((l) => JSON.parse(l)),
+    ).toEqual([
+      { version: '1.0', extraHeader: 'every type' },
+      { time: 0.021, topic: '/t/int64', type: 'int64', value: 0 },
+      { time: 0.021, topic: '/t/int64[]', type: 'int64[]', value: [] },
+      { time: 0.041, topic: '/t/int64', type: 'int64', value: '-9223372036854775808' },
+      { time: 0.041, topic: '/t/int64[]', type: 'int64[]', value: [1] },
+      { time: 0.061, topic: '/t/int64', type: 'int64', value: '9223372036854775807' },
+      { time: 0.061, topic: '/t/int64[]', type: 'int64[]', value: [-1, 1099511627776] },
+    ]);
+  });
+
+  it('--csv: one row per value, text quoted where it must be', () => {
+    const r = run(['wpilog', everyType, '--csv', '--topic', '/t/string']);
+    expect(r.code).toBe(0);
+    expect(r.out).toBe(
+      [
+        'time,topic,type,value',
+        '0.021,/t/string,string,',
+        '0.021,/t/string[],string[],[]',
+        '0.041,/t/string,string,héllo',
+        '0.041,/t/string[],string[],"[""""]"',
+        '0.061,/t/string,string,"line\nbreak, ""quoted"""',
+        '0.061,/t/string[],string[],"[""a"",""bc"",""déf""]"',
+        '',
+      ].join('\n'),
+    );
+  });
+
+  it('a FIRST DS log: its DS: topics, protobuf values as hex; a cut file says where, exit 1', () => {
+    const r = run(['wpilog', session, '--topic', 'DS:/Dscomm/Status/Power/Battery']);
+    expect(r.code).toBe(0);
+    expect(r.out.trim().split('\n')).toHaveLength(302);
+    const cut = join(repoRoot, '.test-results', 'cut.wpilog');
+    mkdirSync(dirname(cut), { recursive: true });
+    writeFileSync(cut, readFileSync(session).subarray(0, 5000));
+    const c = run(['wpilog', cut]);
+    expect(c.code).toBe(1);
+    expect(c.err).toMatch(
+      /^frc-proto: byte \d+: the file ends inside a record \(\d+ of \d+ bytes\); the rest is not read\n$/,
+    );
+  });
+});
 
 describe('frc-proto', () => {
   it('decode | encode gives back the same bytes for floats JSON cannot carry (-0, NaN, Infinity)', () => {

@@ -83,9 +83,14 @@ export class Cdp {
   }
 }
 
-export async function startDashboard(extra: string[] = []): Promise<{ url: string; pid: number }> {
+/** frc-dashboard on free ports: with --demo unless `demo` is false (then `extra` names a source). */
+export async function startDashboard(
+  extra: string[] = [],
+  demo = true,
+): Promise<{ url: string; pid: number }> {
   const bin = join(root, 'packages', 'server', 'dist', 'main.js');
-  const child = spawn(process.execPath, [bin, '--demo', ...extra, ...freeDsPortFlags], {
+  const args = [bin, ...(demo ? ['--demo'] : []), ...extra, ...freeDsPortFlags];
+  const child = spawn(process.execPath, args, {
     stdio: ['ignore', 'pipe', 'inherit'],
     detached: true,
   });

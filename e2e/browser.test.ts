@@ -1,16 +1,19 @@
 // The dashboard in a real browser: Debian's Chromium, headless, driven over the DevTools protocol
 // (no Playwright, no downloaded browser), against frc-dashboard --demo. The page loads without
 // console errors, shows the robot's battery and mode, the console shows its stdout, a dropped
-// .dslog renders its charts; a screenshot of each view goes to e2e/artifacts/.
+// .dslog renders its charts; a screenshot of each view goes to e2e/artifacts/. And the FIRST DS,
+// live from a pyntcore stand-in and from its .wpilog.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { createServer } from 'node:net';
 import { join } from 'node:path';
 import { readDslog } from '@frc-sim/proto';
 import { afterAll, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
-import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
+import { realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { type KeptProcess, spawnKept } from '../packages/proto/src/test-support/processes.js';
 import { artifacts, startChromium, startDashboard, stopAll } from './browser-support.js';
-import { sleep } from './support.js';
+import { sleep, waitFor } from './support.js';
 
 afterAll(stopAll);
 
@@ -133,3 +136,108 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
     cdp.close();
   }, 90_000);
 });
+
+describeWith([external.chromium, external.firstDsPeer])('the FIRST DS in headless Chromium', () => {
+  it('live from a pyntcore FIRST DS: the header names it, battery, the error in the console; its .wpilog replays', async () => {
+    const ports = [await freeTcpPort(), await freeTcpPort(), await freeTcpPort()];
+    const peer = spawnKept(external.firstDsPeer.path, [
+      join(repoRoot, 'fixtures/first-ds/nt_peer.py'),
+      ...ports.map(String),
+    ]);
+    afterPeer.push(peer);
+    await waitFor('the FIRST DS stand-in', () => peer.out().includes('ready'), 30_000);
+    const { url } = await startDashboard(
+      [
+        '--source',
+        'first-ds',
+        '--first-ds-port',
+        String(ports[0]),
+        '--first-ds-info-port',
+        String(ports[2]),
+      ],
+      false,
+    );
+    const cdp = await startChromium();
+    await cdp.send('Runtime.enable');
+    await cdp.send('Page.enable');
+    await cdp.send('DOM.enable');
+    await cdp.send('Page.navigate', { url });
+    const text = (selector: string) =>
+      cdp.evaluate<string | null>(
+        `document.querySelector(${JSON.stringify(selector)})?.textContent ?? null`,
+      );
+    const until = async (what: string, probe: () => Promise<boolean>) => {
+      for (let i = 0; i < 100; i++) {
+        if (await probe()) return;
+        await sleep(200);
+      }
+      throw new Error(`the page never showed ${what}`);
+    };
+    await until(
+      'FIRST DS red1',
+      async () => (await text('[data-testid=driver-station]')) === 'FIRST DS red1',
+    );
+    await until(
+      'the enabled robot on 11.60 V',
+      async () =>
+        (await text('[data-testid=mode]')) === 'teleop enabled' &&
+        (await text('[data-testid=battery]')) === '11.60 V',
+    );
+    await sleep(400);
+    const { data } = await cdp.send<{ data: string }>('Page.captureScreenshot', { format: 'png' });
+    writeFileSync(join(artifacts, 'first-ds-live.png'), Buffer.from(data, 'base64'));
+    const clickView = (name: string) =>
+      cdp.evaluate(
+        `[...document.querySelectorAll('nav button')].find((b) => b.textContent === ${JSON.stringify(name)}).click()`,
+      );
+    await clickView('console');
+    await until('the robot error', async () =>
+      ((await text('.lines')) ?? '').includes(
+        'Unhandled exception: java.lang.NullPointerException',
+      ),
+    );
+    // Its log, picked in the Logs view, replays in the same views.
+    await clickView('logs');
+    await sleep(300);
+    const { root: doc } = await cdp.send<{ root: { nodeId: number } }>('DOM.getDocument');
+    const { nodeId } = await cdp.send<{ nodeId: number }>('DOM.querySelector', {
+      nodeId: doc.nodeId,
+      selector: '[data-testid=log-files]',
+    });
+    await cdp.send('DOM.setFileInputFiles', {
+      nodeId,
+      files: [join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog')],
+    });
+    await until('replay', async () => (await text('.connection')) === 'replay');
+    await sleep(1500);
+    // The header shows the log's last state: e-stopped on 12.20 V.
+    expect(await text('[data-testid=battery]')).toBe('12.20 V');
+    expect(await cdp.evaluate<string>('document.body.innerText')).not.toMatch(/NaN/);
+    const canvases = await cdp.evaluate<number>(
+      "document.querySelectorAll('.chart canvas').length",
+    );
+    expect(canvases).toBeGreaterThanOrEqual(3);
+    const shot = await cdp.send<{ data: string }>('Page.captureScreenshot', { format: 'png' });
+    writeFileSync(join(artifacts, 'first-ds-replay.png'), Buffer.from(shot.data, 'base64'));
+    const errors = cdp.events.filter(
+      (e) =>
+        e.method === 'Runtime.exceptionThrown' ||
+        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error'),
+    );
+    expect(errors.map((e) => JSON.stringify(e.params).slice(0, 300))).toEqual([]);
+    cdp.close();
+  }, 90_000);
+});
+
+const afterPeer: KeptProcess[] = [];
+afterAll(() => {
+  for (const p of afterPeer) p.child.kill('SIGKILL');
+});
+
+async function freeTcpPort(): Promise<number> {
+  const s = createServer();
+  await new Promise<void>((r) => s.listen(0, '127.0.0.1', () => r()));
+  const port = (s.address() as { port: number }).port;
+  await new Promise((r) => s.close(r));
+  return port;
+}

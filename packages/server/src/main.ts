@@ -92,7 +92,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
   }
   const host = v.host as string;
   checkBindHost(host);
-  // On a Windows DS laptop the NI DS's log folder is the default, when it is there.
+  // On a DS laptop the FIRST DS's log folder, else the NI DS's, is the default when it is there.
   v.logs ??= defaultLogFolder();
   checkFolder(v.logs as string | undefined, '--logs', false);
   checkFolder(v.record as string | undefined, '--record', true);

@@ -96,7 +96,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     name: 'logs',
     kind: 'string',
     arg: 'folder',
-    help: "a folder of .dslog/.dsevents for /api/logs (on Windows, the NI DS's Log Files folder if it exists)",
+    help: "a folder of .dslog/.dsevents (NI DS) and .wpilog (FIRST DS) for /api/logs (default: the FIRST DS's log folder, else the NI DS's, when one exists)",
   },
   {
     name: 'record',

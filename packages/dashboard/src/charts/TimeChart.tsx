@@ -24,6 +24,26 @@ export interface TimeChartProps {
 /** Charts redraw at most this often: 20 Hz reads as live and leaves the main thread mostly idle. */
 const REDRAW_MS = 50;
 
+/**
+ * The y range of the finite values: series are typed arrays, where a gap (no robot, an unmeasured
+ * trip time) is NaN, and uPlot's own autoscale takes NaN into its min and max (a blank chart).
+ */
+function finiteRange(u: uPlot): uPlot.Range.MinMax {
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = Number.NEGATIVE_INFINITY;
+  for (let s = 1; s < u.data.length; s++) {
+    const column = u.data[s] as ArrayLike<number | null>;
+    for (let i = 0; i < column.length; i++) {
+      const v = column[i];
+      if (v === null || !Number.isFinite(v)) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+  }
+  if (lo > hi) return [0, 1];
+  return uPlot.rangeNum(lo, hi, 0.1, true);
+}
+
 export function TimeChart(props: TimeChartProps) {
   const host = useRef<HTMLDivElement>(null);
   // The chart is built once; it reads the latest props (data, bands) through this ref each frame.
@@ -58,7 +78,7 @@ export function TimeChart(props: TimeChartProps) {
         width: el.clientWidth || 600,
         height: props.height ?? 160,
         cursor: props.sync ? { sync: { key: props.sync } } : {},
-        scales: { x: { time: true }, y: props.yRange ? { range: props.yRange } : {} },
+        scales: { x: { time: true }, y: { range: props.yRange ?? finiteRange } },
         series: [
           {},
           ...props.series.map((s) => ({

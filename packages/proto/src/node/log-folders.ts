@@ -1,9 +1,11 @@
-// Where the Driver Stations keep their logs on a Windows DS laptop, as the default for
-// `frc-dashboard --logs` and `frc-proto logs`: the NI DS writes C:\Users\Public\Documents\FRC\Log
-// Files. (The FIRST DS writes .wpilog under Public Documents\firstds; this reader has no .wpilog
-// yet.) Platform, environment and the file check are injectable, so it is tested on any OS.
+// Where the Driver Stations keep their logs on a DS laptop, as the default for
+// `frc-dashboard --logs` and `frc-proto logs`. The NI DS writes .dslog/.dsevents to
+// C:\Users\Public\Documents\FRC\Log Files. The FIRST DS (2027 on) writes .wpilog to Public
+// Documents\firstds on Windows (its docs, Logging.md) and, as its Linux builds do,
+// ~/.local/share/FIRSTDriverStation/Logs. Platform, environment and the file check are
+// injectable, so it is tested on any OS.
 import { existsSync } from 'node:fs';
-import { win32 } from 'node:path';
+import { posix, win32 } from 'node:path';
 
 export interface Host {
   platform: NodeJS.Platform;
@@ -13,15 +15,36 @@ export interface Host {
 
 const thisHost: Host = { platform: process.platform, env: process.env, exists: existsSync };
 
+const publicDocuments = (host: Host) =>
+  win32.join(
+    host.env.PUBLIC ?? win32.join(host.env.SystemDrive ?? 'C:', '\\Users\\Public'),
+    'Documents',
+  );
+
 /** The NI DS's log folder where it would be on this machine, or undefined off Windows. */
 export function niLogFolderPath(host: Host = thisHost): string | undefined {
   if (host.platform !== 'win32') return undefined;
-  const publicDir = host.env.PUBLIC ?? win32.join(host.env.SystemDrive ?? 'C:', '\\Users\\Public');
-  return win32.join(publicDir, 'Documents', 'FRC', 'Log Files');
+  return win32.join(publicDocuments(host), 'FRC', 'Log Files');
 }
 
-/** That folder when it exists (the default for --logs), else undefined. */
-export function defaultLogFolder(host: Host = thisHost): string | undefined {
-  const path = niLogFolderPath(host);
-  return path !== undefined && host.exists(path) ? path : undefined;
+/** The FIRST DS's log folder where it would be on this machine (Windows, Linux), or undefined. */
+export function firstDsLogFolderPath(host: Host = thisHost): string | undefined {
+  if (host.platform === 'win32') return win32.join(publicDocuments(host), 'firstds');
+  if (host.platform === 'linux' && host.env.HOME)
+    return posix.join(host.env.HOME, '.local', 'share', 'FIRSTDriverStation', 'Logs');
+  return undefined;
+}
+
+/**
+ * The first of the DS log folders that exists: by default the FIRST DS's, then the NI DS's
+ * (from 2027 the FIRST DS is the one in use); undefined when none does.
+ */
+export function defaultLogFolder(
+  host: Host = thisHost,
+  which: readonly ('first' | 'ni')[] = ['first', 'ni'],
+): string | undefined {
+  const paths = which.map((w) =>
+    w === 'first' ? firstDsLogFolderPath(host) : niLogFolderPath(host),
+  );
+  return paths.find((p) => p !== undefined && host.exists(p));
 }

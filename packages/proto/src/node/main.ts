@@ -195,7 +195,8 @@ export async function main(
       return 0;
     }
     // `logs` with no folder reads the NI DS's (on a Windows DS laptop, when it is there).
-    const path = positionals[0] ?? (command === 'logs' ? defaultLogFolder() : undefined);
+    const path =
+      positionals[0] ?? (command === 'logs' ? defaultLogFolder(undefined, ['ni']) : undefined);
     if (path === undefined)
       throw new FlagError(
         command === 'logs'

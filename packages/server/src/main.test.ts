@@ -31,7 +31,7 @@ describe('frc-dashboard', () => {
       await new Promise((r) => setTimeout(r, 20));
     const port = Number(/127\.0\.0\.1:(\d+) \(WebSocket \/ws\)/.exec(out)?.[1]);
     const health = await (await fetch(`http://127.0.0.1:${port}/api/health`)).json();
-    expect(health).toMatchObject({ ok: true, sources: ['ds-ports'] });
+    expect(health).toMatchObject({ ok: true, sources: ['ds-ports', 'first-ds'] });
     expect(out).toMatch(
       /DS ports on 127\.0\.0\.1: UDP \d+ \(control copies\), UDP \d+ \(reply copies\), TCP \d+ \(DS dashboard TCP\)/,
     );

@@ -253,6 +253,7 @@ describe('FIRST DS: topics to events', () => {
     ];
     const anyValue = fc.oneof(
       fc.anything(),
+      fc.constantFrom(Number.NaN, Number.POSITIVE_INFINITY, Number.NEGATIVE_INFINITY, -0),
       fc.bigInt(),
       fc.double(),
       fc.record({
@@ -271,7 +272,7 @@ describe('FIRST DS: topics to events', () => {
             expect(eventSchema.safeParse({ ...e, n: ++n, t: 1 }).success).toBe(true);
         },
       ),
-      { numRuns: 300 },
+      { numRuns: 1000 },
     );
   });
 });

@@ -7,10 +7,12 @@ import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
 import { runRioSimBench } from './rio-sim.js';
 import { runServerBench } from './server.js';
+import { runWpilogBench } from './wpilog.js';
 
 const benches: Record<string, () => void | Promise<void>> = {
   codec: runCodecBench,
   dslog: runDslogBench,
+  wpilog: runWpilogBench,
   fpga: runFpgaBench,
   'rio-sim': runRioSimBench,
   'ds-sim': runDsSimBench,

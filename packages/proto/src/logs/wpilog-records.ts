@@ -167,38 +167,41 @@ export class WpilogRecordStream {
 
   constructor(private readonly maxRecordBytes = WPILOG_MAX_RECORD_BYTES) {}
 
-  /** Records completed by this chunk (views into it or a joined copy: copy to keep). */
-  push(chunk: Uint8Array): WpilogRecord[] {
-    if (this.damage || chunk.length === 0) return [];
+  /**
+   * Hands each record this chunk completes to onRecord, in file order (its payload is a view
+   * into the chunk or a joined copy: copy it to keep it). Nothing is collected, so a whole file
+   * pushed at once costs no more than one record at a time.
+   */
+  push(chunk: Uint8Array, onRecord: (r: WpilogRecord) => void): void {
+    if (this.damage || chunk.length === 0) return;
     this.pieces.push(chunk);
     this.pieceBytes += chunk.length;
-    if (this.pieceBytes < this.needed) return [];
+    if (this.pieceBytes < this.needed) return;
     const bytes = this.pieces.length === 1 ? chunk : concat(this.pieces, this.pieceBytes);
     let at = 0;
     if (!this.header) {
       this.needed = wpilogHeaderBytesNeeded(bytes);
       if (bytes.length < this.needed) {
         this.keep(bytes, 0);
-        return [];
+        return;
       }
       this.header = readWpilogHeader(bytes);
       at = this.header.length;
     }
-    const records: WpilogRecord[] = [];
     for (;;) {
       const step = nextWpilogRecord(bytes, at, this.base + at, this.maxRecordBytes);
       if ('record' in step) {
-        records.push(step.record);
+        onRecord(step.record);
         at = step.next;
       } else if ('need' in step) {
         this.keep(bytes, at);
         this.needed = step.need - at;
-        return records;
+        return;
       } else {
         this.damage = { offset: this.base + at, reason: step.damage };
         this.pieces = [];
         this.pieceBytes = 0;
-        return records;
+        return;
       }
     }
   }

@@ -16,6 +16,7 @@ import {
   encodeWpilogHeader,
   encodeWpilogRecord,
   parseWpilogControl,
+  type WpilogRecord,
   WpilogRecordStream,
 } from './wpilog-records.js';
 import type { WpilogValue } from './wpilog-values.js';
@@ -39,7 +40,8 @@ const values = (t: WpilogTopic) => Array.from({ length: t.count }, (_, i) => t.v
 /** Every record of a file re-encoded: the header bytes, then each record's shortest encoding. */
 function reencode(file: Uint8Array): Uint8Array {
   const stream = new WpilogRecordStream();
-  const records = stream.push(file);
+  const records: WpilogRecord[] = [];
+  stream.push(file, (r) => records.push(r));
   expect(stream.end()).toBeNull();
   const header = stream.header;
   if (!header) throw new Error('no header');
@@ -307,10 +309,10 @@ describe('.wpilog: damage', () => {
   });
 
   it('a file cut anywhere reads every whole record before the cut, and says where', () => {
-    const stream = new WpilogRecordStream();
-    const ends = stream
-      .push(everyType)
-      .map((r) => r.offset + encodeWpilogRecord(r.entry, r.timestampUs, r.payload).length);
+    const ends: number[] = [];
+    new WpilogRecordStream().push(everyType, (r) =>
+      ends.push(r.offset + encodeWpilogRecord(r.entry, r.timestampUs, r.payload).length),
+    );
     for (let cut = 22; cut < everyType.length; cut += 3) {
       const log = readWpilog(everyType.subarray(0, cut));
       expect(log.records).toBe(ends.filter((end) => end <= cut).length);

@@ -21,12 +21,37 @@ import { decodeWpilogValue, encodeWpilogValue, type WpilogValue } from './wpilog
 const MAX_PROBLEMS = 100;
 
 type Fixed = Uint8Array | Float32Array | Float64Array | BigInt64Array;
-/** The scalar types kept in a typed array: its constructor and the payload size. */
-const fixedColumns: Record<string, { make: (n: number) => Fixed; size: number }> = {
-  boolean: { make: (n) => new Uint8Array(n), size: 1 },
-  float: { make: (n) => new Float32Array(n), size: 4 },
-  double: { make: (n) => new Float64Array(n), size: 8 },
-  int64: { make: (n) => new BigInt64Array(n), size: 8 },
+// One scratch view for reading scalars: no DataView per value (a log has millions).
+const scratch = new Uint8Array(8);
+const scratchView = new DataView(scratch.buffer);
+const viaScratch =
+  <T>(read: (v: DataView) => T) =>
+  (p: Uint8Array): T => {
+    scratch.set(p);
+    return read(scratchView);
+  };
+
+/** The scalar types kept in a typed array: its constructor, the payload size, how to read one. */
+const fixedColumns: Record<
+  string,
+  { make: (n: number) => Fixed; size: number; read: (p: Uint8Array) => number | bigint }
+> = {
+  boolean: { make: (n) => new Uint8Array(n), size: 1, read: (p) => (p[0] !== 0 ? 1 : 0) },
+  float: {
+    make: (n) => new Float32Array(n),
+    size: 4,
+    read: viaScratch((v) => v.getFloat32(0, true)),
+  },
+  double: {
+    make: (n) => new Float64Array(n),
+    size: 8,
+    read: viaScratch((v) => v.getFloat64(0, true)),
+  },
+  int64: {
+    make: (n) => new BigInt64Array(n),
+    size: 8,
+    read: viaScratch((v) => v.getBigInt64(0, true)),
+  },
 };
 
 function grow<T extends Fixed | Uint32Array>(a: T, n: number): T {
@@ -67,8 +92,7 @@ export class WpilogTopic {
       const kind = fixedColumns[this.type];
       if (payload.length !== kind.size) return false;
       this.fixed = grow(this.fixed, i + 1);
-      const v = decodeWpilogValue(this.type, payload) as number | bigint | boolean;
-      (this.fixed as { [k: number]: number | bigint })[i] = typeof v === 'boolean' ? Number(v) : v;
+      (this.fixed as { [k: number]: number | bigint })[i] = kind.read(payload);
     } else {
       // Arrays of fixed elements and string[] are checked now, so valueAt never fails.
       if (this.type.endsWith('[]') && decodeWpilogValue(this.type, payload) === null) return false;
@@ -163,7 +187,7 @@ export class WpilogBuilder {
 
   /** Chunks are not copied until their records are read: do not reuse their memory. */
   push(chunk: Uint8Array): void {
-    for (const r of this.stream.push(chunk)) this.take(r);
+    this.stream.push(chunk, this.take);
   }
 
   end(): Wpilog {
@@ -185,7 +209,7 @@ export class WpilogBuilder {
     if (this.problemCount++ < MAX_PROBLEMS) this.problems.push({ offset, reason });
   }
 
-  private take(r: WpilogRecord): void {
+  private readonly take = (r: WpilogRecord): void => {
     this.records++;
     if (r.timestampUs < this.firstUs) this.firstUs = r.timestampUs;
     if (r.timestampUs > this.lastUs) this.lastUs = r.timestampUs;
@@ -223,7 +247,7 @@ export class WpilogBuilder {
     } else {
       topic.metadata = c.metadata;
     }
-  }
+  };
 }
 
 /** A whole .wpilog; a file that is not one is a DecodeError, damage is in `problems`. */

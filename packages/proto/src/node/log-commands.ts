@@ -7,6 +7,7 @@ import { logHeadCheck } from '../logs/log-header.js';
 import {
   checkWpilogHead,
   parseWpilogControl,
+  readWpilogHeader,
   WPILOG_HEAD_BYTES,
   WpilogRecordStream,
 } from '../logs/wpilog-records.js';
@@ -170,23 +171,22 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
   const stream = new WpilogRecordStream(Number.POSITIVE_INFINITY);
   const entries = new Map<number, { name: string; type: string }>();
   const problems: { offset: number; reason: string }[] = [];
-  const records = stream.push(bytes);
-  const header = stream.header;
+  const header = readWpilogHeader(bytes);
   if (flags.csv) out('time,topic,type,value');
   else
     out(
       JSON.stringify({
-        version: `${(header?.version ?? 0) >> 8}.${(header?.version ?? 0) & 0xff}`,
-        extraHeader: header?.extraHeader ?? '',
+        version: `${header.version >> 8}.${header.version & 0xff}`,
+        extraHeader: header.extraHeader,
       }),
     );
-  for (const r of records) {
+  stream.push(bytes, (r) => {
     if (r.entry === 0) {
       const c = parseWpilogControl(r.payload);
       if (typeof c === 'string') problems.push({ offset: r.offset, reason: c });
       else if (c.control === 'start') entries.set(c.entry, { name: c.name, type: c.type });
       else if (c.control === 'finish') entries.delete(c.entry);
-      continue;
+      return;
     }
     const entry = entries.get(r.entry);
     if (!entry) {
@@ -194,23 +194,23 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
         offset: r.offset,
         reason: `a record for entry ${r.entry}, which is not started`,
       });
-      continue;
+      return;
     }
-    if (!entry.name.startsWith(prefix)) continue;
+    if (!entry.name.startsWith(prefix)) return;
     const value = decodeWpilogValue(entry.type, r.payload);
     if (value === null) {
       problems.push({
         offset: r.offset,
         reason: `${r.payload.length} bytes cannot be a ${entry.type} (${entry.name})`,
       });
-      continue;
+      return;
     }
     const time = r.timestampUs / 1e6;
     if (flags.csv)
       out([time, csvText(entry.name), entry.type, csvText(jsonValue(value))].join(','));
     else
       out(JSON.stringify({ time, topic: entry.name, type: entry.type, value: jsonValue(value) }));
-  }
+  });
   const damage = stream.end();
   if (damage)
     problems.push({ offset: damage.offset, reason: `${damage.reason}; the rest is not read` });

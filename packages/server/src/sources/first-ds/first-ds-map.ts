@@ -25,7 +25,13 @@ const LOST_WINDOW = 50;
 
 /** A finite number (a bigint as a number), else null: NaN or Infinity on a topic is no value. */
 const num = (v: unknown): number | null =>
-  typeof v === 'number' ? (Number.isFinite(v) ? v : null) : typeof v === 'bigint' ? Number(v) : null;
+  typeof v === 'number'
+    ? Number.isFinite(v)
+      ? v
+      : null
+    : typeof v === 'bigint'
+      ? Number(v)
+      : null;
 const bool = (v: unknown): boolean => v === true || v === 1 || v === 1n;
 const str = (v: unknown): string => (typeof v === 'string' ? v : '');
 

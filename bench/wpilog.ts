@@ -8,7 +8,7 @@ import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
-import { readWpilog, WpilogWriter } from '@frc-sim/proto';
+import { concatBytes, readWpilog, WpilogWriter } from '@frc-sim/proto';
 import { replayWpilogEvents } from '@frc-sim/server/replay';
 import { encode } from '@msgpack/msgpack';
 import { WebSocket, WebSocketServer } from 'ws';
@@ -42,13 +42,7 @@ function repeatedSession(times: number): Uint8Array {
     if (k % 50 === 49) chunks.push(w.take());
   }
   chunks.push(w.take());
-  const out = new Uint8Array(chunks.reduce((n, c) => n + c.length, 0));
-  let at = 0;
-  for (const c of chunks) {
-    out.set(c, at);
-    at += c.length;
-  }
-  return out;
+  return concatBytes(chunks);
 }
 
 function readRows(): Row[] {

@@ -70,6 +70,15 @@ export class Cdp {
       );
     });
   }
+  /** Sets the files of the page's file input (what a user picking them does). */
+  async pickFiles(selector: string, files: string[]): Promise<void> {
+    const { root } = await this.send<{ root: { nodeId: number } }>('DOM.getDocument');
+    const { nodeId } = await this.send<{ nodeId: number }>('DOM.querySelector', {
+      nodeId: root.nodeId,
+      selector,
+    });
+    await this.send('DOM.setFileInputFiles', { nodeId, files });
+  }
   async evaluate<T>(expression: string): Promise<T> {
     const r = await this.send<{ result: { value: T } }>('Runtime.evaluate', {
       expression,

@@ -4,14 +4,17 @@
 // .dslog renders its charts; a screenshot of each view goes to e2e/artifacts/. And the FIRST DS,
 // live from a pyntcore stand-in and from its .wpilog.
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { join } from 'node:path';
 import { readDslog } from '@frc-sim/proto';
 import { afterAll, expect, it } from 'vitest';
 import WebSocket from 'ws';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 import { realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
-import { type KeptProcess, spawnKept } from '../packages/proto/src/test-support/processes.js';
+import {
+  freeTcpPort,
+  type KeptProcess,
+  spawnKept,
+} from '../packages/proto/src/test-support/processes.js';
 import { artifacts, startChromium, startDashboard, stopAll } from './browser-support.js';
 import { sleep, waitFor } from './support.js';
 
@@ -95,18 +98,10 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
     // A dropped (picked) .dslog + .dsevents renders its charts.
     await clickView('logs');
     await sleep(300);
-    const { root: doc } = await cdp.send<{ root: { nodeId: number } }>('DOM.getDocument');
-    const { nodeId } = await cdp.send<{ nodeId: number }>('DOM.querySelector', {
-      nodeId: doc.nodeId,
-      selector: '[data-testid=log-files]',
-    });
-    await cdp.send('DOM.setFileInputFiles', {
-      nodeId,
-      files: [
-        join(realLogs, '2022_02_25 21_25_39 Fri.dslog'),
-        join(realLogs, '2022_02_25 21_25_39 Fri.dsevents'),
-      ],
-    });
+    await cdp.pickFiles('[data-testid=log-files]', [
+      join(realLogs, '2022_02_25 21_25_39 Fri.dslog'),
+      join(realLogs, '2022_02_25 21_25_39 Fri.dsevents'),
+    ]);
     let replay = '';
     for (let i = 0; i < 50 && replay !== 'replay'; i++) {
       replay = (await text('.connection')) ?? '';
@@ -199,15 +194,9 @@ describeWith([external.chromium, external.firstDsPeer])('the FIRST DS in headles
     // Its log, picked in the Logs view, replays in the same views.
     await clickView('logs');
     await sleep(300);
-    const { root: doc } = await cdp.send<{ root: { nodeId: number } }>('DOM.getDocument');
-    const { nodeId } = await cdp.send<{ nodeId: number }>('DOM.querySelector', {
-      nodeId: doc.nodeId,
-      selector: '[data-testid=log-files]',
-    });
-    await cdp.send('DOM.setFileInputFiles', {
-      nodeId,
-      files: [join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog')],
-    });
+    await cdp.pickFiles('[data-testid=log-files]', [
+      join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog'),
+    ]);
     await until('replay', async () => (await text('.connection')) === 'replay');
     await sleep(1500);
     // The header shows the log's last state: e-stopped on 12.20 V.
@@ -233,11 +222,3 @@ const afterPeer: KeptProcess[] = [];
 afterAll(() => {
   for (const p of afterPeer) p.child.kill('SIGKILL');
 });
-
-async function freeTcpPort(): Promise<number> {
-  const s = createServer();
-  await new Promise<void>((r) => s.listen(0, '127.0.0.1', () => r()));
-  const port = (s.address() as { port: number }).port;
-  await new Promise((r) => s.close(r));
-  return port;
-}

@@ -3,13 +3,16 @@
 // runtime (fixtures/first-ds/nt_peer.py), plus the DS's dashboard line. frc-dashboard --source
 // first-ds (and auto) must show battery, link, modes, console, errors, alerts, versions and the
 // DS's docked height, survive the DS going away and coming back, and never write to it.
-import { createServer } from 'node:net';
 import { join } from 'node:path';
 import type { HubEvent } from '@frc-sim/server';
 import { afterEach, expect } from 'vitest';
 import { describeWith, external, itWith } from '../packages/proto/src/test-support/external.js';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
-import { type KeptProcess, spawnKept } from '../packages/proto/src/test-support/processes.js';
+import {
+  freeTcpPort,
+  type KeptProcess,
+  spawnKept,
+} from '../packages/proto/src/test-support/processes.js';
 import { freeDsPortFlags, wsClient } from './server-support.js';
 import { waitFor } from './support.js';
 
@@ -23,14 +26,6 @@ afterEach(async () => {
     await p.exited;
   }
 });
-
-async function freeTcpPort(): Promise<number> {
-  const s = createServer();
-  await new Promise<void>((r) => s.listen(0, '127.0.0.1', () => r()));
-  const port = (s.address() as { port: number }).port;
-  await new Promise((r) => s.close(r));
-  return port;
-}
 
 interface Ports {
   nt: number;

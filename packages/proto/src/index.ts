@@ -132,6 +132,7 @@ export {
 } from './usage-report.js';
 export { ByteReader } from './wire/byte-reader.js';
 export { ByteWriter } from './wire/byte-writer.js';
+export { concatBytes } from './wire/bytes.js';
 export { FrameSplitter, MAX_FRAME_BYTES } from './wire/frame-splitter.js';
 export { fromHex, toHex } from './wire/hex.js';
 export {

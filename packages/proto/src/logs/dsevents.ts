@@ -3,8 +3,10 @@
 // A record holds several messages, newest first: `<TagVersion>1 <time> T <message> M ` or, for
 // errors and warnings, `... <count> C <flags> F <Code> X <details> D <location> L <stack> S `;
 // DS lines (`Info ...`, `FMS Connected: ...`) come untagged before them.
+
 import type { LabviewTime } from '../types.js';
 import { ByteWriter } from '../wire/byte-writer.js';
+import { concatBytes } from '../wire/bytes.js';
 import { labviewToUnixMs } from '../wire/labview-time.js';
 import { decodeLogText, encodeWindows1252 } from '../wire/text.js';
 import type { LogProblem } from './dslog.js';
@@ -307,11 +309,5 @@ export function writeDsevents(log: {
     encodeDseventsHeader(log.start, (log.version ?? 4) as 3 | 4),
     ...log.records.map(encodeDseventsRecord),
   ];
-  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
-  let o = 0;
-  for (const p of parts) {
-    out.set(p, o);
-    o += p.length;
-  }
-  return out;
+  return concatBytes(parts);
 }

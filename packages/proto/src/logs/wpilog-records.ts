@@ -2,6 +2,7 @@
 // (a length bitfield, then entry id, payload size and timestamp in 1-4/1-4/1-8 little-endian
 // bytes), and the three control records of entry 0. Bytes in, whole records out, any chunking.
 import { DecodeError } from '../decode-error.js';
+import { concatBytes } from '../wire/bytes.js';
 import { decodeText } from '../wire/text.js';
 
 export const WPILOG = 'wpilog';
@@ -177,7 +178,7 @@ export class WpilogRecordStream {
     this.pieces.push(chunk);
     this.pieceBytes += chunk.length;
     if (this.pieceBytes < this.needed) return;
-    const bytes = this.pieces.length === 1 ? chunk : concat(this.pieces, this.pieceBytes);
+    const bytes = this.pieces.length === 1 ? chunk : concatBytes(this.pieces, this.pieceBytes);
     let at = 0;
     if (!this.header) {
       this.needed = wpilogHeaderBytesNeeded(bytes);
@@ -210,7 +211,7 @@ export class WpilogRecordStream {
   end(): { offset: number; reason: string } | null {
     if (!this.header) {
       // Not even a header: say what the reader would have said of it.
-      readWpilogHeader(concat(this.pieces, this.pieceBytes));
+      readWpilogHeader(concatBytes(this.pieces, this.pieceBytes));
     }
     if (!this.damage && this.pieceBytes > 0)
       this.damage = {
@@ -226,16 +227,6 @@ export class WpilogRecordStream {
     this.pieces = rest.length ? [rest] : [];
     this.pieceBytes = rest.length;
   }
-}
-
-function concat(pieces: Uint8Array[], total: number): Uint8Array {
-  const out = new Uint8Array(total);
-  let at = 0;
-  for (const p of pieces) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
 }
 
 // --- writing ----------------------------------------------------------------------------------

@@ -10,6 +10,7 @@ import { describe, expect, it } from 'vitest';
 import { DecodeError, isDecodeError } from '../decode-error.js';
 import { external, itWith } from '../test-support/external.js';
 import { bytes, readFixture, repoRoot } from '../test-support/fixtures.js';
+import { concatBytes } from '../wire/bytes.js';
 import { readWpilog, WpilogBuilder, type WpilogTopic, WpilogWriter } from './wpilog.js';
 import {
   encodeWpilogControl,
@@ -45,17 +46,10 @@ function reencode(file: Uint8Array): Uint8Array {
   expect(stream.end()).toBeNull();
   const header = stream.header;
   if (!header) throw new Error('no header');
-  const parts = [
+  return concatBytes([
     file.subarray(0, header.length),
     ...records.map((r) => encodeWpilogRecord(r.entry, r.timestampUs, r.payload)),
-  ];
-  const out = new Uint8Array(parts.reduce((n, p) => n + p.length, 0));
-  let at = 0;
-  for (const p of parts) {
-    out.set(p, at);
-    at += p.length;
-  }
-  return out;
+  ]);
 }
 
 describe('.wpilog: the spec', () => {

@@ -4,6 +4,7 @@
 // and fixed-size values in typed arrays, everything else as its bytes in one pool per topic
 // (decoded on `valueAt`), so a topic holds at most 4x its records' bytes (a 4-byte record, the
 // smallest, costs 16).
+import { concatBytes } from '../wire/bytes.js';
 import type { LogProblem } from './dslog.js';
 import {
   encodeWpilogControl,
@@ -307,13 +308,7 @@ export class WpilogWriter {
 
   /** The bytes written since the last take. */
   take(): Uint8Array {
-    const total = this.chunks.reduce((n, c) => n + c.length, 0);
-    const out = new Uint8Array(total);
-    let at = 0;
-    for (const c of this.chunks) {
-      out.set(c, at);
-      at += c.length;
-    }
+    const out = concatBytes(this.chunks);
     this.chunks = [];
     return out;
   }

@@ -1,7 +1,8 @@
 // Test helpers for real processes and sockets: a child whose output is kept as text, and a UDP
-// port that was free a moment ago (for a program that must be told its port before it binds).
+// or TCP port that was free a moment ago (for a program that must be told its port before it binds).
 import { type ChildProcess, type SpawnOptions, spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
+import { createServer } from 'node:net';
 
 export interface KeptProcess {
   child: ChildProcess;
@@ -36,5 +37,14 @@ export async function freeUdpPort(): Promise<number> {
   await new Promise<void>((r) => s.bind(0, '127.0.0.1', () => r()));
   const port = s.address().port;
   await new Promise<void>((r) => s.close(() => r()));
+  return port;
+}
+
+/** A TCP port on 127.0.0.1 that was free when asked (for a peer that must be told its port). */
+export async function freeTcpPort(): Promise<number> {
+  const s = createServer();
+  await new Promise<void>((r) => s.listen(0, '127.0.0.1', () => r()));
+  const port = (s.address() as { port: number }).port;
+  await new Promise((r) => s.close(r));
   return port;
 }

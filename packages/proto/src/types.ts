@@ -20,6 +20,13 @@ export interface TagExtras {
    */
   raw?: string;
 }
+/**
+ * A zero-size UDP tag (the single byte `00`: no id, no payload). FMS and DS peers skip it rather
+ * than reject the packet; it is kept so re-encoding is exact, and counted as an anomaly.
+ */
+export interface EmptyTag {
+  type: 'empty';
+}
 /** Any tag id without a table entry, kept and re-encoded unchanged. */
 export interface UnknownTag extends TagExtras {
   type: 'unknown';
@@ -55,6 +62,11 @@ export interface JoystickTag extends TagExtras {
   axes: number[];
   buttons: boolean[];
   povs: number[];
+  /**
+   * An empty slot sent as a tag of size 1 (`01 0c`, no counts at all): WPILib's roboRIO parser
+   * accepts it on purpose. Kept so re-encoding is exact; an anomaly, not an error.
+   */
+  empty?: true;
 }
 /** A date: UTC with month 0-11 from the DS; FMS local time with month 1-12 (WIRE-NOTES). */
 export interface DateFields {
@@ -73,7 +85,7 @@ export interface TimezoneTag extends TagExtras {
   type: 'timezone';
   timezone: string;
 }
-export type DsToRioTag = CountdownTag | JoystickTag | DateTag | TimezoneTag | UnknownTag;
+export type DsToRioTag = CountdownTag | JoystickTag | DateTag | TimezoneTag | EmptyTag | UnknownTag;
 export interface DsToRio {
   sequence: number;
   commVersion: number;
@@ -158,6 +170,7 @@ export type RioToDsTag =
   | RamTag
   | PdpTag
   | CanTag
+  | EmptyTag
   | UnknownTag;
 export interface RioToDs {
   sequence: number;
@@ -251,6 +264,14 @@ export interface ErrorFrame extends TagExtras {
   location: string;
   callStack: string;
 }
+/**
+ * 0x0d: five bytes (`00 00 04 04 04` in both real captures) whose meaning is not known; named so
+ * it is listed and kept, its bytes as hex.
+ */
+export interface Tag0dFrame extends TagExtras {
+  type: 'tag0d';
+  data: string;
+}
 export interface StdoutFrame extends TagExtras {
   type: 'stdout';
   timestamp: number;
@@ -265,6 +286,7 @@ export type RioToDsFrame =
   | VersionInfoFrame
   | ErrorFrame
   | StdoutFrame
+  | Tag0dFrame
   | KeepaliveFrame
   | UnknownTag;
 
@@ -310,7 +332,7 @@ export interface FmsGameDataTag extends TagExtras {
   type: 'gameData';
   gameData: string;
 }
-export type FmsToDsTag = FmsGameDataTag | UnknownTag;
+export type FmsToDsTag = FmsGameDataTag | EmptyTag | UnknownTag;
 
 // ---- DS -> FMS UDP 1160 (frcture 1.3.1) ----
 export interface DsFmsStatus extends ReservedBits {
@@ -351,6 +373,7 @@ export type DsToFmsTag =
   | LaptopMetricsTag
   | RobotRadioMetricsTag
   | PdInfoTag
+  | EmptyTag
   | UnknownTag;
 export interface DsToFms {
   sequence: number;
@@ -390,12 +413,13 @@ export interface LogDataFrame extends TagExtras {
   lostPackets: number;
   battery: number;
   robotStatus: number;
-  /** CAN utilization, raw (x 0.5 %). */
-  can: number;
+  /** CAN utilization, raw (x 0.5 %). The three fields after the status are absent in the short
+   * form (5 bytes, ending at the status byte) some FMS peers send. */
+  can?: number;
   /** Wi-Fi signal, raw (x 0.5 dB). */
-  signalDb: number;
+  signalDb?: number;
   /** Bandwidth, Mb/s (u16 / 256). */
-  bandwidth: number;
+  bandwidth?: number;
 }
 /** LabVIEW time: seconds since 1904-01-01 UTC, and a u64 fraction of a second as a decimal. */
 export interface LabviewTime {
@@ -468,12 +492,22 @@ export interface FmsGameDataFrame extends TagExtras {
   type: 'gameData';
   gameData: string;
 }
+/** 0x1f, the newer FMS handshake: the station, its status and the team the FMS placed there. */
+export interface StationAssignmentFrame extends TagExtras {
+  type: 'stationAssignment';
+  alliance: Alliance;
+  stationStatus: StationStatus;
+  /** The byte between status and team; 1 in every field capture seen, meaning not known. */
+  flags: number;
+  teamNumber: number;
+}
 export type FmsToDsFrame =
   | VersionFrame
   | EventCodeFrame
   | StationInfoFrame
   | ChallengeQuestionFrame
   | FmsGameDataFrame
+  | StationAssignmentFrame
   | KeepaliveFrame
   | UnknownTag;
 

@@ -22,16 +22,17 @@ function decodeErrorAndEvents(r: ByteReader): { messages: ErrorAndEventMessage[]
   return { messages };
 }
 
+/** 0x16: trip, lost, battery, status, then CAN, signal, bandwidth; an FMS peer's short form
+ * (5 bytes) ends at the status byte. */
 function decodeLogData(r: ByteReader): Omit<LogDataFrame, 'type'> {
-  return {
+  const head = {
     tripTime: r.u8(),
     lostPackets: r.u8(),
     battery: decodeVolts(r),
     robotStatus: r.u8(),
-    can: r.u8(),
-    signalDb: r.u8(),
-    bandwidth: r.u16() / 256,
   };
+  if (r.remaining === 0) return head;
+  return { ...head, can: r.u8(), signalDb: r.u8(), bandwidth: r.u16() / 256 };
 }
 
 /** 0x1e: u16 UDP port, u8 flags, u8 length + the team number in ASCII (canonical: no leading 0). */
@@ -68,9 +69,10 @@ export const dsToFmsFrames = defineTags<Exclude<DsToFmsFrame, { type: 'keepalive
       w.u8(t.lostPackets, 'lostPackets');
       encodeVolts(w, t.battery, 'battery');
       w.u8(t.robotStatus, 'robotStatus');
-      w.u8(t.can, 'can');
-      w.u8(t.signalDb, 'signalDb');
-      w.u16(t.bandwidth * 256, 'bandwidth');
+      if (t.can === undefined && t.signalDb === undefined && t.bandwidth === undefined) return;
+      w.u8(t.can ?? 0, 'can');
+      w.u8(t.signalDb ?? 0, 'signalDb');
+      w.u16((t.bandwidth ?? 0) * 256, 'bandwidth');
     },
   },
   23: {

@@ -115,10 +115,36 @@ describe('ds-to-rio', () => {
     expect(error).toMatchObject({ channel: 'ds-to-rio', offset: 6 });
   });
 
-  it('rejects mode 3, a station past Blue 3 and a size-0 tag', () => {
+  it('rejects mode 3 and a station past Blue 3', () => {
     expect(() => decodeDsToRio(bytes('00 01 01 03 10 00'))).toThrow(DecodeError);
     expect(() => decodeDsToRio(bytes('00 01 01 00 10 06'))).toThrow(DecodeError);
-    expect(() => decodeDsToRio(bytes('00 01 01 00 10 00 00'))).toThrow(DecodeError);
+  });
+
+  it('takes what peers take: an empty joystick slot (size 1, 01 0c) and a zero-size tag, byte-exact', () => {
+    // Issue 14: the first slot is empty; before, the packet failed at byte 8 and lost the second.
+    const b = bytes('00 01 01 04 10 00 01 0c 0e 0c 06 00 00 00 00 00 00 0a 02 01 01 ff ff');
+    expect(decodeDsToRio(b).tags).toEqual([
+      { type: 'joystick', axes: [], buttons: [], povs: [], empty: true },
+      {
+        type: 'joystick',
+        axes: [0, 0, 0, 0, 0, 0],
+        buttons: [true, false, false, false, false, false, false, false, false, true],
+        povs: [-1],
+      },
+    ]);
+    expect(encodeDsToRio(decodeDsToRio(b))).toEqual(b);
+    const zero = bytes('00 01 01 00 10 00 00 05 07 41 20 00 00');
+    expect(decodeDsToRio(zero).tags).toEqual([
+      { type: 'empty' },
+      { type: 'countdown', seconds: 10 },
+    ]);
+    expect(encodeDsToRio(decodeDsToRio(zero))).toEqual(zero);
+    expect(() =>
+      encodeDsToRio({
+        ...decodeDsToRio(b),
+        tags: [{ type: 'joystick', axes: [1], buttons: [], povs: [], empty: true }],
+      }),
+    ).toThrow(/empty/);
   });
 
   it('encoding an out-of-range field is a RangeError naming it', () => {

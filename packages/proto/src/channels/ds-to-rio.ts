@@ -43,6 +43,8 @@ export function encodeRequest(request: DsRequest): number {
 // Joystick 0x0c: axes int8, buttons as a big-endian bit field whose LAST byte holds buttons 1-8,
 // ceil(count / 8) bytes, POVs int16 with -1 released (WIRE-NOTES; frcture's byte formula is wrong).
 function decodeJoystick(r: ByteReader): Omit<JoystickTag, 'type'> {
+  // An empty slot with no counts at all (size 1, `01 0c`): WPILib's parser takes it on purpose.
+  if (r.remaining === 0) return { axes: [], buttons: [], povs: [], empty: true };
   const axisCount = r.u8();
   r.need(axisCount);
   const axes: number[] = new Array(axisCount);
@@ -66,6 +68,11 @@ function decodeJoystick(r: ByteReader): Omit<JoystickTag, 'type'> {
 }
 
 function encodeJoystick(w: ByteWriter, t: JoystickTag): void {
+  if (t.empty) {
+    if (t.axes.length || t.buttons.length || t.povs.length)
+      throw new RangeError('empty: an empty joystick slot has no axes, buttons or POVs');
+    return;
+  }
   w.u8(t.axes.length, 'axes.length');
   for (const a of t.axes) w.i8(a, 'axes');
   const count = t.buttons.length;

@@ -68,6 +68,15 @@ describe('ds-to-fms', () => {
     });
     expect(encodeDsToFms(decodeDsToFms(b))).toEqual(b);
   });
+
+  it('a zero-size tag (00) is kept, not refused, as the FMS peers skip it', () => {
+    const b = bytes('00 10 00 3c 00 fe 0c 80 00 06 01 00 05 01 f4 0a');
+    expect(decodeDsToFms(b).tags).toEqual([
+      { type: 'empty' },
+      { type: 'commsMetrics', lostPackets: 5, sentPackets: 500, averageTripTime: 10 },
+    ]);
+    expect(encodeDsToFms(decodeDsToFms(b))).toEqual(b);
+  });
 });
 
 describe('FMS TCP 1750', () => {
@@ -137,6 +146,35 @@ describe('FMS TCP 1750', () => {
     expect(encodeDsToFmsFrame(decodeDsToFmsFrame(b))).toEqual(b);
     // A team number not in canonical ASCII cannot be re-encoded exactly: a DecodeError.
     expect(() => decodeDsToFmsFrame(bytes('00 08 1e 04 7e 00 03 30 35 34'))).toThrow(/canonical/);
+  });
+
+  it("decodes the newer handshake's station assignment (0x1f): Blue 2, good, team 1503 echoed", () => {
+    const b = bytes('00 06 1f 04 00 01 05 df');
+    expect(decodeFmsToDsFrame(b)).toEqual({
+      type: 'stationAssignment',
+      alliance: { color: 'blue', position: 2 },
+      stationStatus: 'good',
+      flags: 1,
+      teamNumber: 1503,
+    });
+    expect(encodeFmsToDsFrame(decodeFmsToDsFrame(b))).toEqual(b);
+  });
+
+  it("decodes an FMS peer's short log data (0x16, 5 bytes): it ends at the status byte", () => {
+    const b = bytes('00 06 16 00 00 0c 80 30');
+    expect(decodeDsToFmsFrame(b)).toEqual({
+      type: 'logData',
+      tripTime: 0,
+      lostPackets: 0,
+      battery: 12.5,
+      robotStatus: 0x30,
+    });
+    expect(encodeDsToFmsFrame(decodeDsToFmsFrame(b))).toEqual(b);
+    expect(decodeDsToFmsFrame(bytes('00 0a 16 14 02 0c 80 30 10 20 01 00'))).toMatchObject({
+      can: 0x10,
+      signalDb: 0x20,
+      bandwidth: 1,
+    });
   });
 });
 

@@ -58,9 +58,9 @@ describe('rio-to-ds-tcp', () => {
     roundTrips(end);
   });
 
-  it('keeps 0x0d as unknown (00 00 04 04 04, capture)', () => {
+  it('keeps 0x0d (00 00 04 04 04 in both captures, meaning unknown) as tag0d', () => {
     const b = bytes('00 06 0d 00 00 04 04 04');
-    expect(decodeRioToDsFrame(b)).toEqual({ type: 'unknown', id: 0x0d, data: '0000040404' });
+    expect(decodeRioToDsFrame(b)).toEqual({ type: 'tag0d', data: '0000040404' });
     roundTrips(b);
   });
 

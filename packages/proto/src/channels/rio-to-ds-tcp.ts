@@ -50,7 +50,7 @@ function encodeError(w: ByteWriter, t: ErrorFrame): void {
   w.text16(t.callStack, 'callStack');
 }
 
-/** Ids: frcture 1.2.2 "Tags"; 0x0d (`00 00 04 04 04`, meaning unknown) stays unknown. */
+/** Ids: frcture 1.2.2 "Tags"; 0x0d (`00 00 04 04 04`, meaning unknown) is kept as `tag0d`. */
 export const rioToDsFrames = defineTags<Exclude<RioToDsFrame, { type: 'keepalive' }>>({
   0: {
     type: 'message',
@@ -60,6 +60,11 @@ export const rioToDsFrames = defineTags<Exclude<RioToDsFrame, { type: 'keepalive
     },
   },
   1: { type: 'usageReport', ...usageReportPayload },
+  13: {
+    type: 'tag0d',
+    decode: (r) => ({ data: r.hex(r.remaining) }),
+    encode: (w, t) => w.hex(t.data, 'data'),
+  },
   4: { type: 'disableFaults', ...disableFaultsPayload },
   5: { type: 'railFaults', ...railFaultsPayload },
   // 0x0a: device type u8, 2 reserved bytes, id u8, name and version u8-length strings (WIRE-NOTES).

@@ -72,12 +72,18 @@ const reservedBits = (named: number) =>
     { nil: undefined },
   );
 
-const joystick = fc.record({
-  type: fc.constant('joystick' as const),
-  axes: fc.array(fc.integer({ min: -128, max: 127 }), { maxLength: 12 }),
-  buttons: fc.array(bool, { maxLength: 32 }),
-  povs: fc.array(fc.integer({ min: -1, max: 359 }), { maxLength: 4 }),
-});
+const joystick = fc.oneof(
+  fc.record({
+    type: fc.constant('joystick' as const),
+    axes: fc.array(fc.integer({ min: -128, max: 127 }), { maxLength: 12 }),
+    buttons: fc.array(bool, { maxLength: 32 }),
+    povs: fc.array(fc.integer({ min: -1, max: 359 }), { maxLength: 4 }),
+  }),
+  // An empty slot of size 1 (`01 0c`), as WPILib's parser accepts.
+  fc.constant({ type: 'joystick' as const, axes: [], buttons: [], povs: [], empty: true as const }),
+);
+/** A zero-size UDP tag (`00`), which peers skip. */
+const emptyTag = fc.constant({ type: 'empty' as const });
 
 const dsToRio = fc.record({
   sequence: u16,
@@ -105,6 +111,7 @@ const dsToRio = fc.record({
         .record({ type: fc.constant('date' as const) })
         .chain((t) => date.map((d) => ({ ...t, ...d }))),
       fc.record({ type: fc.constant('timezone' as const), timezone: text() }),
+      emptyTag,
       unknownTag([0x00, 0x01, 0x20, 0xff]),
     ),
     { maxLength: 8 },
@@ -179,6 +186,7 @@ const rioToDs = fc.record({
         rxErrors: u8,
         txErrors: u8,
       }),
+      emptyTag,
       unknownTag([0x09, 0x02, 0x30]),
     ),
     { maxLength: 6 },
@@ -284,8 +292,12 @@ const rioToDsTcp = fc.oneof(
     sequence: u16,
     message: longText,
   }),
+  fc.record({
+    type: fc.constant('tag0d' as const),
+    data: fc.uint8Array({ maxLength: 8 }).map(hex),
+  }),
   keepalive,
-  unknownTag([0x0d, 0x02, 0x03]),
+  unknownTag([0x02, 0x03]),
 );
 
 const fmsToDs = fc.record({
@@ -308,6 +320,7 @@ const fmsToDs = fc.record({
   tags: fc.array(
     fc.oneof(
       fc.record({ type: fc.constant('gameData' as const), gameData: text(20) }),
+      emptyTag,
       unknownTag([0x21, 0x01]),
     ),
     { maxLength: 3 },
@@ -352,6 +365,7 @@ const dsToFms = fc.record({
         bandwidthUtilization: u16,
       }),
       fc.constant({ type: 'pdInfo' as const }),
+      emptyTag,
       unknownTag([0x05, 0x20]),
     ),
     { maxLength: 6 },
@@ -387,6 +401,14 @@ const dsToFmsTcp = fc.oneof(
     signalDb: u8,
     bandwidth: volts,
   }),
+  // The short form an FMS peer sends: it ends at the status byte.
+  fc.record({
+    type: fc.constant('logData' as const),
+    tripTime: u8,
+    lostPackets: u8,
+    battery: volts,
+    robotStatus: u8,
+  }),
   fc.record({
     type: fc.constant('errorAndEventData' as const),
     messages: fc.array(fc.record({ time: labviewTime, message: text16 }), { maxLength: 4 }),
@@ -419,8 +441,15 @@ const fmsToDsTcp = fc.oneof(
     randomValue: u16,
   }),
   fc.record({ type: fc.constant('gameData' as const), gameData: text() }),
+  fc.record({
+    type: fc.constant('stationAssignment' as const),
+    alliance,
+    stationStatus: fc.constantFrom(...stationStatuses),
+    flags: u8,
+    teamNumber: u16,
+  }),
   keepalive,
-  unknownTag([0x1e, 0x1f]),
+  unknownTag([0x1e]),
 );
 
 const dsToDashboardTcp = fc.oneof(

@@ -1,7 +1,7 @@
 // The shared tag loop: UDP tags `[size u8][id][payload]`, TCP frames `[length u16][id][payload]`,
 // size and length counting the id plus payload (WIRE-NOTES "Framing"). Each tag decoder reads a
 // reader narrowed to its payload; leftovers, reserved bytes and lossy text are kept here, once.
-import type { TagExtras, UnknownTag } from '../types.js';
+import type { EmptyTag, TagExtras, UnknownTag } from '../types.js';
 import type { ByteReader } from './byte-reader.js';
 import type { ByteWriter } from './byte-writer.js';
 import { toHex } from './hex.js';
@@ -98,12 +98,16 @@ export function tagId<T extends { type: string }>(table: TagTable<T>, tag: T | U
 export function decodeUdpTags<T extends { type: string }>(
   r: ByteReader,
   table: TagTable<T>,
-): Array<T | UnknownTag> {
-  const tags: Array<T | UnknownTag> = [];
+): Array<T | UnknownTag | EmptyTag> {
+  const tags: Array<T | UnknownTag | EmptyTag> = [];
   while (r.offset < r.end) {
     const at = r.offset;
     const size = r.u8();
-    if (size === 0) r.fail('tag size 0 (the size counts the id byte)', at);
+    // A zero-size tag has no id: peers skip it, so it is kept (an anomaly), not refused.
+    if (size === 0) {
+      tags.push({ type: 'empty' });
+      continue;
+    }
     if (size > r.remaining) r.fail(`tag size ${size}, ${r.remaining} bytes left`, at);
     const id = r.u8();
     tags.push(decodeTagBody(r, table, id, at + 1 + size));
@@ -117,6 +121,10 @@ export function encodeUdpTags<T extends { type: string }>(
   tags: ReadonlyArray<T | UnknownTag>,
 ): void {
   for (const tag of tags) {
+    if (tag.type === 'empty') {
+      w.u8(0);
+      continue;
+    }
     const at = w.length;
     w.u8(0);
     w.u8(tagId(table, tag));

@@ -16,6 +16,9 @@ export interface SourceCounters {
   bytes: number;
   decodeErrors: number;
   drops: number;
+  /** Packets a peer accepts though they bend the format (a zero-size tag, an empty joystick
+   * slot): decoded and kept, counted here rather than as decode errors. */
+  anomalies: number;
   clients: number;
   failures: Record<FailureKind, number>;
 }
@@ -36,6 +39,7 @@ export class Metrics {
         bytes: 0,
         decodeErrors: 0,
         drops: 0,
+        anomalies: 0,
         clients: 0,
         failures: Object.fromEntries(failureKinds.map((k) => [k, 0])) as Record<
           FailureKind,

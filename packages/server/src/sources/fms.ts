@@ -379,6 +379,8 @@ export class FmsSource implements Source {
       metrics.failure(NAME, 'decode-error', `ds-to-fms: ${(error as Error).message}`);
       return;
     }
+    // A zero-size tag: accepted, as FMS peers do, and counted.
+    metrics.source(NAME).anomalies += status.tags.filter((t) => t.type === 'empty').length;
     const s = [...this.stations.values()].find((x) => x.teamNumber === status.teamNumber);
     if (!s) return;
     Object.assign(s, {

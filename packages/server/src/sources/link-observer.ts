@@ -69,7 +69,9 @@ export class LinkObserver {
     const control = this.decode(bytes, decodeDsToRio, this.recent.control);
     if (!control) return;
     this.lastControl = control;
+    this.countAnomalies(control.tags);
     this.metrics.onSend(this.lastControl.sequence, performance.now());
+    // An empty slot is still a slot: the views show it with no axes.
     const sticks = this.lastControl.tags.flatMap((t) =>
       t.type === 'joystick' ? [{ axes: t.axes, buttons: t.buttons, povs: t.povs }] : [],
     );
@@ -80,10 +82,17 @@ export class LinkObserver {
     }
   }
 
+  /** Counts the tags peers accept though they bend the format (zero-size, an empty slot). */
+  private countAnomalies(tags: readonly { type: string; empty?: boolean }[]): void {
+    for (const t of tags)
+      if (t.type === 'empty' || t.empty === true) this.hub.metrics.source(this.source).anomalies++;
+  }
+
   /** A roboRIO -> DS reply. */
   reply(bytes: Uint8Array): void {
     const reply = this.decode(bytes, decodeRioToDs, this.recent.reply);
     if (!reply) return;
+    this.countAnomalies(reply.tags);
     const now = performance.now();
     const trip = this.metrics.onReply(reply.sequence, now);
     this.lastReplyMs = now;

@@ -118,16 +118,20 @@ export { teamToRobotAddress } from './team-address.js';
 export type * from './types.js';
 export {
   counterModes,
+  dashboards,
   driveTypes,
   encodingTypes,
   formatUsageReport,
   frameworks,
   languages,
+  loggingFrameworks,
   parseUsageReport,
   spiPorts,
   triggerTypes,
   type UsageResource,
+  usageCode,
   usageEntry,
+  usageResourceId,
   usageResources,
 } from './usage-report.js';
 export { ByteReader } from './wire/byte-reader.js';

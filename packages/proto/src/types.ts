@@ -294,7 +294,7 @@ export type RioToDsFrame =
 export interface UsageEntry {
   /** The resource code: one letter, or `>` and a letter for the extended table. */
   code: string;
-  /** Resource name from the table, e.g. 'Language', 'CANTalonSRX'; 'Unknown' if not listed. */
+  /** Resource name from the table (WPILib 2026.2.2's), e.g. 'Language', 'TalonFX'; 'Resource N' if not listed. */
   resource: string;
   instance: number;
   context?: number;

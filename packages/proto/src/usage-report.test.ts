@@ -2,7 +2,16 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DecodeError } from './decode-error.js';
-import { formatUsageReport, parseUsageReport, usageEntry } from './usage-report.js';
+import {
+  formatUsageReport,
+  frameworks,
+  languages,
+  parseUsageReport,
+  usageCode,
+  usageEntry,
+  usageResourceId,
+  usageResources,
+} from './usage-report.js';
 
 const example =
   'V1K0N0Y0c0i0q0r0N1W1Y1b1i1j1o1q1C2i2i3A4>A31>O31>A32>O32>A33>O33>A34>O34>A35>O35>A36>O36f2:1S0:2';
@@ -25,7 +34,7 @@ describe('usage report', () => {
       ['b', 'PIDController', 1, undefined, undefined],
       ['i', 'Solenoid', 1, undefined, undefined],
       ['j', 'SPI', 1, undefined, undefined],
-      ['o', 'Command', 1, undefined, undefined],
+      ['o', 'Command', 1, undefined, 'Scheduler'],
       ['q', 'PCVideoServer', 1, undefined, undefined],
       ['C', 'Language', 2, undefined, 'CPlusPlus'],
       ['i', 'Solenoid', 2, undefined, undefined],
@@ -39,6 +48,36 @@ describe('usage report', () => {
       ['S', 'Encoder', 0, 2, '4X'],
     ]);
     expect(formatUsageReport(entries)).toBe(example);
+  });
+
+  it('names every resource type of WPILib 2026.2.2 (137), its languages and frameworks', () => {
+    const names = Object.values(usageResources).map((r) => r.resource);
+    expect(names).toHaveLength(137);
+    expect(usageResources[usageCode(57)].resource).toBe('DigitalGlitchFilter');
+    expect(usageResources['>M'].resource).toBe('TalonFX'); // 64; frcture called it CTRE_future0
+    expect(usageResources[usageCode(136)].resource).toBe('RevMAXSplineEncoder');
+    expect([languages[6], languages[7], frameworks[11]]).toEqual(['Kotlin', 'Rust', 'Everybot']);
+    const entries = parseUsageReport('V1C6W7>F3>>A0>>E1f4:17');
+    expect(entries.map((e) => [e.code, e.resource, e.label])).toEqual([
+      ['C', 'Language', 'Kotlin'],
+      ['W', 'Framework', 'AdvantageKit'],
+      ['>F', 'DigitalGlitchFilter', undefined],
+      ['>>A', 'PhotonCamera', undefined], // 104: one more > per 52 ids
+      ['>>E', 'PathFindingCommand', undefined],
+      ['f', 'RobotDrive', 'SwerveMaxSwerve'],
+    ]);
+    expect(formatUsageReport(entries)).toBe('V1C6W7>F3>>A0>>E1f4:17');
+  });
+
+  it('keeps a resource id it cannot name visible as its number', () => {
+    const [e] = parseUsageReport('V1>>>A2');
+    expect(e).toEqual({ code: '>>>A', resource: 'Resource 156', instance: 2 });
+    expect([usageResourceId('>>>A'), usageResourceId('>>>>>>>>A'), usageResourceId('A>')]).toEqual([
+      156,
+      undefined,
+      undefined,
+    ]);
+    expect(() => parseUsageReport('V1>>>>>>>>A1')).toThrow(DecodeError);
   });
 
   it('parses features in parentheses and formats them back', () => {
@@ -78,7 +117,7 @@ describe('usage report', () => {
   it('round-trips any entries (property)', () => {
     const entry = fc
       .tuple(
-        fc.constantFrom('A', 'C', 'W', 'f', 'S', 'L', '>A', '>B', 'z'),
+        fc.integer({ min: 0, max: 52 * 8 - 1 }).map(usageCode),
         fc.nat({ max: 1e6 }),
         fc.option(fc.nat({ max: 99 }), { nil: undefined }),
         fc.option(

@@ -86,13 +86,18 @@ describe('cross-site match control', () => {
     '/api/field/stop',
     '/api/field/pause',
     '/api/field/estop/red1',
+    '/api/field/astop/red1',
+    '/api/field/bypass/red1',
+    '/api/field/roster',
   ]) {
     it.each(attempts)(`${path}: %s is 403 and does nothing`, async (_name, headers, body) => {
+      const roster = JSON.stringify(fms.roster());
       const r = await request('POST', path, headers, body);
       expect(r.status).toBe(403);
       expect(JSON.parse(r.text).error).toBeTypeOf('string');
       expect(phase()).toBe('pre');
-      expect(fms.state().stations.every((s) => !s.estop)).toBe(true);
+      expect(fms.state().stations.every((s) => !s.estop && !s.astop && !s.bypassed)).toBe(true);
+      expect(JSON.stringify(fms.roster())).toBe(roster);
     });
   }
 
@@ -105,9 +110,10 @@ describe('cross-site match control', () => {
     expect(r.status).toBe(403);
   });
 
-  it('an unknown station is 404, and the right token with JSON from this origin works', async () => {
+  it('an unknown station is 400, and the right token with JSON from this origin works', async () => {
     const ok = { ...json, 'x-frc-token': TOKEN, origin: base };
-    expect((await request('POST', '/api/field/estop/purple9', ok, '{}')).status).toBe(404);
+    expect((await request('POST', '/api/field/estop/purple9', ok, '{}')).status).toBe(400);
+    expect((await request('POST', '/api/field/astop/purple9', ok, '{}')).status).toBe(400);
     const r = await request('POST', '/api/field/start', ok, '{}');
     expect(r.status).toBe(200);
     expect(phase()).toBe('auto');

@@ -1,6 +1,10 @@
 // The DS side of the field link (frcture 1.3-1.4, WIRE-NOTES "FMS <-> DS", Cheesy Arena as the
 // reference FMS): TCP 1750 with the team number first, station info / event code / game data /
 // challenge in; DS status to UDP 1160 every 500 ms with the comms tag; FMS control on UDP 1121.
+// Two handshakes: classic (team number 0x18 -> station info 0x19) and the newer one (DS hello
+// 0x1e naming our control port -> station assignment 0x1f echoing the team). A field that closes
+// the connection before naming a station has refused the handshake: the next dial tries the
+// other one.
 
 import type { Socket } from 'node:dgram';
 import {
@@ -17,6 +21,7 @@ import {
 } from '@frc-sim/proto';
 import { bindUdp, Metronome } from '@frc-sim/proto/node';
 import type { DriverStation } from './driver-station.js';
+import type { Reachability } from './reachability.js';
 import { ReconnectingTcpClient } from './tcp-client.js';
 
 export interface FmsLinkOptions {
@@ -29,10 +34,21 @@ export interface FmsLinkOptions {
   /** Our address for both links: the FMS answers the DS at its TCP peer address (WIRE-NOTES). */
   bindHost?: string;
   statusEveryMs?: number;
+  /** The handshake to try first; a field that refuses it gets the other on the next dial. */
+  protocol?: FmsProtocol;
+  /**
+   * How the radio and roboRIO pings are measured (reachability of each host); without one both
+   * are reported as not reachable (0), never made up from robot comms.
+   */
+  pings?: Reachability;
 }
+
+export type FmsProtocol = 'classic' | 'new';
 
 export interface FmsState {
   tcpConnected: boolean;
+  /** The handshake of the current (or next) connection. */
+  protocol: FmsProtocol;
   stationStatus: StationStatus | null;
   eventCode: string;
   lastControl: FmsToDs | null;
@@ -55,13 +71,16 @@ const CONTROL_TIMEOUT_MS = 2000;
 export class FmsLink {
   readonly state: FmsState = {
     tcpConnected: false,
+    protocol: 'classic',
     stationStatus: null,
     eventCode: '',
     lastControl: null,
     controlPackets: 0,
     statusPackets: 0,
   };
-  private readonly options: Required<FmsLinkOptions>;
+  private readonly options: Required<Omit<FmsLinkOptions, 'pings'>> & { pings?: Reachability };
+  /** Whether the field named a station on this connection (else a close is a refusal). */
+  private answered = false;
   private readonly tcp: ReconnectingTcpClient;
   private udp: Socket | null = null;
   private timers: NodeJS.Timeout[] = [];
@@ -83,7 +102,10 @@ export class FmsLink {
       controlPort: options.controlPort ?? ports.dsFmsUdp,
       bindHost: options.bindHost ?? (options.fms.startsWith('127.') ? '127.0.0.1' : '0.0.0.0'),
       statusEveryMs: options.statusEveryMs ?? 500,
+      protocol: options.protocol ?? 'classic',
+      pings: options.pings,
     };
+    this.state.protocol = this.options.protocol;
     const local = this.options.bindHost === '0.0.0.0' ? undefined : this.options.bindHost;
     this.tcp = new ReconnectingTcpClient(
       this.options.fms,
@@ -106,12 +128,21 @@ export class FmsLink {
       this.state.tcpConnected = true;
       // A new connection is a new match: the last one's game data must not reach the robot.
       if (this.ds.state.gameData !== '') this.ds.setGameData('');
-      // The DS must send its team number first (WIRE-NOTES).
+      // The DS names its team first (WIRE-NOTES): 0x18, or the hello 0x1e with our control port.
+      this.answered = false;
+      const teamNumber = this.ds.options.teamNumber;
       this.tcp.write(
-        encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: this.ds.options.teamNumber }),
+        encodeDsToFmsFrame(
+          this.state.protocol === 'new'
+            ? { type: 'dsHello', udpPort: this.controlPort, flags: 0, teamNumber }
+            : { type: 'teamNumber', teamNumber },
+        ),
       );
     });
     this.tcp.on('close', () => {
+      // Closed before any station: this field does not speak that handshake; try the other.
+      if (this.state.tcpConnected && !this.answered)
+        this.state.protocol = this.state.protocol === 'new' ? 'classic' : 'new';
       this.state.tcpConnected = false;
       this.state.stationStatus = null;
     });
@@ -150,7 +181,11 @@ export class FmsLink {
     } catch {
       return;
     }
-    if (frame.type === 'stationInfo') {
+    if (frame.type === 'stationInfo' || frame.type === 'stationAssignment') {
+      this.answered = true;
+      // The newer handshake echoes the team: one that is not ours was meant for another DS.
+      if (frame.type === 'stationAssignment' && frame.teamNumber !== this.ds.options.teamNumber)
+        return;
       this.state.stationStatus = frame.stationStatus;
       if (frame.stationStatus === 'waiting') {
         // Station byte 0 here means "no station", not Red 1; and the match is over.
@@ -221,8 +256,8 @@ export class FmsLink {
       status: {
         estop: s.estop,
         robotComms: s.comms,
-        radioPing: s.comms,
-        rioPing: s.comms,
+        radioPing: this.options.pings?.radio() ?? false,
+        rioPing: this.options.pings?.rio() ?? false,
         enabled: s.enabled,
         mode: s.mode,
       },

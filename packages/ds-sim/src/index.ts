@@ -9,6 +9,14 @@ export {
   type DsState,
   type JoystickState,
 } from './driver-station.js';
-export { FmsLink, type FmsLinkOptions, type FmsState } from './fms-link.js';
+export { FmsLink, type FmsLinkOptions, type FmsProtocol, type FmsState } from './fms-link.js';
 export { LinkMetrics } from './link-metrics.js';
+export {
+  type Probe,
+  type ProbeTarget,
+  type Reachability,
+  type ReachabilityOptions,
+  ReachabilityProbe,
+  tcpProbe,
+} from './reachability.js';
 export { ReconnectingTcpClient } from './tcp-client.js';

@@ -114,7 +114,7 @@ export {
   wpilogValueTypes,
 } from './logs/wpilog-values.js';
 export { type PortName, ports } from './ports.js';
-export { teamToRobotAddress } from './team-address.js';
+export { teamToRadioAddress, teamToRobotAddress } from './team-address.js';
 export type * from './types.js';
 export {
   counterModes,

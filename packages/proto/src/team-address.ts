@@ -8,3 +8,8 @@ export function teamToRobotAddress(teamNumber: number): string {
   }
   return `10.${Math.floor(teamNumber / 100)}.${teamNumber % 100}.2`;
 }
+
+/** 10.TE.AM.1, the team's radio, for the same team numbers. */
+export function teamToRadioAddress(teamNumber: number): string {
+  return teamToRobotAddress(teamNumber).replace(/\.2$/, '.1');
+}

@@ -137,6 +137,10 @@ export async function main(argv: string[]): Promise<number | undefined> {
         udpPort: v['fms-udp-port'] as number,
         eventCode: v['event-code'] as string,
         teams: parseRoster(v.stations as string | undefined),
+        gameData: v['game-data'] as string,
+        autoSeconds: (v['auto-time'] as number) / 1000,
+        pauseSeconds: (v['pause-time'] as number) / 1000,
+        teleopSeconds: (v['teleop-time'] as number) / 1000,
       })
     : null;
   if (field) sources.push(field);
@@ -194,7 +198,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
   if (v.demo) console.log('frc-dashboard: demo: a simulated robot and DS in-process');
   if (field)
     console.log(
-      `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; match control ${controlToken ? 'on (POST /api/field/start|pause|stop|estop/STATION)' : 'off (--allow-control)'}`,
+      `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; both handshakes; auto ${(v['auto-time'] as number) / 1000} s, pause ${(v['pause-time'] as number) / 1000} s, teleop ${(v['teleop-time'] as number) / 1000} s; match control ${controlToken ? 'on (POST /api/field/start|pause|stop, estop|astop|bypass/STATION, roster)' : 'off (--allow-control)'}`,
     );
   if (controlToken)
     console.log(

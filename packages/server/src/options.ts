@@ -85,6 +85,31 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     arg: 'team=station,...',
     help: 'with --field: the roster, e.g. 254=blue2,1503=red1 (only these teams get stations)',
   },
+  {
+    name: 'game-data',
+    kind: 'string',
+    arg: 'text',
+    default: '',
+    help: 'with --field: the game data every DS gets at teleop start (e.g. LRL)',
+  },
+  {
+    name: 'auto-time',
+    kind: 'duration',
+    default: 20_000,
+    help: 'with --field: the autonomous period (2026: 20 s)',
+  },
+  {
+    name: 'pause-time',
+    kind: 'duration',
+    default: 3_000,
+    help: 'with --field: the pause between auto and teleop (2026: 3 s)',
+  },
+  {
+    name: 'teleop-time',
+    kind: 'duration',
+    default: 140_000,
+    help: 'with --field: the teleoperated period (2026: 140 s)',
+  },
   { name: 'fms-tcp-port', kind: 'port', default: ports.fmsTcp, help: 'FMS TCP port for DSes' },
   {
     name: 'fms-udp-port',

@@ -1,7 +1,7 @@
 #!/usr/bin/env node
 // frc-ds: a Driver Station on the command line (issue: ds-sim CLI).
 import type { Alliance, Mode } from '@frc-sim/proto';
-import { ports, teamToRobotAddress } from '@frc-sim/proto';
+import { ports, teamToRadioAddress, teamToRobotAddress } from '@frc-sim/proto';
 import {
   CliError,
   type FlagSpec,
@@ -14,7 +14,8 @@ import {
 } from '@frc-sim/proto/node';
 import { DashboardMirror } from '../dashboard-mirror.js';
 import { connect, type DriverStation } from '../driver-station.js';
-import { FmsLink } from '../fms-link.js';
+import { FmsLink, type FmsProtocol } from '../fms-link.js';
+import { ReachabilityProbe } from '../reachability.js';
 import { keyboard } from './keyboard.js';
 
 const modes = ['teleop', 'autonomous', 'test'] as const;
@@ -114,6 +115,25 @@ const flags: FlagSpec[] = withEnv('FRC_DS', [
     default: ports.dsFmsUdp,
     help: 'local UDP port for FMS control',
   },
+  {
+    name: 'fms-protocol',
+    kind: 'choice',
+    default: 'classic',
+    choices: ['classic', 'new'],
+    help: 'the FMS handshake to try first (a field that refuses it gets the other)',
+  },
+  {
+    name: 'radio',
+    kind: 'string',
+    arg: 'address',
+    help: "with --fms: the radio to ping (default 10.TE.AM.1 from --team on a real field, none beside a local FMS; 'none': report not reachable)",
+  },
+  {
+    name: 'ping-timeout',
+    kind: 'duration',
+    default: 500,
+    help: 'with --fms: how long a radio or roboRIO ping may take',
+  },
   { name: 'quiet', kind: 'boolean', help: 'no status line' },
 ]);
 
@@ -145,7 +165,7 @@ function statusLine(ds: DriverStation, fms: FmsLink | null, seconds: number): st
   const field = !fms
     ? ''
     : s.fmsConnected && control
-      ? ` | field: ${control.control.enabled ? control.control.mode : 'disabled'}, ${control.remainingSeconds} s left`
+      ? ` | field (${fms.state.protocol}): ${control.control.astop ? 'A-STOP' : control.control.enabled ? control.control.mode : 'disabled'}, ${control.remainingSeconds} s left`
       : fms.state.tcpConnected
         ? ' | field: waiting for a station'
         : ' | field: not connected';
@@ -204,12 +224,32 @@ async function main(argv: string[]): Promise<number | undefined> {
     closers.push(() => mirror.close());
   }
   let fms: FmsLink | null = null;
+  let pings: ReachabilityProbe | null = null;
   if (v.fms) {
+    // The pings the field sees are measured: the radio (port 80, its web page) and the roboRIO
+    // (its TCP port) answer a connection or they do not. The radio's 10.TE.AM.1 is the default
+    // only on a real field: beside an FMS on this machine nothing is sent to a 10.x address.
+    const onThisMachine = /^(127\.|localhost$|::1$)/.test(v.fms as string);
+    const radio =
+      v.radio === 'none'
+        ? null
+        : ((v.radio as string | undefined) ??
+          (onThisMachine ? null : teamToRadioAddress(v.team as number)));
+    pings = new ReachabilityProbe({
+      radio: radio ? { host: radio, port: 80 } : null,
+      rio: { host: v.robot as string, port: v['robot-tcp-port'] as number },
+      timeoutMs: v['ping-timeout'] as number,
+    });
+    pings.start();
+    const probe = pings;
+    closers.push(async () => probe.stop());
     const link = new FmsLink(ds, {
       fms: v.fms as string,
       tcpPort: v['fms-tcp-port'] as number,
       udpPort: v['fms-udp-port'] as number,
       controlPort: v['fms-control-port'] as number,
+      protocol: v['fms-protocol'] as FmsProtocol,
+      pings,
     });
     try {
       await link.start();

@@ -1,4 +1,5 @@
-// The field API: GET /api/field (stations, phase) always; POST start/pause/stop/estop only when
+// The field API: GET /api/field (stations, phase) and /api/field/roster always; POST start, pause,
+// stop, estop/astop/bypass per station and the roster only when
 // the server was started with --allow-control, and then only with its token and a JSON body
 // (DESIGN: nothing controls a match otherwise; docs/security.md).
 import type { FastifyInstance, FastifyReply, FastifyRequest } from 'fastify';
@@ -37,16 +38,65 @@ export async function fieldRoutes(
     { onRequest },
     control((f) => f.stopMatch()),
   );
+  const unknownStation = (station: string) =>
+    !(stationNames as readonly string[]).includes(station)
+      ? `no station ${station}: ${stationNames.join(', ')}`
+      : null;
+  /** A per-station action: 404 without a field, 400 for a station that is not one. */
+  const perStation =
+    (action: (f: FmsSource, station: string, body: Record<string, unknown>) => string | null) =>
+    async (request: FastifyRequest<{ Params: { station: string } }>, reply: FastifyReply) => {
+      if (!field) return reply.code(404).send({ error: 'no field: start with --field' });
+      const { station } = request.params;
+      const error =
+        unknownStation(station) ??
+        action(field, station, (request.body ?? {}) as Record<string, unknown>);
+      if (error) return reply.code(400).send({ error });
+      return field.state();
+    };
   app.post<{ Params: { station: string } }>(
     '/api/field/estop/:station',
     { onRequest },
+    perStation((f, station) => {
+      f.estopStation(station);
+      return null;
+    }),
+  );
+  app.post<{ Params: { station: string } }>(
+    '/api/field/astop/:station',
+    { onRequest },
+    perStation((f, station) => {
+      f.astopStation(station);
+      return null;
+    }),
+  );
+  // Body { "bypass": true|false }.
+  app.post<{ Params: { station: string } }>(
+    '/api/field/bypass/:station',
+    { onRequest },
+    perStation((f, station, body) => {
+      if (typeof body.bypass !== 'boolean') return 'send { "bypass": true } or { "bypass": false }';
+      f.bypassStation(station, body.bypass);
+      return null;
+    }),
+  );
+  // The roster: GET it; POST { "team": 254, "station": "blue2" } (station null takes it off).
+  app.get('/api/field/roster', async (_request, reply) =>
+    field ? field.roster() : reply.code(404).send({ error: 'no field: start with --field' }),
+  );
+  app.post<{ Body: { team?: unknown; station?: unknown } }>(
+    '/api/field/roster',
+    { onRequest },
     async (request, reply) => {
-      const { station } = request.params;
       if (!field) return reply.code(404).send({ error: 'no field: start with --field' });
-      if (!(stationNames as readonly string[]).includes(station))
-        return reply.code(404).send({ error: `no station ${station}: ${stationNames.join(', ')}` });
-      field.estopStation(station);
-      return field.state();
+      const { team, station } = request.body ?? {};
+      if (typeof team !== 'number' || (station !== null && typeof station !== 'string'))
+        return reply.code(400).send({
+          error: 'send { "team": 254, "station": "blue2" } (station null to take it off)',
+        });
+      const error = field.assignTeam(team, station);
+      if (error) return reply.code(400).send({ error });
+      return { roster: field.roster(), field: field.state() };
     },
   );
 }

@@ -1,7 +1,10 @@
 // Source 'fms' (--field): the FMS side for up to 6 stations, as Cheesy Arena behaves (WIRE-NOTES
 // "FMS <-> DS"): TCP 1750 (team number -> station info, event code, game data), UDP 1160 in (DS
-// status and comms tags), UDP 1121 out (control every 500 ms). A match runs only through
-// startMatch()/pauseMatch()/stopMatch(), which the HTTP API exposes only with --allow-control.
+// status and comms tags), UDP 1121 out (control every 500 ms). Both handshakes: classic (team
+// number 0x18 -> station info 0x19) and the newer one (DS hello 0x1e with its UDP port -> station
+// assignment 0x1f with the team echoed; control to the port the DS named, game data in every
+// control packet as tag 0x20). A match runs only through the match-control methods, which the
+// HTTP API exposes only with --allow-control.
 
 import type { Socket as UdpSocket } from 'node:dgram';
 import { createServer, type Server, type Socket } from 'node:net';
@@ -35,7 +38,7 @@ export interface FmsOptions {
    */
   teams?: Record<number, string>;
   gameData?: string;
-  /** Seconds per period. */
+  /** Seconds per period (the 2026 season's: auto 20, pause 3, teleop 140). */
   autoSeconds?: number;
   pauseSeconds?: number;
   teleopSeconds?: number;
@@ -60,6 +63,8 @@ function allianceOf(station: string): Alliance {
 interface StationState extends Station {
   socket: Socket | null;
   address: string | null;
+  /** Where control goes: the DS's hello named it (new), else the configured 1121 (classic). */
+  controlPort: number | null;
   lastStatusMs: number;
 }
 
@@ -89,6 +94,8 @@ export class FmsSource implements Source {
   private pausedRemainingMs: number | null = null;
   private matchNumber = 1;
   private readonly estops = new Set<string>();
+  private readonly astops = new Set<string>();
+  private readonly bypassed = new Set<string>();
 
   constructor(options: FmsOptions = {}) {
     this.options = {
@@ -99,9 +106,9 @@ export class FmsSource implements Source {
       eventCode: options.eventCode ?? 'PRACTICE',
       teams: options.teams ?? {},
       gameData: options.gameData ?? '',
-      autoSeconds: options.autoSeconds ?? 15,
+      autoSeconds: options.autoSeconds ?? 20,
       pauseSeconds: options.pauseSeconds ?? 3,
-      teleopSeconds: options.teleopSeconds ?? 135,
+      teleopSeconds: options.teleopSeconds ?? 140,
       controlEveryMs: options.controlEveryMs ?? 500,
     };
     for (const s of stationNames) this.stations.set(s, this.emptyStation(s));
@@ -144,6 +151,7 @@ export class FmsSource implements Source {
       return;
     }
     this.estops.clear();
+    this.astops.clear();
     this.setPhase('auto', this.options.autoSeconds);
   }
 
@@ -165,6 +173,54 @@ export class FmsSource implements Source {
     this.send();
   }
 
+  /** A-stop one station for the rest of auto (WIRE-NOTES: control bit 0x40); teleop clears it. */
+  astopStation(station: string): void {
+    if (this.stations.has(station) && this.phase === 'auto') this.astops.add(station);
+    this.send();
+  }
+
+  /** Bypass a station (its robot is never enabled) or bring it back. */
+  bypassStation(station: string, bypass: boolean): void {
+    if (!this.stations.has(station)) return;
+    if (bypass) this.bypassed.add(station);
+    else this.bypassed.delete(station);
+    this.send();
+  }
+
+  /**
+   * Puts a team at a station (or takes it off the roster, station null). A team is at one
+   * station only: moving it is an error to say, not a second station. A station's previous team
+   * leaves the roster, and its DS is let go (it redials and waits).
+   */
+  assignTeam(teamNumber: number, station: string | null): string | null {
+    if (!Number.isInteger(teamNumber) || teamNumber < 1 || teamNumber > 25599)
+      return `team ${teamNumber} is not 1-25599`;
+    if (station !== null && !this.stations.has(station))
+      return `no station ${station}: ${stationNames.join(', ')}`;
+    const roster = this.options.teams;
+    const at = roster[teamNumber];
+    if (station !== null && at !== undefined && at !== station)
+      return `team ${teamNumber} is at ${at} already (take it off first)`;
+    if (station === null) {
+      delete roster[teamNumber];
+      for (const s of this.stations.values()) if (s.teamNumber === teamNumber) this.release(s);
+      return null;
+    }
+    for (const [team, s] of Object.entries(roster))
+      if (s === station && Number(team) !== teamNumber) {
+        delete roster[Number(team)];
+        const held = this.stations.get(station);
+        if (held?.teamNumber === Number(team)) this.release(held);
+      }
+    roster[teamNumber] = station;
+    return null;
+  }
+
+  /** The roster: team -> station. */
+  roster(): Record<number, string> {
+    return { ...this.options.teams };
+  }
+
   state(): FieldEvent {
     return {
       kind: 'field',
@@ -173,7 +229,11 @@ export class FmsSource implements Source {
       remainingSeconds: this.remainingSeconds(),
       matchNumber: this.matchNumber,
       stations: [...this.stations.values()].map(
-        ({ socket: _s, address: _a, lastStatusMs: _l, ...station }) => station,
+        ({ socket: _s, address: _a, controlPort: _p, lastStatusMs: _l, ...station }) => ({
+          ...station,
+          bypassed: this.bypassed.has(station.station),
+          astop: this.astops.has(station.station),
+        }),
       ),
     };
   }
@@ -195,19 +255,34 @@ export class FmsSource implements Source {
       tripMs: 0,
       lostPackets: 0,
       sentPackets: 0,
+      bypassed: false,
+      astop: false,
+      protocol: null,
       socket: null,
       address: null,
+      controlPort: null,
       lastStatusMs: 0,
     };
+  }
+
+  /** Lets a station's DS go: it redials and waits for a station. */
+  private release(s: StationState): void {
+    const socket = s.socket;
+    Object.assign(s, this.emptyStation(s.station));
+    socket?.destroy();
   }
 
   private setPhase(phase: MatchPhase, seconds: number): void {
     this.phase = phase;
     this.phaseEndsMs = Date.now() + seconds * 1000;
+    if (phase !== 'auto') this.astops.clear(); // an A-stop lasts the rest of auto only
     if (phase === 'teleop' && this.options.gameData) {
       // Game data arrives as TCP 0x1c at teleop start (WIRE-NOTES).
       for (const s of this.stations.values())
-        s.socket?.write(encodeFmsToDsFrame({ type: 'gameData', gameData: this.options.gameData }));
+        if (s.protocol === 'classic')
+          s.socket?.write(
+            encodeFmsToDsFrame({ type: 'gameData', gameData: this.options.gameData }),
+          );
     }
     this.send();
   }
@@ -243,14 +318,22 @@ export class FmsSource implements Source {
     for (const s of this.stations.values()) {
       if (!s.address) continue;
       const c = phaseControl[this.phase];
+      const stopped =
+        this.estops.has(s.station) || this.astops.has(s.station) || this.bypassed.has(s.station);
       this.sequence = (this.sequence + 1) & 0xffff;
+      // The newer handshake carries the match's game data in every control packet (tag 0x20),
+      // from teleop on, as the classic one sends it on TCP at teleop start.
+      const gameData =
+        s.protocol === 'new' && this.options.gameData && this.phase === 'teleop'
+          ? [{ type: 'gameData' as const, gameData: this.options.gameData }]
+          : [];
       const packet: FmsToDs = {
         sequence: this.sequence,
         commVersion: 0,
         control: {
           estop: this.estops.has(s.station),
-          astop: false,
-          enabled: c.enabled && !paused && !this.estops.has(s.station),
+          astop: this.astops.has(s.station),
+          enabled: c.enabled && !paused && !stopped,
           mode: c.mode,
         },
         request: 0,
@@ -260,9 +343,9 @@ export class FmsSource implements Source {
         playNumber: 1,
         date: localDate(new Date()),
         remainingSeconds: this.remainingSeconds(),
-        tags: [],
+        tags: gameData,
       };
-      this.udp.send(encodeFmsToDs(packet), this.options.dsControlPort, s.address);
+      this.udp.send(encodeFmsToDs(packet), s.controlPort ?? this.options.dsControlPort, s.address);
     }
   }
 
@@ -304,29 +387,34 @@ export class FmsSource implements Source {
             metrics.failure(NAME, 'decode-error', `ds-to-fms-tcp: ${(error as Error).message}`);
             return;
           }
-          if (frame.type === 'teamNumber' && !station) {
-            station = this.assign(frame.teamNumber, socket);
-            if (!station) {
-              // No free station: "waiting"; the DS redials (WIRE-NOTES).
-              socket.write(
-                encodeFmsToDsFrame({
-                  type: 'stationInfo',
-                  alliance: { color: 'red', position: 1 },
-                  stationStatus: 'waiting',
-                }),
-              );
-              return;
-            }
+          // The first frame names the team: 0x18 (classic) or the DS hello 0x1e (new).
+          if ((frame.type === 'teamNumber' || frame.type === 'dsHello') && !station) {
+            const protocol = frame.type === 'dsHello' ? 'new' : 'classic';
+            const team = frame.teamNumber;
+            station = this.assign(team, socket);
+            // No free station: "waiting" (station byte 0: none); the DS redials (WIRE-NOTES).
+            const alliance = station ? allianceOf(station.station) : allianceOf('red1');
+            const stationStatus = station ? 'good' : 'waiting';
             socket.write(
-              encodeFmsToDsFrame({
-                type: 'stationInfo',
-                alliance: allianceOf(station.station),
-                stationStatus: 'good',
-              }),
+              encodeFmsToDsFrame(
+                protocol === 'new'
+                  ? {
+                      type: 'stationAssignment',
+                      alliance,
+                      stationStatus,
+                      flags: 1,
+                      teamNumber: team,
+                    }
+                  : { type: 'stationInfo', alliance, stationStatus },
+              ),
             );
+            if (!station) return;
+            station.protocol = protocol;
+            if (frame.type === 'dsHello' && frame.udpPort > 0) station.controlPort = frame.udpPort;
             socket.write(
               encodeFmsToDsFrame({ type: 'eventCode', eventCode: this.options.eventCode }),
             );
+            this.send();
           }
         });
       } catch (error) {

@@ -163,6 +163,12 @@ export const stationSchema = z.object({
   tripMs: measured,
   lostPackets: z.number(),
   sentPackets: z.number(),
+  /** A bypassed station is never enabled (its robot sits the match out). */
+  bypassed: z.boolean(),
+  /** A-stopped for the rest of auto. */
+  astop: z.boolean(),
+  /** Which handshake its DS spoke: classic (team number 0x18) or new (DS hello 0x1e). */
+  protocol: z.enum(['classic', 'new']).nullable(),
 });
 export const fieldSchema = z.object({
   kind: z.literal('field'),

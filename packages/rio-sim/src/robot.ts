@@ -70,6 +70,9 @@ export interface RobotState {
   descriptors: (JoystickDescriptorFrame | null)[];
   matchInfo: MatchInfoFrame | null;
   gameData: string;
+  /** The station and FMS bit of the DS's last control packet (what robot code reads). */
+  alliance: DsToRio['alliance'] | null;
+  fmsConnected: boolean;
   date: DateFields | null;
   timezone: string | null;
   tcpClients: number;
@@ -200,6 +203,8 @@ export class Robot extends EventEmitter<RobotEvents> {
       descriptors: new Array(6).fill(null),
       matchInfo: null,
       gameData: '',
+      alliance: null,
+      fmsConnected: false,
       date: null,
       timezone: null,
       tcpClients: 0,
@@ -465,6 +470,8 @@ export class Robot extends EventEmitter<RobotEvents> {
 
   private applyControl(packet: DsToRio): void {
     const s = this.state;
+    s.alliance = packet.alliance;
+    s.fmsConnected = packet.control.fmsConnected;
     if (packet.control.estop && !s.estop) {
       s.estop = true; // latched until reboot
       this.emit('estop');

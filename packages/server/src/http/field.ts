@@ -23,10 +23,18 @@ export async function fieldRoutes(
       action(field);
       return field.state();
     };
-  app.post(
+  // Body {} or { "gameData": "LRL" }: this match's game data (sent at teleop start).
+  app.post<{ Body: { gameData?: unknown } }>(
     '/api/field/start',
     { onRequest },
-    control((f) => f.startMatch()),
+    async (request, reply) => {
+      if (!field) return reply.code(404).send({ error: 'no field: start with --field' });
+      const { gameData } = request.body ?? {};
+      if (gameData !== undefined && (typeof gameData !== 'string' || gameData.length > 64))
+        return reply.code(400).send({ error: 'gameData: text of at most 64 characters' });
+      field.startMatch(gameData);
+      return field.state();
+    },
   );
   app.post(
     '/api/field/pause',

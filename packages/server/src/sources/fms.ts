@@ -142,8 +142,8 @@ export class FmsSource implements Source {
 
   // ---- match control (reached only through --allow-control) ----
 
-  /** Starts a match, or resumes a paused one. */
-  startMatch(): void {
+  /** Starts a match (with its own game data, when given), or resumes a paused one. */
+  startMatch(gameData?: string): void {
     if (this.pausedRemainingMs !== null) {
       this.phaseEndsMs = Date.now() + this.pausedRemainingMs;
       this.pausedRemainingMs = null;
@@ -152,6 +152,7 @@ export class FmsSource implements Source {
     }
     this.estops.clear();
     this.astops.clear();
+    if (gameData !== undefined) this.options.gameData = gameData;
     this.setPhase('auto', this.options.autoSeconds);
   }
 

@@ -10,6 +10,7 @@ import { StoreContext } from '../react/use-store.js';
 import { highlight, matchesFilter, parseFilter } from '../store/console-filter.js';
 import { Store } from '../store/store.js';
 import { Console } from './console/Console.js';
+import { Field } from './field/Field.js';
 import { importLogFiles } from './logs/import-logs.js';
 import {
   breakerTripTimes,
@@ -211,5 +212,124 @@ describe('log import', () => {
     expect(() => importLogFiles([file('2022_02_25 21_25_39 Fri.dsevents')])).toThrow(
       /drop a .dslog/,
     );
+  });
+});
+
+describe('field view', () => {
+  const station = (name: string, over: Record<string, unknown> = {}) => ({
+    station: name,
+    teamNumber: null,
+    dsConnected: false,
+    robotComms: false,
+    radioPing: false,
+    rioPing: false,
+    enabled: false,
+    mode: 'teleop' as const,
+    estop: false,
+    battery: 0,
+    tripMs: 0,
+    lostPackets: 0,
+    sentPackets: 0,
+    bypassed: false,
+    astop: false,
+    protocol: null,
+    ...over,
+  });
+  const fieldEvent = {
+    kind: 'field' as const,
+    source: 'fms',
+    phase: 'auto' as const,
+    remainingSeconds: 12,
+    matchNumber: 3,
+    stations: [
+      station('red1', {
+        teamNumber: 254,
+        dsConnected: true,
+        robotComms: true,
+        rioPing: true,
+        enabled: true,
+        mode: 'autonomous',
+        battery: 12.5,
+        protocol: 'new',
+        astop: true,
+      }),
+      station('blue2'),
+    ],
+    n: 1,
+    t: 1,
+  };
+
+  it('shows the match, each station’s handshake and pings; an empty station shows nothing', () => {
+    const store = new Store();
+    store.applyEvents([fieldEvent]);
+    const el = render(store, <Field />);
+    expect(el.querySelector('[data-testid=field-phase]')?.textContent).toBe(
+      'Match 3: auto, 12 s left',
+    );
+    const cells = (s: string) =>
+      [...(el.querySelector(`[data-station=${s}]`)?.querySelectorAll('td') ?? [])].map(
+        (td) => td.textContent,
+      );
+    expect(cells('red1')).toEqual([
+      'red1',
+      '254',
+      'yes (new)',
+      'yes',
+      'no',
+      'yes',
+      'A-STOP',
+      '12.50 V',
+      '0',
+      '0',
+    ]);
+    expect(cells('blue2')).toEqual(['blue2', '', '', '', '', '', '', '', '', '']);
+    expect(el.textContent).toContain('Match control is off');
+  });
+
+  it('with the page’s control token: A-stop, bypass and the roster go to the field API with it', async () => {
+    const meta = document.createElement('meta');
+    meta.name = 'frc-control-token';
+    meta.content = 'tok';
+    document.head.append(meta);
+    const calls: { url: string; init: RequestInit }[] = [];
+    const realFetch = globalThis.fetch;
+    globalThis.fetch = (async (url: string, init: RequestInit) => {
+      calls.push({ url, init });
+      return new Response(
+        url.includes('roster')
+          ? '{"error":"team 254 is at red1 already (take it off first)"}'
+          : '{}',
+        {
+          status: url.includes('roster') ? 400 : 200,
+        },
+      );
+    }) as typeof fetch;
+    try {
+      const store = new Store();
+      store.applyEvents([fieldEvent]);
+      const el = render(store, <Field />);
+      const button = (s: string, label: string) =>
+        [...(el.querySelector(`[data-station=${s}]`)?.querySelectorAll('button') ?? [])].find(
+          (b) => b.textContent === label,
+        ) as HTMLButtonElement;
+      await act(async () => button('red1', 'A-stop').click());
+      await act(async () => button('blue2', 'bypass').click());
+      type(el.querySelector('input[aria-label="team at blue2"]') as HTMLInputElement, '254');
+      await act(async () => button('blue2', 'assign').click());
+      expect(calls.map((c) => [c.url, c.init.body])).toEqual([
+        ['/api/field/astop/red1', '{}'],
+        ['/api/field/bypass/blue2', '{"bypass":true}'],
+        ['/api/field/roster', '{"team":254,"station":"blue2"}'],
+      ]);
+      expect(
+        calls.every((c) => (c.init.headers as Record<string, string>)['x-frc-token'] === 'tok'),
+      ).toBe(true);
+      expect(el.querySelector('[role=alert]')?.textContent).toBe(
+        'team 254 is at red1 already (take it off first)',
+      );
+    } finally {
+      globalThis.fetch = realFetch;
+      meta.remove();
+    }
   });
 });

@@ -1,15 +1,54 @@
-// The 6 stations when the server runs --field.
+// The 6 stations when the server runs --field: the match (phase, time left), each station's team,
+// handshake and link flags, and, with match control on, start/pause/stop, the roster, bypass and
+// A-stop/E-stop per station.
+import { useState } from 'react';
 import { useStore } from '../../react/use-store.js';
+import { controlToken, fieldAction } from './field-control.js';
+
+const yesNo = (v: boolean) => (v ? 'yes' : 'no');
 
 export function Field() {
   const field = useStore((s) => s.field);
+  const [message, setMessage] = useState('');
+  const [gameData, setGameData] = useState('');
+  const [teams, setTeams] = useState<Record<string, string>>({});
   if (!field)
     return <section className="field">No field: start frc-dashboard with --field.</section>;
+  const control = controlToken() !== null;
+  const act = async (path: string, body: unknown = {}) =>
+    setMessage((await fieldAction(path, body)) ?? '');
   return (
     <section className="field">
-      <h2>
-        Match {field.matchNumber}: {field.phase} {field.remainingSeconds} s
+      <h2 data-testid="field-phase">
+        Match {field.matchNumber}: {field.phase}
+        {field.phase === 'auto' || field.phase === 'teleop'
+          ? `, ${field.remainingSeconds} s left`
+          : ''}
       </h2>
+      {control ? (
+        <p className="field-controls">
+          <label>
+            game data{' '}
+            <input value={gameData} maxLength={64} onChange={(e) => setGameData(e.target.value)} />
+          </label>{' '}
+          <button type="button" onClick={() => act('start', gameData ? { gameData } : {})}>
+            start
+          </button>{' '}
+          <button type="button" onClick={() => act('pause')}>
+            pause
+          </button>{' '}
+          <button type="button" onClick={() => act('stop')}>
+            stop
+          </button>
+        </p>
+      ) : (
+        <p>Match control is off (start frc-dashboard with --field --allow-control).</p>
+      )}
+      {message && (
+        <p className="field-message" role="alert">
+          {message}
+        </p>
+      )}
       <table>
         <thead>
           <tr>
@@ -18,26 +57,79 @@ export function Field() {
             <th>DS</th>
             <th>robot</th>
             <th>radio</th>
-            <th>mode</th>
+            <th>roboRIO</th>
+            <th>state</th>
             <th>battery</th>
             <th>trip ms</th>
             <th>lost</th>
+            {control && <th>control</th>}
           </tr>
         </thead>
         <tbody>
-          {field.stations.map((s) => (
-            <tr key={s.station}>
-              <td>{s.station}</td>
-              <td>{s.teamNumber ?? '-'}</td>
-              <td>{s.dsConnected ? 'yes' : 'no'}</td>
-              <td>{s.robotComms ? 'yes' : 'no'}</td>
-              <td>{s.radioPing ? 'yes' : 'no'}</td>
-              <td>{s.estop ? 'E-STOP' : `${s.mode} ${s.enabled ? 'on' : 'off'}`}</td>
-              <td>{s.battery === null ? '--' : s.battery.toFixed(2)}</td>
-              <td>{s.tripMs}</td>
-              <td>{s.lostPackets}</td>
-            </tr>
-          ))}
+          {field.stations.map((s) => {
+            const empty = !s.dsConnected;
+            const state = s.estop
+              ? 'E-STOP'
+              : s.astop
+                ? 'A-STOP'
+                : s.bypassed
+                  ? 'bypassed'
+                  : empty
+                    ? ''
+                    : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
+            return (
+              <tr key={s.station} data-station={s.station}>
+                <td>{s.station}</td>
+                <td>
+                  {control ? (
+                    <>
+                      <input
+                        aria-label={`team at ${s.station}`}
+                        size={5}
+                        value={teams[s.station] ?? String(s.teamNumber ?? '')}
+                        onChange={(e) => setTeams({ ...teams, [s.station]: e.target.value })}
+                      />{' '}
+                      <button
+                        type="button"
+                        onClick={() => {
+                          const team = Number(teams[s.station]);
+                          void act('roster', { team, station: s.station });
+                        }}
+                      >
+                        assign
+                      </button>
+                    </>
+                  ) : (
+                    (s.teamNumber ?? '')
+                  )}
+                </td>
+                <td>{empty ? '' : `yes (${s.protocol ?? '?'})`}</td>
+                <td>{empty ? '' : yesNo(s.robotComms)}</td>
+                <td>{empty ? '' : yesNo(s.radioPing)}</td>
+                <td>{empty ? '' : yesNo(s.rioPing)}</td>
+                <td>{state}</td>
+                <td>{empty || s.battery === null ? '' : `${s.battery.toFixed(2)} V`}</td>
+                <td>{empty ? '' : s.tripMs}</td>
+                <td>{empty ? '' : s.lostPackets}</td>
+                {control && (
+                  <td>
+                    <button type="button" onClick={() => act(`astop/${s.station}`)}>
+                      A-stop
+                    </button>{' '}
+                    <button type="button" onClick={() => act(`estop/${s.station}`)}>
+                      E-stop
+                    </button>{' '}
+                    <button
+                      type="button"
+                      onClick={() => act(`bypass/${s.station}`, { bypass: !s.bypassed })}
+                    >
+                      {s.bypassed ? 'un-bypass' : 'bypass'}
+                    </button>
+                  </td>
+                )}
+              </tr>
+            );
+          })}
         </tbody>
       </table>
     </section>

@@ -97,7 +97,12 @@ function statusLine(s: RobotState, seconds: number, rate: number, scenario: stri
     ? ` | CAN ${(s.can.utilization * 100).toFixed(0)} %${s.can.busOff || s.can.txFull ? ` bus-off ${s.can.busOff} TX-full ${s.can.txFull}` : ''}`
     : '';
   const tag = scenario === 'normal' ? '' : ` [${scenario}]`;
-  return `${t} ${s.phase.padEnd(12)} ${mode.padEnd(20)} battery ${s.battery.toFixed(2)} V${s.brownout ? ' BROWNOUT' : ''}${can} | ${link} | TCP ${s.tcpClients}${tag}`;
+  // What robot code would see of a match: the station the field gave, its number, game data.
+  const field =
+    s.fmsConnected && s.alliance
+      ? ` | FMS ${s.alliance.color}${s.alliance.position}${s.matchInfo?.matchNumber ? ` match ${s.matchInfo.matchNumber}` : ''}${s.gameData ? ` game data ${s.gameData}` : ''}`
+      : '';
+  return `${t} ${s.phase.padEnd(12)} ${mode.padEnd(20)} battery ${s.battery.toFixed(2)} V${s.brownout ? ' BROWNOUT' : ''}${can} | ${link} | TCP ${s.tcpClients}${field}${tag}`;
 }
 
 async function main(argv: string[]): Promise<number | undefined> {

@@ -1,6 +1,7 @@
 // The dashboard's data, outside React: a snapshot plus the event stream (live) or a log's events
 // (replay) -> current state, typed-array series and a bounded console. Views read it once a frame.
 import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
+import { type Alarm, type AlarmKind, Alarms } from './alarms.js';
 import { Series } from './series.js';
 
 export type Level = 'stdout' | 'warning' | 'error' | 'message';
@@ -42,6 +43,10 @@ export interface StoreState {
   /** Times of brownout starts, for markers. */
   brownouts: number[];
   consoleCount: number;
+  /** Latched alarms until acknowledged (store/alarms.ts). */
+  alarms: Alarm[];
+  /** A time (Unix ms) a view was asked to show, e.g. by clicking an alarm; null: none. */
+  cursor: number | null;
 }
 
 export const CONSOLE_LINES = 100_000;
@@ -63,6 +68,7 @@ export class Store {
   /** The Overview's window (seconds, and how far back it ends), for "export the visible range". */
   view = { seconds: 60, endOffsetSeconds: 0 };
   private readonly listeners = new Set<() => void>();
+  private latches = new Alarms();
 
   constructor(historySeconds = HISTORY_SECONDS) {
     this.link = new Series(historySeconds * 50, linkColumns);
@@ -94,6 +100,8 @@ export class Store {
       modeBands: [],
       brownouts: [],
       consoleCount: 0,
+      alarms: [],
+      cursor: null,
     };
   }
 
@@ -140,6 +148,7 @@ export class Store {
   applyEvents(events: readonly HubEvent[], history = true): void {
     let changes: Partial<StoreState> = {};
     for (const e of events) {
+      if (this.latches.apply(e)) changes.alarms = this.latches.list();
       switch (e.kind) {
         case 'sample': {
           const cpu = this.state.cpuPercent ?? changes.cpuPercent ?? Number.NaN;
@@ -209,6 +218,17 @@ export class Store {
     this.update(changes);
   }
 
+  /** Takes an alarm off the header until it fires again. */
+  acknowledgeAlarm(kind: AlarmKind): void {
+    this.latches.acknowledge(kind);
+    this.update({ alarms: this.latches.list() });
+  }
+
+  /** Asks the views to show this time (Unix ms): the Overview's window moves to it. */
+  jumpTo(t: number): void {
+    this.update({ cursor: t });
+  }
+
   /** Replaces everything with a log's events (the same views serve a replay). */
   loadReplay(events: readonly HubEvent[]): void {
     this.reset('replay');
@@ -216,6 +236,7 @@ export class Store {
   }
 
   private reset(connection: StoreState['connection']): void {
+    this.latches = new Alarms();
     this.link.clear();
     this.currents.clear();
     this.console.length = 0;

@@ -333,3 +333,81 @@ describe('field view', () => {
     }
   });
 });
+
+describe('alarm strip', () => {
+  it('latched alarms carry data-alarm; a click moves the cursor, the tick acknowledges', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const base = {
+      kind: 'sample' as const,
+      source: 's',
+      sequence: 1,
+      comms: true,
+      robotCode: true,
+      enabled: true,
+      mode: 'teleop' as const,
+      estop: false,
+      codeInitializing: false,
+      battery: 12,
+      tripMs: 1,
+      lostPercent: 0,
+    };
+    store.applyEvents([
+      { ...base, brownout: false, n: 1, t: 1000 },
+      { ...base, brownout: true, n: 2, t: 1020 },
+      { ...base, brownout: false, n: 3, t: 1220 },
+    ]);
+    const el = render(store, <Header />);
+    const badge = el.querySelector('[data-alarm=brownout]') as HTMLElement;
+    expect(badge.textContent).toContain('BROWNOUT');
+    act(() => (badge.querySelector('button') as HTMLButtonElement).click());
+    expect(store.state.cursor).toBe(1020);
+    // Views redraw on the next frame (the frame clock), so let one pass.
+    await act(async () => {
+      (el.querySelector('[aria-label="acknowledge BROWNOUT"]') as HTMLButtonElement).click();
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect(store.state.alarms).toEqual([]);
+    expect(el.querySelector('[data-alarm]')).toBeNull();
+  });
+});
+
+describe('saying what is missing', () => {
+  it('empty Versions and Usage say why; no match shows no match; a field with no DS is no FMS', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const robot = render(store, <Robot />);
+    expect(robot.querySelector('[data-testid=versions-empty]')?.textContent).toContain(
+      'No versions yet',
+    );
+    expect(robot.querySelector('[data-testid=usage-empty]')?.textContent).toContain(
+      'frc-dashboard --robot',
+    );
+    act(() => root?.unmount());
+    store.applyEvents([
+      {
+        kind: 'match',
+        source: 's',
+        competition: '',
+        matchType: 'none',
+        matchNumber: 0,
+        replay: 0,
+        n: 1,
+        t: 1,
+      },
+      {
+        kind: 'field',
+        source: 'fms',
+        phase: 'pre',
+        remainingSeconds: 0,
+        matchNumber: 1,
+        stations: [],
+        n: 2,
+        t: 2,
+      },
+    ]);
+    const header = render(store, <Header />);
+    expect(header.textContent).not.toContain('none 0');
+    expect(header.querySelector('[title=FMS]')?.className).toContain('off');
+  });
+});

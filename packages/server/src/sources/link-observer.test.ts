@@ -28,3 +28,24 @@ describe('LinkObserver', () => {
     expect(events.some((e) => e.kind === 'sample')).toBe(true);
   });
 });
+
+describe('lines the DS forwards on 1741', () => {
+  it('errors and warnings keep their level; anything else is a message', async () => {
+    const { forwardedLevel } = await import('./link-observer.js');
+    expect(
+      forwardedLevel('ERROR  -1  Unhandled exception: NullPointerException  Robot.java:42'),
+    ).toBe('error');
+    expect(forwardedLevel('Error at frc.robot.Robot.teleopPeriodic')).toBe('error');
+    expect(forwardedLevel('Warning 44004 CAN frame not received')).toBe('warning');
+    expect(forwardedLevel('  WARNING: loop overrun')).toBe('warning');
+    expect(forwardedLevel('Robot program starting')).toBe('message');
+    const hub = new Hub();
+    const lines: { level: string }[] = [];
+    hub.subscribe((e) => e.kind === 'console' && lines.push(e));
+    new LinkObserver(hub, 'ds-ports').dashboardFrame({
+      type: 'errorMessage',
+      message: 'ERROR  crash',
+    });
+    expect(lines.map((l) => l.level)).toEqual(['error']);
+  });
+});

@@ -219,7 +219,9 @@ export class LinkObserver {
   /** A frame the DS sent to a dashboard on TCP 1741. */
   dashboardFrame(frame: DsToDashboardFrame): void {
     if (frame.type === 'errorMessage') {
-      this.message(frame.message);
+      // The DS forwards the robot's errors and warnings (and its own) here as text: an error is
+      // an error in the console, not an uncoloured message (issue 12).
+      this.message(frame.message, forwardedLevel(frame.message));
     } else if (frame.type === 'disableCounts' || frame.type === 'railFaults') {
       this.faults(frame);
     } else if (frame.type === 'matchInfo') {
@@ -229,11 +231,11 @@ export class LinkObserver {
   }
 
   /** A plain text line (the robot's 0x00 frame, the DS's 1741 error message): no sequence, no time. */
-  private message(message: string): void {
+  private message(message: string, level: 'message' | 'error' | 'warning' = 'message'): void {
     this.hub.publish({
       kind: 'console',
       source: this.source,
-      level: 'message',
+      level,
       sequence: null,
       timestamp: null,
       message,
@@ -258,4 +260,16 @@ export class LinkObserver {
       rail: this.rail,
     });
   }
+}
+
+/**
+ * The level of a line the DS forwards on 1741, from how the DS writes it: `ERROR ...`,
+ * `Error ...`, `<Code>-44009 ... ERROR` lead with the word; warnings likewise.
+ */
+export function forwardedLevel(text: string): 'error' | 'warning' | 'message' {
+  const head = text.trimStart().slice(0, 16).toLowerCase();
+  if (head.startsWith('error') || /^<code>-?\d+.*\berror\b/i.test(text.slice(0, 80)))
+    return 'error';
+  if (head.startsWith('warning') || head.startsWith('warn ')) return 'warning';
+  return 'message';
 }

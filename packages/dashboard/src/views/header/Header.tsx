@@ -1,6 +1,29 @@
 // Always visible: DS / comms / code / FMS lights, mode and enable, e-stop, brownout, the battery
 // large (red under 7 V), match and time left, and the WebSocket's state.
-import { useStore } from '../../react/use-store.js';
+import { useStore, useStoreObject } from '../../react/use-store.js';
+import type { Alarm } from '../../store/alarms.js';
+
+const clock = (t: number) => new Date(t).toLocaleTimeString();
+
+/** One latched alarm: what, how often, when last; click to see it, the tick to acknowledge. */
+function AlarmBadge({ alarm }: { alarm: Alarm }) {
+  const store = useStoreObject();
+  return (
+    <span className={`alarm-badge ${alarm.severity}`} data-alarm={alarm.kind}>
+      <button type="button" title="show when it happened" onClick={() => store.jumpTo(alarm.lastT)}>
+        {alarm.label}
+        {alarm.count > 1 ? ` x${alarm.count}` : ''} {clock(alarm.lastT)}
+      </button>
+      <button
+        type="button"
+        aria-label={`acknowledge ${alarm.label}`}
+        onClick={() => store.acknowledgeAlarm(alarm.kind)}
+      >
+        ✓
+      </button>
+    </span>
+  );
+}
 
 const Light = ({ on, label }: { on: boolean; label: string }) => (
   <span className={`light ${on ? 'on' : 'off'}`} title={label}>
@@ -15,6 +38,7 @@ export function Header() {
     match: st.match,
     field: st.field,
     dsStatus: st.dsStatus,
+    alarms: st.alarms,
   }));
   const sample = s.sample;
   // Which Driver Station this is: its status line says, else the source of its samples.
@@ -37,7 +61,11 @@ export function Header() {
       )}
       <Light on={Boolean(sample?.comms)} label="comms" />
       <Light on={Boolean(sample?.robotCode)} label="robot code" />
-      <Light on={Boolean(s.dsStatus?.fmsConnected || s.field)} label="FMS" />
+      {/* FMS: the DS says so, or this server's field has a DS on it (not the field alone). */}
+      <Light
+        on={Boolean(s.dsStatus?.fmsConnected || s.field?.stations.some((st) => st.dsConnected))}
+        label="FMS"
+      />
       <span className="mode" data-testid="mode">
         {sample ? `${sample.mode} ${sample.enabled ? 'enabled' : 'disabled'}` : 'no robot'}
       </span>
@@ -49,12 +77,19 @@ export function Header() {
       >
         {battery === null ? '--.-- V' : `${battery.toFixed(2)} V`}
       </span>
-      {s.match && (
+      {s.match && s.match.matchType !== 'none' && (
         <span className="match">
           {s.match.competition} {s.match.matchType} {s.match.matchNumber ?? ''}
         </span>
       )}
       {remaining !== undefined && <span className="remaining">{remaining} s</span>}
+      {s.alarms.length > 0 && (
+        <span className="alarms" data-testid="alarms">
+          {s.alarms.map((a) => (
+            <AlarmBadge key={a.kind} alarm={a} />
+          ))}
+        </span>
+      )}
       <span className={`connection ${s.connection}`}>{s.connection}</span>
       {s.connection === 'replay' && (
         <button type="button" onClick={() => location.reload()}>

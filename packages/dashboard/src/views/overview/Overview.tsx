@@ -1,8 +1,8 @@
 // Battery, round trip, lost packets, CPU and CAN, cursor-synced, with mode bands behind them;
 // 12 s / 1 min / 5 min / all windows and a follow-live lock.
-import { useState } from 'react';
+import { useEffect, useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
-import { onFrame, useStoreObject } from '../../react/use-store.js';
+import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
 
 export const windows = {
   '12 s': 12,
@@ -32,6 +32,15 @@ export function Overview() {
   const [offset, setOffset] = useState(0);
   const seconds = windows[win];
   const step = Number.isFinite(seconds) ? seconds / 2 : 0;
+  // A jump (an alarm clicked): stop following and centre the window on that time.
+  const cursor = useStore((s) => s.cursor);
+  useEffect(() => {
+    if (cursor === null) return;
+    const span = Number.isFinite(seconds) ? seconds : 60;
+    if (!Number.isFinite(seconds)) setWin('1 min');
+    setFollow(false);
+    setOffset(Math.max(0, (store.link.lastTime - cursor) / 1000 - span / 2));
+  }, [cursor, seconds, store]);
   store.view = { seconds, endOffsetSeconds: follow ? 0 : offset };
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
   const data = (column: number) => () => {

@@ -15,6 +15,12 @@ export function Robot() {
   return (
     <section className="robot">
       <h2>Versions</h2>
+      {!s.versions && (
+        <p className="empty" data-testid="versions-empty">
+          No versions yet: the robot sends them when the DS asks (the NI DS and frc-ds ask every few
+          seconds; the FIRST DS publishes VersionInfo).
+        </p>
+      )}
       <table>
         <tbody>
           {(s.versions?.versions ?? []).map((v) => (
@@ -26,6 +32,12 @@ export function Robot() {
         </tbody>
       </table>
       <h2>Usage report{s.usage ? ` (team ${s.usage.teamNumber})` : ''}</h2>
+      {!s.usage && (
+        <p className="empty" data-testid="usage-empty">
+          No usage report: the robot sends it on TCP 1740, which the NI DS does not forward to
+          dashboards; run frc-dashboard --robot ADDRESS to see it.
+        </p>
+      )}
       <table className="usage" data-testid="usage">
         <thead>
           <tr>
@@ -56,7 +68,7 @@ export function Robot() {
       <h2>Driver Station</h2>
       <p data-testid="ds-status">
         {s.dsStatus
-          ? `robot IP ${u32ToIp(s.dsStatus.robotIp)}, robot ${s.dsStatus.robotConnected ? 'connected' : 'not connected'}, code ${s.dsStatus.robotCode ? 'yes' : 'no'}, FMS ${s.dsStatus.fmsConnected ? 'connected' : 'no'}`
+          ? `${s.dsStatus.driverStation === 'first' ? 'FIRST DS' : 'NI DS'}: robot IP ${u32ToIp(s.dsStatus.robotIp)}, robot ${s.dsStatus.robotConnected ? 'connected' : 'not connected'}, code ${s.dsStatus.robotCode ? 'yes' : 'no'}, FMS ${s.dsStatus.fmsConnected ? 'connected' : 'no'}${s.dsStatus.station ? `, station ${s.dsStatus.station}` : ''}${s.dsStatus.dsCpuPercent != null ? `; laptop CPU ${s.dsStatus.dsCpuPercent.toFixed(0)} %` : ''}${s.dsStatus.dsMemoryPercent != null ? `, memory ${s.dsStatus.dsMemoryPercent.toFixed(0)} %` : ''}${s.dsStatus.dsBatteryPercent != null ? `, battery ${s.dsStatus.dsBatteryPercent.toFixed(0)} %` : ''}`
           : 'no status line from the DS (TCP 1742)'}
       </p>
       <h2>Joysticks</h2>

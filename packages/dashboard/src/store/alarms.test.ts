@@ -1,0 +1,84 @@
+// Alarms latch on their rising edge, count repeats, stay until acknowledged; robot code lost is
+// told apart from never seen; the battery has two tiers; CAN counters alarm when they rise.
+import type { HubEvent } from '@frc-sim/server/wire';
+import { describe, expect, it } from 'vitest';
+import { sampleEvent } from '../../../server/src/test-support/events.js';
+import { Alarms } from './alarms.js';
+
+let n = 0;
+const at = (t: number, body: Record<string, unknown>) => ({ ...body, n: ++n, t }) as HubEvent;
+const sample = (t: number, over: Parameters<typeof sampleEvent>[0] = {}) =>
+  at(t, sampleEvent(over));
+
+describe('alarms', () => {
+  it('a 0.2 s brownout stays latched, counts each one, until acknowledged', () => {
+    const a = new Alarms();
+    a.apply(sample(0));
+    a.apply(sample(20, { brownout: true }));
+    a.apply(sample(220, { brownout: false }));
+    for (let t = 240; t < 60_000; t += 20) a.apply(sample(t)); // a minute later
+    expect(a.list()).toEqual([
+      { kind: 'brownout', label: 'BROWNOUT', severity: 'red', count: 1, firstT: 20, lastT: 20 },
+    ]);
+    a.apply(sample(60_000, { brownout: true }));
+    expect(a.list()[0]).toMatchObject({ count: 2, lastT: 60_000 });
+    a.acknowledge('brownout');
+    expect(a.list()).toEqual([]);
+  });
+
+  it('robot code lost only after it was seen; comms lost; e-stop', () => {
+    const a = new Alarms();
+    a.apply(sample(0, { robotCode: false })); // never seen: no alarm
+    expect(a.list()).toEqual([]);
+    a.apply(sample(20, { robotCode: true }));
+    a.apply(sample(40, { robotCode: false }));
+    a.apply(sample(60, { comms: false, robotCode: false }));
+    a.apply(sample(80, { estop: true }));
+    expect(
+      a
+        .list()
+        .map((x) => x.kind)
+        .sort(),
+    ).toEqual(['code-lost', 'comms-lost', 'estop']);
+  });
+
+  it('battery yellow under 7.5 V, red under 6.8 V; no alarm without comms', () => {
+    const a = new Alarms();
+    a.apply(sample(0, { battery: 7.2 }));
+    a.apply(sample(20, { battery: 6.5 }));
+    a.apply(sample(40, { comms: false, battery: 0 }));
+    expect(a.list().map((x) => [x.kind, x.severity])).toEqual([
+      ['comms-lost', 'red'],
+      ['battery-critical', 'red'],
+      ['battery-low', 'yellow'],
+    ]);
+  });
+
+  it('CAN bus-off and TX-full rising, utilization and lost packets over their thresholds, DS errors', () => {
+    const a = new Alarms();
+    const diag = (t: number, d: Record<string, number>) =>
+      at(t, { kind: 'diagnostics', source: 's', ...d });
+    a.apply(diag(0, { canBusOff: 31, canTxFull: 115, canUtilization: 50 })); // first counts: a baseline
+    expect(a.list()).toEqual([]);
+    a.apply(diag(1000, { canBusOff: 32, canTxFull: 115, canUtilization: 95 }));
+    a.apply(diag(2000, { canBusOff: 32, canTxFull: 120, canUtilization: 96 }));
+    a.apply(sample(2020, { lostPercent: 12 }));
+    a.apply(
+      at(2040, {
+        kind: 'console',
+        source: 's',
+        level: 'error',
+        sequence: null,
+        timestamp: null,
+        message: 'x',
+      }),
+    );
+    expect(a.list().map((x) => [x.kind, x.count])).toEqual([
+      ['ds-error', 1],
+      ['can-bus-off', 1],
+      ['lost-packets', 1],
+      ['can-tx-full', 1],
+      ['can-utilization', 1],
+    ]);
+  });
+});

@@ -120,6 +120,15 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
     );
     expect(canvases).toBeGreaterThanOrEqual(5);
     await shot('logs-replay');
+    // One click to the log's first error (86 in this log): the Overview stops following, shows it.
+    await cdp.evaluate(`document.querySelector('[aria-label="next error"]').click()`);
+    await sleep(500);
+    expect(
+      await cdp.evaluate<boolean>(
+        `document.querySelector('.toolbar input[type=checkbox]').checked`,
+      ),
+    ).toBe(false);
+    expect(await cdp.evaluate<string>('document.body.innerText')).not.toMatch(/NaN/);
 
     const errors = cdp.events.filter(
       (e) =>

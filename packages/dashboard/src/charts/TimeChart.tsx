@@ -16,6 +16,8 @@ export interface TimeChartProps {
   /** Mode bands and markers drawn behind the lines. */
   bands?: () => { from: number; to: number; color: string }[];
   markers?: () => number[];
+  /** Horizontal reference lines (e.g. the 6.8 V brownout threshold). */
+  levels?: { value: number; color: string }[];
   sync?: string;
   /** Changes when the data does; an unchanged chart is not redrawn (a paused or replayed log costs nothing). */
   version?: () => number;
@@ -66,8 +68,15 @@ export function TimeChart(props: TimeChartProps) {
           }
           for (const t of latest.current.markers?.() ?? []) {
             const x = u.valToPos(t, 'x', true);
+            // Only inside the plot: a marker never covers the axis labels.
+            if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
             ctx.fillStyle = 'rgba(220, 40, 40, 0.8)';
             ctx.fillRect(x, u.bbox.top, 2, u.bbox.height);
+          }
+          for (const l of latest.current.levels ?? []) {
+            const y = u.valToPos(l.value, 'y', true);
+            ctx.fillStyle = l.color;
+            ctx.fillRect(u.bbox.left, y, u.bbox.width, 1);
           }
         },
       },

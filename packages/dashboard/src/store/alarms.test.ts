@@ -31,9 +31,15 @@ describe('alarms', () => {
     a.apply(sample(0, { robotCode: false })); // never seen: no alarm
     expect(a.list()).toEqual([]);
     a.apply(sample(20, { robotCode: true }));
+    // One entry without code (a real log has them around mode changes) is not a loss...
     a.apply(sample(40, { robotCode: false }));
-    a.apply(sample(60, { comms: false, robotCode: false }));
-    a.apply(sample(80, { estop: true }));
+    a.apply(sample(60, { robotCode: true }));
+    expect(a.list()).toEqual([]);
+    // ...gone for 250 ms is.
+    for (let t = 80; t <= 340; t += 20) a.apply(sample(t, { robotCode: false }));
+    expect(a.list().map((x) => [x.kind, x.count, x.lastT])).toEqual([['code-lost', 1, 340]]);
+    a.apply(sample(360, { comms: false, robotCode: false }));
+    a.apply(sample(380, { estop: true }));
     expect(
       a
         .list()

@@ -1,7 +1,9 @@
 // Alarms that latch (issue 12): a fault shows in the header until someone acknowledges it, with
 // how often it happened and when last, so a 0.2 s brownout is still there a minute later. Each
 // kind fires on its rising edge; "robot code lost" only after code was seen (never-seen is not a
-// loss). Thresholds are options; the defaults follow the NI DS's own (brownout at 6.8 V).
+// loss) and only when it stays lost for CODE_LOST_MS: a real .dslog has single entries with an
+// empty robot trace around mode changes (518 in one 4-minute log), which are not crashes.
+// Thresholds are options; the defaults follow the NI DS's own (brownout at 6.8 V).
 import type { HubEvent } from '@frc-sim/server/wire';
 
 export type AlarmKind =
@@ -44,6 +46,9 @@ export const defaultThresholds: AlarmThresholds = {
   lostPercent: 10,
 };
 
+/** Robot code must be gone this long (with comms) to count as lost. */
+export const CODE_LOST_MS = 250;
+
 const labels: Record<AlarmKind, [string, Alarm['severity']]> = {
   brownout: ['BROWNOUT', 'red'],
   'code-lost': ['robot code lost', 'red'],
@@ -68,6 +73,8 @@ export class Alarms {
     comms: false,
     code: false,
     codeSeen: false,
+    /** When code went away (with comms), until it fires or comes back. */
+    codeGoneAt: null as number | null,
     estop: false,
     low: false,
     critical: false,
@@ -109,7 +116,13 @@ export class Alarms {
     if (e.kind === 'sample') {
       if (e.brownout && !w.brownout) fire('brownout');
       if (!e.comms && w.comms) fire('comms-lost');
-      if (e.comms && !e.robotCode && w.code && w.codeSeen) fire('code-lost');
+      if (e.comms && !e.robotCode && w.codeSeen) {
+        if (w.code) w.codeGoneAt = e.t;
+        if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
+          fire('code-lost');
+          w.codeGoneAt = null;
+        }
+      } else if (e.robotCode) w.codeGoneAt = null;
       if (e.estop && !w.estop) fire('estop');
       const volts = e.comms ? e.battery : null;
       const low = volts !== null && volts > 0 && volts < t.batteryLowVolts;

@@ -31,6 +31,11 @@ export class Series {
     this.length = 0;
   }
 
+  /** The oldest row's time, Unix ms (NaN when empty). */
+  get firstTime(): number {
+    return this.length === 0 ? Number.NaN : this.time[this.start] * 1000;
+  }
+
   get lastTime(): number {
     return this.length === 0
       ? Number.NaN

@@ -3,6 +3,7 @@
 import { useEffect, useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
+import { nextEvent, type TimelineKind, timelineEvents } from '../../store/timeline.js';
 
 export const windows = {
   '12 s': 12,
@@ -17,7 +18,14 @@ const bandColors: Record<string, string> = {
   disabled: 'rgba(0, 0, 0, 0)',
 };
 const charts = [
-  { title: 'Battery (V)', column: 1, stroke: '#2a9d3a', yRange: [0, 14] as [number, number] },
+  // Around a real battery, with the roboRIO's brownout line at 6.8 V drawn (issue 12).
+  {
+    title: 'Battery (V)',
+    column: 1,
+    stroke: '#2a9d3a',
+    yRange: [6, 13] as [number, number],
+    levels: [{ value: 6.8, color: 'rgba(209, 36, 47, 0.7)' }],
+  },
   { title: 'Round trip (ms)', column: 2, stroke: '#1f6feb' },
   { title: 'Lost packets (%)', column: 3, stroke: '#d1242f', yRange: [0, 100] as [number, number] },
   { title: 'CPU (%)', column: 4, stroke: '#8250df', yRange: [0, 100] as [number, number] },
@@ -34,12 +42,37 @@ export function Overview() {
   const step = Number.isFinite(seconds) ? seconds / 2 : 0;
   // A jump (an alarm clicked): stop following and centre the window on that time.
   const cursor = useStore((s) => s.cursor);
+  // Panning stops at the oldest data: a window never runs past what there is.
+  const maxOffset = () => {
+    const span = Number.isFinite(seconds) ? seconds : 0;
+    const held = (store.link.lastTime - store.link.firstTime) / 1000;
+    return Number.isFinite(held) ? Math.max(0, held - span) : 0;
+  };
+  /** The time the window is centred on now (Unix ms). */
+  const centre = () =>
+    store.link.lastTime -
+    (follow ? 0 : offset) * 1000 -
+    (Number.isFinite(seconds) ? seconds : 0) * 500;
+  const jump = (kind: TimelineKind, direction: 1 | -1) => {
+    const events = timelineEvents(store.state, store.console);
+    // Past the last one (or before the first), it goes round: "next" from the live edge of a
+    // replay is the log's first.
+    const e =
+      nextEvent(events, kind, centre(), direction) ??
+      nextEvent(
+        events,
+        kind,
+        direction === 1 ? Number.NEGATIVE_INFINITY : Number.POSITIVE_INFINITY,
+        direction,
+      );
+    if (e) store.jumpTo(e.t);
+  };
   useEffect(() => {
     if (cursor === null) return;
     const span = Number.isFinite(seconds) ? seconds : 60;
     if (!Number.isFinite(seconds)) setWin('1 min');
     setFollow(false);
-    setOffset(Math.max(0, (store.link.lastTime - cursor) / 1000 - span / 2));
+    setOffset(Math.min(maxOffset(), Math.max(0, (store.link.lastTime - cursor) / 1000 - span / 2)));
   }, [cursor, seconds, store]);
   store.view = { seconds, endOffsetSeconds: follow ? 0 : offset };
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
@@ -84,7 +117,7 @@ export function Overview() {
           disabled={!step}
           onClick={() => {
             setFollow(false);
-            setOffset(offset + step);
+            setOffset(Math.min(maxOffset(), offset + step));
           }}
         >
           ◀
@@ -110,6 +143,19 @@ export function Overview() {
         </label>
         <span className="hint">drag on a chart to zoom, double-click to reset</span>
       </div>
+      <div className="toolbar jumps">
+        {(['match', 'brownout', 'error'] as const).map((kind) => (
+          <span key={kind}>
+            <button type="button" aria-label={`previous ${kind}`} onClick={() => jump(kind, -1)}>
+              ◀
+            </button>
+            {kind}
+            <button type="button" aria-label={`next ${kind}`} onClick={() => jump(kind, 1)}>
+              ▶
+            </button>
+          </span>
+        ))}
+      </div>
       {charts.map((c) => (
         <TimeChart
           key={`${c.title}-${win}`}
@@ -118,6 +164,7 @@ export function Overview() {
           data={data(c.column)}
           onFrame={onFrame}
           yRange={c.yRange}
+          levels={'levels' in c ? c.levels : undefined}
           bands={bands}
           markers={markers}
           sync="overview"

@@ -20,6 +20,17 @@ import { sleep, waitFor } from './support.js';
 
 afterAll(stopAll);
 
+/** WCAG contrast ratio of two #rrggbb colours. */
+function contrast(a: string, b: string): number {
+  const lum = (hex: string) => {
+    const [r, g, bl] = [1, 3, 5].map((i) => Number.parseInt(hex.slice(i, i + 2), 16) / 255);
+    const f = (c: number) => (c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4);
+    return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(bl);
+  };
+  const [hi, lo] = [lum(a), lum(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
 describeWith([external.chromium])('dashboard in headless Chromium', () => {
   it('shows live battery and mode, the robot console, a dropped .dslog; no console errors; screenshots', async () => {
     const { url } = await startDashboard();
@@ -80,6 +91,15 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
     }
     expect(agreed, 'the page shows the mode and battery the robot reports').toBe(true);
     await shot('overview');
+    // The dark theme: chart axes and grid read the theme's tokens; axis text meets WCAG AA.
+    await cdp.evaluate(`window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }))`);
+    expect(await cdp.evaluate<string>('document.body.className')).toBe('dark');
+    const [axis, bg] = await cdp.evaluate<[string, string]>(
+      `['--axis', '--bg'].map((n) => getComputedStyle(document.body).getPropertyValue(n).trim())`,
+    );
+    expect(contrast(axis, bg)).toBeGreaterThanOrEqual(4.5);
+    await shot('overview-dark');
+    await cdp.evaluate(`window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }))`);
 
     // The console shows the robot's stdout.
     await clickView('console');

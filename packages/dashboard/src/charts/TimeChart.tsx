@@ -26,6 +26,17 @@ export interface TimeChartProps {
 /** Charts redraw at most this often: 20 Hz reads as live and leaves the main thread mostly idle. */
 const REDRAW_MS = 50;
 
+/** A design token of the page's theme (styles.css), read when the chart draws. */
+const token = (name: string, fallback: string) => () =>
+  getComputedStyle(document.body).getPropertyValue(name).trim() || fallback;
+/** Axis text, ticks and grid in the theme's colours (black on black in the dark theme before). */
+const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
+  stroke: token('--axis', '#4a4f57'),
+  grid: { stroke: token('--grid', 'rgba(0,0,0,0.12)'), width: 1 },
+  ticks: { stroke: token('--grid', 'rgba(0,0,0,0.12)'), width: 1 },
+  ...extra,
+});
+
 /**
  * The y range of the finite values: series are typed arrays, where a gap (no robot, an unmeasured
  * trip time) is NaN, and uPlot's own autoscale takes NaN into its min and max (a blank chart).
@@ -97,7 +108,7 @@ export function TimeChart(props: TimeChartProps) {
             spanGaps: false,
           })),
         ],
-        axes: [{}, { size: 50 }],
+        axes: [themedAxis(), themedAxis({ size: 50 })],
         plugins: [bandsPlugin],
         legend: { live: true },
       },
@@ -108,6 +119,9 @@ export function TimeChart(props: TimeChartProps) {
       plot.setSize({ width: el.clientWidth || 600, height: props.height ?? 160 }),
     );
     resize.observe(el);
+    // The theme is a class on <body>: redraw in its colours when it changes.
+    const theme = new MutationObserver(() => plot.redraw(false));
+    theme.observe(document.body, { attributes: true, attributeFilter: ['class'] });
     let drawnAt = 0;
     let drawnVersion = Number.NaN;
     const stop = props.onFrame(() => {
@@ -121,6 +135,7 @@ export function TimeChart(props: TimeChartProps) {
     return () => {
       stop();
       resize.disconnect();
+      theme.disconnect();
       plot.destroy();
     };
   }, []);

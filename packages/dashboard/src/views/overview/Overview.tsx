@@ -3,6 +3,7 @@
 import { useEffect, useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
+import type { Series } from '../../store/series.js';
 import { nextEvent, type TimelineKind, timelineEvents } from '../../store/timeline.js';
 
 export const windows = {
@@ -32,6 +33,12 @@ const charts = [
   { title: 'CAN (%)', column: 5, stroke: '#bf8700', yRange: [0, 100] as [number, number] },
 ];
 
+/** How far back (s) a window of `span` seconds may end: panning stops at the oldest data. */
+function panLimit(series: Series, span: number): number {
+  const held = (series.lastTime - series.firstTime) / 1000;
+  return Number.isFinite(held) ? Math.max(0, held - span) : 0;
+}
+
 export function Overview() {
   const store = useStoreObject();
   const [win, setWin] = useState<keyof typeof windows>('1 min');
@@ -40,14 +47,16 @@ export function Overview() {
   const [offset, setOffset] = useState(0);
   const seconds = windows[win];
   const step = Number.isFinite(seconds) ? seconds / 2 : 0;
-  // A jump (an alarm clicked): stop following and centre the window on that time.
+  // A jump (an alarm or an event clicked): stop following and centre the window on that time.
   const cursor = useStore((s) => s.cursor);
-  // Panning stops at the oldest data: a window never runs past what there is.
-  const maxOffset = () => {
-    const span = Number.isFinite(seconds) ? seconds : 0;
-    const held = (store.link.lastTime - store.link.firstTime) / 1000;
-    return Number.isFinite(held) ? Math.max(0, held - span) : 0;
-  };
+  useEffect(() => {
+    if (cursor === null) return;
+    const span = Number.isFinite(seconds) ? seconds : 60;
+    if (!Number.isFinite(seconds)) setWin('1 min');
+    setFollow(false);
+    const back = (store.link.lastTime - cursor) / 1000 - span / 2;
+    setOffset(Math.min(panLimit(store.link, span), Math.max(0, back)));
+  }, [cursor, seconds, store]);
   /** The time the window is centred on now (Unix ms). */
   const centre = () =>
     store.link.lastTime -
@@ -67,13 +76,6 @@ export function Overview() {
       );
     if (e) store.jumpTo(e.t);
   };
-  useEffect(() => {
-    if (cursor === null) return;
-    const span = Number.isFinite(seconds) ? seconds : 60;
-    if (!Number.isFinite(seconds)) setWin('1 min');
-    setFollow(false);
-    setOffset(Math.min(maxOffset(), Math.max(0, (store.link.lastTime - cursor) / 1000 - span / 2)));
-  }, [cursor, seconds, store]);
   store.view = { seconds, endOffsetSeconds: follow ? 0 : offset };
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
   const data = (column: number) => () => {
@@ -117,7 +119,9 @@ export function Overview() {
           disabled={!step}
           onClick={() => {
             setFollow(false);
-            setOffset(Math.min(maxOffset(), offset + step));
+            setOffset(
+              Math.min(panLimit(store.link, Number.isFinite(seconds) ? seconds : 0), offset + step),
+            );
           }}
         >
           ◀

@@ -62,8 +62,9 @@ describe('live: NI-DS-style dashboard ports', () => {
       Math.max(...pdp.map((p) => (p.kind === 'pdp' ? (p.currents[0] ?? 0) : 0))),
     ).toBeGreaterThan(20);
     const error = events.find((e) => e.kind === 'console' && e.message.includes('Shooter stalled'));
+    // The DS forwards it on 1741 as text; it stays an error (issue 12), not a plain message.
     expect(error).toMatchObject({
-      level: 'message',
+      level: 'error',
       message: 'ERROR 12 Shooter stalled Shooter.java:3',
     });
     // Link metrics derived from the two copy streams match what ds-sim measured.

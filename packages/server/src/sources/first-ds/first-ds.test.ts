@@ -41,7 +41,7 @@ const ofKind = <K extends EventBody['kind']>(events: EventBody[], kind: K) =>
 
 describe('FIRST DS: topics to events', () => {
   const linked: [string, unknown][] = [
-    ['Status/Connection/UdpConnAddr', 0x0a000202],
+    ['Status/Connection/UdpConnAddr', 0x7f000002],
     ['Status/Robot/HasUserCode', true],
     ['Status/Power/Battery', 12.4],
     ['Status/Timing/Rtt', 2500n],
@@ -322,9 +322,9 @@ describe('FIRST DS: protobuf through the published schema', () => {
 
   it('the dashboard line: both spellings of the robot address, junk refused in words', () => {
     expect(
-      parseDashboardInfo('{"robotIP":"10.0.2.2","fmsControlled":true,"dockedHeight":200}'),
+      parseDashboardInfo('{"robotIP":"127.0.0.2","fmsControlled":true,"dockedHeight":200}'),
     ).toEqual({
-      robotIp: '10.0.2.2',
+      robotIp: '127.0.0.2',
       fmsControlled: true,
       dockedHeight: 200,
     });

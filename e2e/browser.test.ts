@@ -90,6 +90,9 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
       if (!agreed) await sleep(200);
     }
     expect(agreed, 'the page shows the mode and battery the robot reports').toBe(true);
+    // The latest values stand beside the charts, with their units, never NaN.
+    expect(await text('[data-testid=live-1]')).toMatch(/^\d+\.\d\d V$/);
+    expect(await text('[data-testid=live-2]')).toMatch(/^(\d+\.\d ms|--)$/);
     await shot('overview');
     // The dark theme: chart axes and grid read the theme's tokens; axis text meets WCAG AA.
     await cdp.evaluate(`window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }))`);

@@ -22,15 +22,38 @@ const charts = [
   // Around a real battery, with the roboRIO's brownout line at 6.8 V drawn (issue 12).
   {
     title: 'Battery (V)',
+    unit: 'V',
+    digits: 2,
     column: 1,
     stroke: '#2a9d3a',
     yRange: [6, 13] as [number, number],
     levels: [{ value: 6.8, color: 'rgba(209, 36, 47, 0.7)' }],
   },
-  { title: 'Round trip (ms)', column: 2, stroke: '#1f6feb' },
-  { title: 'Lost packets (%)', column: 3, stroke: '#d1242f', yRange: [0, 100] as [number, number] },
-  { title: 'CPU (%)', column: 4, stroke: '#8250df', yRange: [0, 100] as [number, number] },
-  { title: 'CAN (%)', column: 5, stroke: '#bf8700', yRange: [0, 100] as [number, number] },
+  { title: 'Round trip (ms)', unit: 'ms', digits: 1, column: 2, stroke: '#1f6feb' },
+  {
+    title: 'Lost packets (%)',
+    unit: '%',
+    digits: 0,
+    column: 3,
+    stroke: '#d1242f',
+    yRange: [0, 100] as [number, number],
+  },
+  {
+    title: 'CPU (%)',
+    unit: '%',
+    digits: 0,
+    column: 4,
+    stroke: '#8250df',
+    yRange: [0, 100] as [number, number],
+  },
+  {
+    title: 'CAN (%)',
+    unit: '%',
+    digits: 0,
+    column: 5,
+    stroke: '#bf8700',
+    yRange: [0, 100] as [number, number],
+  },
 ];
 
 /** How far back (s) a window of `span` seconds may end: panning stops at the oldest data. */
@@ -38,6 +61,10 @@ function panLimit(series: Series, span: number): number {
   const held = (series.lastTime - series.firstTime) / 1000;
   return Number.isFinite(held) ? Math.max(0, held - span) : 0;
 }
+
+/** A live value with its unit, or -- when there is none (never NaN on the page). */
+const shown = (v: number | null | undefined, unit: string, digits: number) =>
+  v === null || v === undefined || !Number.isFinite(v) ? '--' : `${v.toFixed(digits)} ${unit}`;
 
 export function Overview() {
   const store = useStoreObject();
@@ -49,6 +76,14 @@ export function Overview() {
   const step = Number.isFinite(seconds) ? seconds / 2 : 0;
   // A jump (an alarm or an event clicked): stop following and centre the window on that time.
   const cursor = useStore((s) => s.cursor);
+  // The latest value beside each chart (the legends show one only under the pointer).
+  const live = useStore((s) => [
+    s.sample?.comms ? s.sample.battery : null,
+    s.sample?.comms ? s.sample.tripMs : null,
+    s.sample?.comms ? s.sample.lostPercent : null,
+    s.cpuPercent,
+    s.canUtilization,
+  ]);
   useEffect(() => {
     if (cursor === null) return;
     const span = Number.isFinite(seconds) ? seconds : 60;
@@ -161,20 +196,24 @@ export function Overview() {
         ))}
       </div>
       {charts.map((c) => (
-        <TimeChart
-          key={`${c.title}-${win}`}
-          title={c.title}
-          series={[{ label: c.title, stroke: c.stroke }]}
-          data={data(c.column)}
-          onFrame={onFrame}
-          yRange={c.yRange}
-          levels={'levels' in c ? c.levels : undefined}
-          bands={bands}
-          markers={markers}
-          sync="overview"
-          version={() => store.link.lastTime + offset + (follow ? 0 : 0.5)}
-          height={140}
-        />
+        <div key={`${c.title}-${win}`} className="chart-with-value">
+          <p className="live-value" data-testid={`live-${c.column}`}>
+            {shown(live[c.column - 1], c.unit, c.digits)}
+          </p>
+          <TimeChart
+            title={c.title}
+            series={[{ label: c.title, stroke: c.stroke }]}
+            data={data(c.column)}
+            onFrame={onFrame}
+            yRange={c.yRange}
+            levels={'levels' in c ? c.levels : undefined}
+            bands={bands}
+            markers={markers}
+            sync="overview"
+            version={() => store.link.lastTime + offset + (follow ? 0 : 0.5)}
+            height={140}
+          />
+        </div>
       ))}
     </section>
   );

@@ -11,9 +11,9 @@ import { describe, expect, it } from 'vitest';
 import { repoRoot } from '../../../../proto/src/test-support/fixtures.js';
 import type { EventBody, HubEvent } from '../../wire/schema.js';
 import { eventSchema } from '../../wire/schema.js';
-import { parseDashboardInfo } from './first-ds.js';
+import { parseDashboardInfo, WAITING_BYTES, WaitingValues } from './first-ds.js';
 import { FirstDsMap } from './first-ds-map.js';
-import { ProtoSchemas } from './proto-schemas.js';
+import { MAX_SCHEMA_FILES, ProtoSchemas } from './proto-schemas.js';
 import { replayWpilogEvents, wpilogReplayInfo, wpilogSummary } from './wpilog-replay.js';
 
 const sessionBytes = new Uint8Array(
@@ -408,5 +408,35 @@ describe('FIRST DS: .wpilog replay (the real writer’s session, fixtures/first-
       missingSchemas: ['proto:mrc.proto.ProtobufControlData'],
     });
     expect([...replayWpilogEvents(log, 5_000_000)]).toEqual([]); // no control data decodes: no sample
+  });
+});
+
+describe('FIRST DS: what a hostile peer can make it hold', () => {
+  it('values waiting for a schema: the latest per topic, at most WAITING_BYTES in all', () => {
+    const w = new WaitingValues();
+    const topic = (name: string) => ({ id: 1, name, type: 'proto:x.Y', properties: {} });
+    expect(w.set(topic('/a'), new Uint8Array(WAITING_BYTES - 10))).toBe(true);
+    expect(w.set(topic('/b'), new Uint8Array(11))).toBe(false); // over the bound: refused
+    expect(w.set(topic('/a'), new Uint8Array(5))).toBe(true); // a newer value replaces
+    expect(w.set(topic('/b'), new Uint8Array(WAITING_BYTES - 5))).toBe(true);
+    expect(w.take((t) => t === 'proto:x.Y').map((v) => [v.topic.name, v.value.length])).toEqual([
+      ['/a', 5],
+      ['/b', WAITING_BYTES - 5],
+    ]);
+    expect(w.set(topic('/c'), new Uint8Array(WAITING_BYTES))).toBe(true); // taken out: room again
+  });
+
+  it('schema files: at most MAX_SCHEMA_FILES distinct ones are kept', async () => {
+    const { create, toBinary } = await import('@bufbuild/protobuf');
+    const { FileDescriptorProtoSchema } = await import('@bufbuild/protobuf/wkt');
+    const schemas = new ProtoSchemas();
+    const file = (name: string) =>
+      toBinary(
+        FileDescriptorProtoSchema,
+        create(FileDescriptorProtoSchema, { name, package: 'p' }),
+      );
+    for (let i = 0; i < MAX_SCHEMA_FILES; i++) expect(schemas.add(file(`f${i}.proto`))).toBe(true);
+    expect(schemas.add(file('one-more.proto'))).toBe(false);
+    expect(schemas.add(file('f0.proto'))).toBe(true); // the same file again replaces it
   });
 });

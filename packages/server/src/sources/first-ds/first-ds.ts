@@ -36,7 +36,7 @@ export class FirstDsSource implements Source {
   private map = new FirstDsMap();
   private schemas = new ProtoSchemas();
   /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
-  private readonly waiting = new Map<string, { topic: Nt4Topic; value: Uint8Array }>();
+  private readonly waiting = new WaitingValues();
   private readonly host: string;
   /** The last dashboard line: it outlives an NT reconnect (it comes on its own connection). */
   private info6770: { dockedHeight?: number } = {};
@@ -112,18 +112,20 @@ export class FirstDsSource implements Source {
         hub.metrics.failure(FIRST_DS, 'decode-error', `${topic.name}: not a FileDescriptorProto`);
         return;
       }
-      const ready = [...this.waiting.values()].filter((w) => this.schemas.knows(w.topic.type));
-      for (const w of ready) {
-        this.waiting.delete(w.topic.name);
+      for (const w of this.waiting.take((type) => this.schemas.knows(type)))
         this.value(hub, w.topic, w.value);
-      }
       return;
     }
     let mapped: unknown = value;
     if (topic.type.startsWith('proto:')) {
       const decoded = this.schemas.decode(topic.type, value as Uint8Array);
       if (decoded === undefined) {
-        this.waiting.set(topic.name, { topic, value: value as Uint8Array });
+        if (!this.waiting.set(topic, value as Uint8Array))
+          hub.metrics.failure(
+            FIRST_DS,
+            'decode-error',
+            `${topic.name}: no schema for ${topic.type} yet, and ${WAITING_BYTES} bytes already wait; dropped`,
+          );
         return;
       }
       if (decoded === null) {
@@ -133,6 +135,39 @@ export class FirstDsSource implements Source {
       mapped = decoded;
     }
     for (const e of this.map.apply(topic.name, mapped)) hub.publish(e);
+  }
+}
+
+/** Bytes of values waiting for their schema, all topics together. */
+export const WAITING_BYTES = 1 << 20;
+
+/** The latest value per topic until its schema comes, bounded in bytes (a newer one replaces). */
+export class WaitingValues {
+  private readonly map = new Map<string, { topic: Nt4Topic; value: Uint8Array }>();
+  private bytes = 0;
+
+  /** False (and nothing kept) when the value would take the total past WAITING_BYTES. */
+  set(topic: Nt4Topic, value: Uint8Array): boolean {
+    const old = this.map.get(topic.name)?.value.length ?? 0;
+    if (this.bytes - old + value.length > WAITING_BYTES) return false;
+    this.map.set(topic.name, { topic, value });
+    this.bytes += value.length - old;
+    return true;
+  }
+
+  /** Takes out the values whose type `ready` says can be decoded now. */
+  take(ready: (type: string) => boolean): { topic: Nt4Topic; value: Uint8Array }[] {
+    const out = [...this.map.values()].filter((w) => ready(w.topic.type));
+    for (const w of out) {
+      this.map.delete(w.topic.name);
+      this.bytes -= w.value.length;
+    }
+    return out;
+  }
+
+  clear(): void {
+    this.map.clear();
+    this.bytes = 0;
   }
 }
 

@@ -24,8 +24,13 @@ export type ProtoFields = { [field: string]: unknown };
 
 export const foldName = (name: string): string => name.replaceAll('_', '').toLowerCase();
 
+/** Schema files kept, and their bytes: a peer cannot make the registry grow without bound. */
+export const MAX_SCHEMA_FILES = 64;
+export const MAX_SCHEMA_BYTES = 4 << 20;
+
 export class ProtoSchemas {
-  private readonly files = new Map<string, FileDescriptorProto>();
+  private readonly files = new Map<string, { file: FileDescriptorProto; bytes: number }>();
+  private bytes = 0;
   private registry: FileRegistry | null = null;
 
   /** True when `name` (a topic) is a protobuf schema. */
@@ -41,10 +46,18 @@ export class ProtoSchemas {
     } catch {
       return false;
     }
-    this.files.set(file.name, file);
+    const replaced = this.files.get(file.name)?.bytes ?? 0;
+    const isNew = replaced === 0 && !this.files.has(file.name);
+    if (
+      (isNew && this.files.size >= MAX_SCHEMA_FILES) ||
+      this.bytes - replaced + bytes.length > MAX_SCHEMA_BYTES
+    )
+      return false;
+    this.files.set(file.name, { file, bytes: bytes.length });
+    this.bytes += bytes.length - replaced;
     try {
       this.registry = createFileRegistry(
-        create(FileDescriptorSetSchema, { file: [...this.files.values()] }),
+        create(FileDescriptorSetSchema, { file: [...this.files.values()].map((f) => f.file) }),
       );
       return true;
     } catch {

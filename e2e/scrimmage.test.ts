@@ -7,7 +7,7 @@
 import type { FmsProtocol } from '@frc-sim/ds-sim';
 import { FmsLink } from '@frc-sim/ds-sim';
 import { buildApp, FmsSource, Hub } from '@frc-sim/server';
-import { afterEach, describe, expect } from 'vitest';
+import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith } from '../packages/proto/src/test-support/external.js';
 import { freeUdpPort } from '../packages/proto/src/test-support/processes.js';
 import { robotAndDs, waitFor } from './support.js';
@@ -192,55 +192,49 @@ for (const protocol of ['classic', 'new'] as const) {
 }
 
 describe('the handshakes meet', () => {
-  itWith([])(
-    'a DS that tries the new handshake on a classic-only field falls back by itself',
-    async () => {
-      // A classic-only field: it answers 0x18 and closes on anything else first (as Cheesy Arena).
-      const { createServer } = await import('node:net');
-      const { decodeDsToFmsFrame, encodeFmsToDsFrame, FrameSplitter } = await import(
-        '@frc-sim/proto'
+  it('a DS that tries the new handshake on a classic-only field falls back by itself', async () => {
+    // A classic-only field: it answers 0x18 and closes on anything else first (as Cheesy Arena).
+    const { createServer } = await import('node:net');
+    const { decodeDsToFmsFrame, encodeFmsToDsFrame, FrameSplitter } = await import(
+      '@frc-sim/proto'
+    );
+    const firstFrames: string[] = [];
+    const server = createServer((socket) => {
+      const splitter = new FrameSplitter('ds-to-fms-tcp');
+      socket.on('error', () => {});
+      socket.on('data', (chunk) =>
+        splitter.push(chunk, (bytes) => {
+          const frame = decodeDsToFmsFrame(bytes);
+          // The first frame of each connection: what the DS led with.
+          if (socket.bytesWritten === 0) firstFrames.push(frame.type);
+          if (frame.type === 'teamNumber')
+            socket.write(
+              encodeFmsToDsFrame({
+                type: 'stationInfo',
+                alliance: { color: 'red', position: 2 },
+                stationStatus: 'good',
+              }),
+            );
+          else if (socket.bytesWritten === 0) socket.destroy();
+        }),
       );
-      const firstFrames: string[] = [];
-      const server = createServer((socket) => {
-        const splitter = new FrameSplitter('ds-to-fms-tcp');
-        socket.on('error', () => {});
-        socket.on('data', (chunk) =>
-          splitter.push(chunk, (bytes) => {
-            const frame = decodeDsToFmsFrame(bytes);
-            if (firstFrames.length === 0 || socket.bytesWritten === 0) firstFrames.push(frame.type);
-            if (frame.type === 'teamNumber')
-              socket.write(
-                encodeFmsToDsFrame({
-                  type: 'stationInfo',
-                  alliance: { color: 'red', position: 2 },
-                  stationStatus: 'good',
-                }),
-              );
-            else if (socket.bytesWritten === 0) socket.destroy();
-          }),
-        );
-      });
-      await new Promise<void>((r) => server.listen(0, '127.0.0.1', () => r()));
-      cleanups.push(() => new Promise<void>((r) => server.close(() => r())));
-      const pair = await robotAndDs({}, { teamNumber: 254 });
-      cleanups.push(pair.close);
-      const link = new FmsLink(pair.ds, {
-        fms: '127.0.0.1',
-        tcpPort: (server.address() as { port: number }).port,
-        udpPort: await freeUdpPort(),
-        controlPort: 0,
-        protocol: 'new',
-      });
-      await link.start();
-      cleanups.push(() => link.close());
-      await waitFor(
-        'a station after the fallback',
-        () => link.state.stationStatus === 'good',
-        5000,
-      );
-      expect(link.state.protocol).toBe('classic');
-      expect(firstFrames.slice(0, 2)).toEqual(['dsHello', 'teamNumber']);
-      expect(pair.ds.state.alliance).toEqual({ color: 'red', position: 2 });
-    },
-  );
+    });
+    await new Promise<void>((r) => server.listen(0, '127.0.0.1', () => r()));
+    cleanups.push(() => new Promise<void>((r) => server.close(() => r())));
+    const pair = await robotAndDs({}, { teamNumber: 254 });
+    cleanups.push(pair.close);
+    const link = new FmsLink(pair.ds, {
+      fms: '127.0.0.1',
+      tcpPort: (server.address() as { port: number }).port,
+      udpPort: await freeUdpPort(),
+      controlPort: 0,
+      protocol: 'new',
+    });
+    await link.start();
+    cleanups.push(() => link.close());
+    await waitFor('a station after the fallback', () => link.state.stationStatus === 'good', 5000);
+    expect(link.state.protocol).toBe('classic');
+    expect(firstFrames.slice(0, 2)).toEqual(['dsHello', 'teamNumber']);
+    expect(pair.ds.state.alliance).toEqual({ color: 'red', position: 2 });
+  });
 });

@@ -3,7 +3,7 @@ import { useEffect, useState } from 'react';
 import { useStore } from './react/use-store.js';
 import { Console } from './views/console/Console.js';
 import { Field } from './views/field/Field.js';
-import { Header } from './views/header/Header.js';
+import { Header, ReplayBar } from './views/header/Header.js';
 import { Logs } from './views/logs/Logs.js';
 import { Overview } from './views/overview/Overview.js';
 import { Packets } from './views/packets/Packets.js';
@@ -58,10 +58,11 @@ export function App() {
     <div
       className="app"
       data-docked-overlap={overlap}
-      // Above a docked FIRST DS: the page ends where the DS begins and scrolls inside.
-      style={overlap > 0 ? { height: `calc(100vh - ${overlap}px)`, overflow: 'auto' } : undefined}
+      // Above a docked FIRST DS: the page ends where the DS begins.
+      style={overlap > 0 ? { height: `calc(100vh - ${overlap}px)` } : undefined}
     >
       <Header />
+      <ReplayBar />
       <nav>
         {views.map((v, i) => (
           <button

@@ -2,8 +2,10 @@
 import { useEffect, useRef } from 'react';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { clockMs } from '../store/format.js';
 
 export interface TimeChartProps {
+  /** Said to screen readers; the visible title is the view's, beside the live value. */
   title: string;
   /** Series labels and colours, in the order data() returns the columns. */
   series: { label: string; stroke: string }[];
@@ -11,13 +13,27 @@ export interface TimeChartProps {
   data: () => uPlot.AlignedData;
   /** Frame subscription: call the callback once per frame. */
   onFrame: (draw: () => void) => () => void;
+  /** Fixed height in px; without it the chart fills its box (a flex item). */
   height?: number;
   yRange?: [number, number];
-  /** Mode bands and markers drawn behind the lines. */
+  /** The x range (Unix s) the shared window shows; without it, the data's own. */
+  xRange?: () => [number, number];
+  /** Mode bands drawn behind the lines (Unix s). */
   bands?: () => { from: number; to: number; color: string }[];
-  markers?: () => number[];
+  /** Moments as coloured lines (Unix s). */
+  markers?: () => { t: number; color: string }[];
+  /** The shared cursor (Unix s), a dashed line; null: none. */
+  cursor?: () => number | null;
   /** Horizontal reference lines (e.g. the 6.8 V brownout threshold). */
   levels?: { value: number; color: string }[];
+  /** A range dragged on the chart (Unix ms). */
+  onZoom?: (fromMs: number, toMs: number) => void;
+  /** A click on the chart at a time (Unix ms). */
+  onPick?: (tMs: number) => void;
+  /** A double-click: back to the default window. */
+  onReset?: () => void;
+  /** Show uPlot's legend (a chart of many series, where colour alone does not say which). */
+  legend?: boolean;
   sync?: string;
   /** Changes when the data does; an unchanged chart is not redrawn (a paused or replayed log costs nothing). */
   version?: () => number;
@@ -33,9 +49,18 @@ const token = (name: string, fallback: string) => () =>
 const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   stroke: token('--axis', '#4a4f57'),
   grid: { stroke: token('--grid', 'rgba(0,0,0,0.12)'), width: 1 },
-  ticks: { stroke: token('--grid', 'rgba(0,0,0,0.12)'), width: 1 },
+  ticks: { stroke: token('--grid', 'rgba(0,0,0,0.12)'), width: 1, size: 4 },
+  font: '11px system-ui, sans-serif',
   ...extra,
 });
+/** One line of local time under each chart (uPlot's default is two, date and time). */
+const timeAxis = themedAxis({
+  size: 22,
+  space: 70,
+  values: (_u, splits) => splits.map((s) => clockMs(s * 1000).slice(0, 8)),
+});
+/** Values on the left in a fixed width, so the charts' x axes line up. */
+const valueAxis = themedAxis({ size: 50, space: 18 });
 
 /**
  * The y range of the finite values: series are typed arrays, where a gap (no robot, an unmeasured
@@ -67,38 +92,79 @@ export function TimeChart(props: TimeChartProps) {
     const el = host.current;
     // No 2D canvas (a DOM without one, as in component tests): no chart, nothing to update.
     if (!el || !document.createElement('canvas').getContext('2d')) return;
-    const bandsPlugin: uPlot.Plugin = {
+    const height = () => props.height ?? Math.max(60, el.clientHeight);
+    const overlay: uPlot.Plugin = {
       hooks: {
         drawClear: (u) => {
           const ctx = u.ctx;
+          const { left, top, width, height } = u.bbox;
+          // Everything here stays inside the plot: nothing covers the axis labels.
+          ctx.save();
+          ctx.beginPath();
+          ctx.rect(left, top, width, height);
+          ctx.clip();
           for (const b of latest.current.bands?.() ?? []) {
             const x0 = u.valToPos(b.from, 'x', true);
             const x1 = u.valToPos(b.to, 'x', true);
             ctx.fillStyle = b.color;
-            ctx.fillRect(x0, u.bbox.top, Math.max(1, x1 - x0), u.bbox.height);
+            ctx.fillRect(x0, top, Math.max(1, x1 - x0), height);
           }
-          for (const t of latest.current.markers?.() ?? []) {
-            const x = u.valToPos(t, 'x', true);
-            // Only inside the plot: a marker never covers the axis labels.
-            if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) continue;
-            ctx.fillStyle = 'rgba(220, 40, 40, 0.8)';
-            ctx.fillRect(x, u.bbox.top, 2, u.bbox.height);
+          for (const m of latest.current.markers?.() ?? []) {
+            ctx.fillStyle = m.color;
+            ctx.fillRect(Math.round(u.valToPos(m.t, 'x', true)), top, 2, height);
           }
           for (const l of latest.current.levels ?? []) {
-            const y = u.valToPos(l.value, 'y', true);
             ctx.fillStyle = l.color;
-            ctx.fillRect(u.bbox.left, y, u.bbox.width, 1);
+            ctx.fillRect(left, Math.round(u.valToPos(l.value, 'y', true)), width, 1);
           }
+          ctx.restore();
+        },
+        draw: (u) => {
+          const t = latest.current.cursor?.();
+          if (t === null || t === undefined) return;
+          const x = u.valToPos(t, 'x', true);
+          if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) return;
+          const ctx = u.ctx;
+          ctx.save();
+          ctx.strokeStyle = token('--fg', '#1f2328')();
+          ctx.setLineDash([4, 3]);
+          ctx.lineWidth = 1.5;
+          ctx.beginPath();
+          ctx.moveTo(x, u.bbox.top);
+          ctx.lineTo(x, u.bbox.top + u.bbox.height);
+          ctx.stroke();
+          ctx.restore();
+        },
+        // A drag selects a range: the shared window zooms to it (every view), not this chart alone.
+        setSelect: (u) => {
+          if (u.select.width < 3) return;
+          const from = u.posToVal(u.select.left, 'x') * 1000;
+          const to = u.posToVal(u.select.left + u.select.width, 'x') * 1000;
+          u.setSelect({ left: 0, top: 0, width: 0, height: 0 }, false);
+          latest.current.onZoom?.(from, to);
         },
       },
     };
     const plot = new uPlot(
       {
-        title: props.title,
         width: el.clientWidth || 600,
-        height: props.height ?? 160,
-        cursor: props.sync ? { sync: { key: props.sync } } : {},
-        scales: { x: { time: true }, y: { range: props.yRange ?? finiteRange } },
+        height: height(),
+        cursor: {
+          ...(props.sync ? { sync: { key: props.sync } } : {}),
+          drag: { x: true, y: false, setScale: false },
+        },
+        scales: {
+          x: {
+            time: true,
+            range: (_u, min, max) => {
+              const r = latest.current.xRange?.();
+              return r && Number.isFinite(r[0]) && Number.isFinite(r[1]) && r[1] > r[0]
+                ? r
+                : [min, max];
+            },
+          },
+          y: { range: props.yRange ?? finiteRange },
+        },
         series: [
           {},
           ...props.series.map((s) => ({
@@ -108,15 +174,29 @@ export function TimeChart(props: TimeChartProps) {
             spanGaps: false,
           })),
         ],
-        axes: [themedAxis(), themedAxis({ size: 50 })],
-        plugins: [bandsPlugin],
-        legend: { live: true },
+        axes: [timeAxis, valueAxis],
+        plugins: [overlay],
+        legend: { show: props.legend ?? false, live: true },
       },
       props.data(),
       el,
     );
+    plot.root.setAttribute('aria-label', props.title);
+    // A click (not the end of a drag) puts the shared cursor there.
+    let downX = 0;
+    const down = (e: MouseEvent) => {
+      downX = e.clientX;
+    };
+    const click = (e: MouseEvent) => {
+      if (Math.abs(e.clientX - downX) > 3) return;
+      latest.current.onPick?.(plot.posToVal(e.offsetX, 'x') * 1000);
+    };
+    const reset = () => latest.current.onReset?.();
+    plot.over.addEventListener('mousedown', down);
+    plot.over.addEventListener('click', click);
+    plot.over.addEventListener('dblclick', reset);
     const resize = new ResizeObserver(() =>
-      plot.setSize({ width: el.clientWidth || 600, height: props.height ?? 160 }),
+      plot.setSize({ width: el.clientWidth || 600, height: height() }),
     );
     resize.observe(el);
     // The theme is a class on <body>: redraw in its colours when it changes.
@@ -139,5 +219,5 @@ export function TimeChart(props: TimeChartProps) {
       plot.destroy();
     };
   }, []);
-  return <div className="chart" ref={host} />;
+  return <div className={props.height ? 'chart' : 'chart fill'} ref={host} />;
 }

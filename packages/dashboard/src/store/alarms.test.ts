@@ -4,6 +4,18 @@ import type { HubEvent } from '@frc-sim/server/wire';
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../../../server/src/test-support/events.js';
 import { Alarms } from './alarms.js';
+import { Timeline } from './timeline.js';
+
+/** Alarms as the store feeds them: each event with the moments the timeline found in it. */
+function latches() {
+  const alarms = new Alarms();
+  const timeline = new Timeline();
+  return {
+    apply: (e: HubEvent) => alarms.apply(e, timeline.apply(e)),
+    list: () => alarms.list(),
+    acknowledge: (kind: Parameters<Alarms['acknowledge']>[0]) => alarms.acknowledge(kind),
+  };
+}
 
 let n = 0;
 const at = (t: number, body: Record<string, unknown>) => ({ ...body, n: ++n, t }) as HubEvent;
@@ -12,7 +24,7 @@ const sample = (t: number, over: Parameters<typeof sampleEvent>[0] = {}) =>
 
 describe('alarms', () => {
   it('a 0.2 s brownout stays latched, counts each one, until acknowledged', () => {
-    const a = new Alarms();
+    const a = latches();
     a.apply(sample(0));
     a.apply(sample(20, { brownout: true }));
     a.apply(sample(220, { brownout: false }));
@@ -27,7 +39,7 @@ describe('alarms', () => {
   });
 
   it('robot code lost only after it was seen; comms lost; e-stop', () => {
-    const a = new Alarms();
+    const a = latches();
     a.apply(sample(0, { robotCode: false })); // never seen: no alarm
     expect(a.list()).toEqual([]);
     a.apply(sample(20, { robotCode: true }));
@@ -35,9 +47,9 @@ describe('alarms', () => {
     a.apply(sample(40, { robotCode: false }));
     a.apply(sample(60, { robotCode: true }));
     expect(a.list()).toEqual([]);
-    // ...gone for 250 ms is.
+    // ...gone for 250 ms is, dated when it went.
     for (let t = 80; t <= 340; t += 20) a.apply(sample(t, { robotCode: false }));
-    expect(a.list().map((x) => [x.kind, x.count, x.lastT])).toEqual([['code-lost', 1, 340]]);
+    expect(a.list().map((x) => [x.kind, x.count, x.lastT])).toEqual([['code-lost', 1, 80]]);
     a.apply(sample(360, { comms: false, robotCode: false }));
     a.apply(sample(380, { estop: true }));
     expect(
@@ -49,7 +61,7 @@ describe('alarms', () => {
   });
 
   it('battery yellow under 7.5 V, red under 6.8 V; no alarm without comms', () => {
-    const a = new Alarms();
+    const a = latches();
     a.apply(sample(0, { battery: 7.2 }));
     a.apply(sample(20, { battery: 6.5 }));
     a.apply(sample(40, { comms: false, battery: 0 }));
@@ -61,7 +73,7 @@ describe('alarms', () => {
   });
 
   it('CAN bus-off and TX-full rising, utilization and lost packets over their thresholds, DS errors', () => {
-    const a = new Alarms();
+    const a = latches();
     const diag = (t: number, d: Record<string, number>) =>
       at(t, { kind: 'diagnostics', source: 's', ...d });
     a.apply(diag(0, { canBusOff: 31, canTxFull: 115, canUtilization: 50 })); // first counts: a baseline

@@ -1,10 +1,10 @@
 // Alarms that latch (issue 12): a fault shows in the header until someone acknowledges it, with
-// how often it happened and when last, so a 0.2 s brownout is still there a minute later. Each
-// kind fires on its rising edge; "robot code lost" only after code was seen (never-seen is not a
-// loss) and only when it stays lost for CODE_LOST_MS: a real .dslog has single entries with an
-// empty robot trace around mode changes (518 in one 4-minute log), which are not crashes.
-// Thresholds are options; the defaults follow the NI DS's own (brownout at 6.8 V).
+// how often it happened and when last, so a 0.2 s brownout is still there a minute later. The
+// timeline's moments (timeline.ts) say when brownout, code lost, comms lost, e-stop and DS errors
+// happened; the thresholds here (battery, CAN, lost packets) fire on their rising edge. Thresholds
+// are options; the defaults follow the NI DS's own (brownout at 6.8 V).
 import type { HubEvent } from '@frc-sim/server/wire';
+import type { Moment, MomentKind } from './timeline.js';
 
 export type AlarmKind =
   | 'brownout'
@@ -46,8 +46,15 @@ export const defaultThresholds: AlarmThresholds = {
   lostPercent: 10,
 };
 
-/** Robot code must be gone this long (with comms) to count as lost. */
-export const CODE_LOST_MS = 250;
+/** The moments that are alarms, and which alarm. */
+const momentAlarms: Partial<Record<MomentKind, AlarmKind>> = {
+  brownout: 'brownout',
+  'code-lost': 'code-lost',
+  'comms-lost': 'comms-lost',
+  estop: 'estop',
+  error: 'ds-error',
+  warning: 'ds-warning',
+};
 
 const labels: Record<AlarmKind, [string, Alarm['severity']]> = {
   brownout: ['BROWNOUT', 'red'],
@@ -64,18 +71,11 @@ const labels: Record<AlarmKind, [string, Alarm['severity']]> = {
   'ds-warning': ['warnings', 'yellow'],
 };
 
-/** The latches, fed every event in order (live or replay). */
+/** The latches, fed every event in order (live or replay) with the moments it made. */
 export class Alarms {
   private readonly latched = new Map<AlarmKind, Alarm>();
   /** What the last events said, for rising edges. */
   private was = {
-    brownout: false,
-    comms: false,
-    code: false,
-    codeSeen: false,
-    /** When code went away (with comms), until it fires or comes back. */
-    codeGoneAt: null as number | null,
-    estop: false,
     low: false,
     critical: false,
     busOff: null as number | null,
@@ -97,33 +97,27 @@ export class Alarms {
     this.latched.delete(kind);
   }
 
-  /** Applies one event; true when the latches changed. */
-  apply(e: HubEvent): boolean {
+  /** Applies one event and the moments it made; true when the latches changed. */
+  apply(e: HubEvent, moments: readonly Moment[]): boolean {
     let changed = false;
-    const fire = (kind: AlarmKind) => {
+    const fire = (kind: AlarmKind, t = e.t) => {
       const a = this.latched.get(kind);
       if (a) {
         a.count++;
-        a.lastT = e.t;
+        a.lastT = t;
       } else {
         const [label, severity] = labels[kind];
-        this.latched.set(kind, { kind, label, severity, count: 1, firstT: e.t, lastT: e.t });
+        this.latched.set(kind, { kind, label, severity, count: 1, firstT: t, lastT: t });
       }
       changed = true;
     };
+    for (const m of moments) {
+      const kind = momentAlarms[m.kind];
+      if (kind) fire(kind, m.t);
+    }
     const w = this.was;
     const t = this.thresholds;
     if (e.kind === 'sample') {
-      if (e.brownout && !w.brownout) fire('brownout');
-      if (!e.comms && w.comms) fire('comms-lost');
-      if (e.comms && !e.robotCode && w.codeSeen) {
-        if (w.code) w.codeGoneAt = e.t;
-        if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
-          fire('code-lost');
-          w.codeGoneAt = null;
-        }
-      } else if (e.robotCode) w.codeGoneAt = null;
-      if (e.estop && !w.estop) fire('estop');
       const volts = e.comms ? e.battery : null;
       const low = volts !== null && volts > 0 && volts < t.batteryLowVolts;
       const critical = volts !== null && volts > 0 && volts < t.batteryCriticalVolts;
@@ -131,13 +125,6 @@ export class Alarms {
       else if (low && !w.low) fire('battery-low');
       const lossy = e.comms && (e.lostPercent ?? 0) >= t.lostPercent;
       if (lossy && !w.lossy) fire('lost-packets');
-      w.brownout = e.brownout;
-      w.comms = e.comms;
-      if (e.comms) {
-        w.code = e.robotCode;
-        if (e.robotCode) w.codeSeen = true;
-      }
-      w.estop = e.estop;
       w.low = low;
       w.critical = critical;
       w.lossy = lossy;
@@ -155,9 +142,6 @@ export class Alarms {
         if (busy && !w.busy) fire('can-utilization');
         w.busy = busy;
       }
-    } else if (e.kind === 'console') {
-      if (e.level === 'error') fire('ds-error');
-      else if (e.level === 'warning') fire('ds-warning');
     }
     return changed;
   }

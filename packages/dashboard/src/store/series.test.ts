@@ -1,4 +1,4 @@
-// Series: a fixed ring, windows by time, panning back, min/max decimation that keeps spikes.
+// Series: a fixed ring, windows and ranges by time, min/max decimation that keeps spikes.
 import { describe, expect, it } from 'vitest';
 import { Series } from './series.js';
 
@@ -12,11 +12,14 @@ describe('Series', () => {
     expect(t[0]).toBeCloseTo((1_000_000 + 500 * 20) / 1000);
   });
 
-  it('returns a time window, and a panned one ending earlier', () => {
+  it('returns a time window, and any range by time (both ends included)', () => {
     const [t] = s.window(1);
     expect(t.length).toBe(51);
-    const [back] = s.window(1, Number.POSITIVE_INFINITY, 5);
+    const [back] = s.between(1_000_000 + 1200 * 20, 1_000_000 + 1249 * 20);
+    expect(back.length).toBe(50);
     expect(back.at(-1)).toBeCloseTo((1_000_000 + 1249 * 20) / 1000);
+    expect(s.between(0, 1_000_000 + 499 * 20)[0].length).toBe(0); // before the oldest kept
+    expect(new Series(10, ['v']).between(0, 1e15)[0].length).toBe(0);
   });
 
   it('decimates to min/max pairs and keeps a one-sample spike', () => {

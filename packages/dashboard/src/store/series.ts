@@ -42,35 +42,22 @@ export class Series {
       : this.time[(this.start + this.length - 1) % this.capacity] * 1000;
   }
 
+  /** Rows within `seconds` of the newest (all rows for Infinity), as uPlot data. */
+  window(seconds: number, maxPoints = Number.POSITIVE_INFINITY): [Float64Array, ...Float64Array[]] {
+    return this.between(this.lastTime - seconds * 1000, this.lastTime, maxPoints);
+  }
+
   /**
-   * Rows whose time is within `seconds` of the newest (all rows for Infinity), as uPlot data.
-   * With `maxPoints`, long windows are decimated to min/max pairs per bucket, so a spike survives.
+   * Rows from `fromMs` to `toMs` (Unix ms, both included), as uPlot data. With `maxPoints`, long
+   * ranges are decimated to min/max pairs per bucket, so a spike survives.
    */
-  window(
-    seconds: number,
+  between(
+    fromMs: number,
+    toMs: number,
     maxPoints = Number.POSITIVE_INFINITY,
-    endOffsetSeconds = 0,
   ): [Float64Array, ...Float64Array[]] {
-    let n = this.length;
-    if (n === 0) return [new Float64Array(0), ...this.columns.map(() => new Float64Array(0))];
-    // Panned back: the window ends endOffsetSeconds before the newest row.
-    if (endOffsetSeconds > 0) {
-      const end = this.time[(this.start + n - 1) % this.capacity] - endOffsetSeconds;
-      while (n > 1 && this.time[(this.start + n - 1) % this.capacity] > end) n--;
-    }
-    const last = this.time[(this.start + n - 1) % this.capacity];
-    let first = 0;
-    if (Number.isFinite(seconds)) {
-      let lo = 0;
-      let hi = n - 1;
-      while (lo < hi) {
-        const mid = (lo + hi) >> 1;
-        if (this.time[(this.start + mid) % this.capacity] < last - seconds) lo = mid + 1;
-        else hi = mid;
-      }
-      first = lo;
-    }
-    const count = n - first;
+    const first = this.firstAfter(fromMs / 1000, true);
+    const count = Math.max(0, this.firstAfter(toMs / 1000, false) - first);
     const at = (i: number) => (this.start + first + i) % this.capacity;
     if (count <= maxPoints) {
       const time = new Float64Array(count);
@@ -104,5 +91,19 @@ export class Series {
       }
     }
     return [time, ...cols];
+  }
+
+  /** The index (from the oldest) of the first row at or after (`inclusive`) or after t seconds. */
+  private firstAfter(t: number, inclusive: boolean): number {
+    if (Number.isNaN(t)) return inclusive ? 0 : this.length;
+    let lo = 0;
+    let hi = this.length;
+    while (lo < hi) {
+      const mid = (lo + hi) >> 1;
+      const v = this.time[(this.start + mid) % this.capacity];
+      if (inclusive ? v < t : v <= t) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   }
 }

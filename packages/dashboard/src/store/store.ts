@@ -3,6 +3,15 @@
 import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
 import { type Alarm, type AlarmKind, Alarms } from './alarms.js';
 import { Series } from './series.js';
+import {
+  centredOn,
+  panned,
+  respanned,
+  type TimeWindow,
+  windowRange,
+  zoomed,
+} from './time-window.js';
+import { firstAfter, type MomentGroup, momentGroups, Timeline } from './timeline.js';
 
 export type Level = 'stdout' | 'warning' | 'error' | 'message';
 export interface ConsoleEntry {
@@ -30,6 +39,8 @@ export interface StoreState {
   canUtilization: number | null;
   canBusOff: number | null;
   canTxFull: number | null;
+  ramFreeBytes: number | null;
+  diskFreeBytes: number | null;
   versions: Latest<'versions'>;
   usageReport: Latest<'usageReport'>;
   faults: Latest<'faults'>;
@@ -40,14 +51,43 @@ export interface StoreState {
   descriptors: Latest<'descriptors'>;
   /** Mode changes, for the bands behind the charts: [time ms, 'disabled' | 'autonomous' | 'teleop' | 'test']. */
   modeBands: [number, string][];
-  /** Times of brownout starts, for markers. */
-  brownouts: number[];
   consoleCount: number;
+  /** How many moments the timeline holds (store.timeline.moments). */
+  momentCount: number;
   /** Latched alarms until acknowledged (store/alarms.ts). */
   alarms: Alarm[];
-  /** A time (Unix ms) a view was asked to show, e.g. by clicking an alarm; null: none. */
+  /** The time (Unix ms) every view marks: a click on a chart, an alarm, an event; null: none. */
   cursor: number | null;
+  /** The zoom window every view shares. */
+  timeWindow: TimeWindow;
+  /** Which moment groups the charts mark. */
+  markerGroups: Record<MomentGroup, boolean>;
+  /** What was opened, for as long as the replay lasts: name, entries, start, problems. */
+  replaySummary: string | null;
 }
+
+/** The kinds a replay shows as they were at the cursor (the latest of each at or before it). */
+const atCursorKinds = [
+  'sample',
+  'pdp',
+  'versions',
+  'usageReport',
+  'faults',
+  'match',
+  'dsStatus',
+  'field',
+  'joysticks',
+  'descriptors',
+] as const;
+/** Diagnostics fields, each the latest one sent (an event may carry only some of them). */
+const diagnosticFields = [
+  'cpuPercent',
+  'canUtilization',
+  'canBusOff',
+  'canTxFull',
+  'ramFreeBytes',
+  'diskFreeBytes',
+] as const;
 
 export const CONSOLE_LINES = 100_000;
 const HISTORY_SECONDS = 600;
@@ -65,10 +105,11 @@ export class Store {
   readonly link: Series;
   readonly currents: Series;
   readonly console: ConsoleEntry[] = [];
-  /** The Overview's window (seconds, and how far back it ends), for "export the visible range". */
-  view = { seconds: 60, endOffsetSeconds: 0 };
+  timeline = new Timeline();
   private readonly listeners = new Set<() => void>();
   private latches = new Alarms();
+  /** A replay's events by kind, in time order, to show the state at the cursor. */
+  private replayed = new Map<HubEvent['kind'], HubEvent[]>();
 
   constructor(historySeconds = HISTORY_SECONDS) {
     this.link = new Series(historySeconds * 50, linkColumns);
@@ -89,6 +130,8 @@ export class Store {
       canUtilization: null,
       canBusOff: null,
       canTxFull: null,
+      ramFreeBytes: null,
+      diskFreeBytes: null,
       versions: null,
       usageReport: null,
       faults: null,
@@ -98,10 +141,16 @@ export class Store {
       joysticks: null,
       descriptors: null,
       modeBands: [],
-      brownouts: [],
       consoleCount: 0,
+      momentCount: 0,
       alarms: [],
       cursor: null,
+      timeWindow: { seconds: 60, end: null },
+      markerGroups: Object.fromEntries(momentGroups.map((g) => [g, g !== 'mode'])) as Record<
+        MomentGroup,
+        boolean
+      >,
+      replaySummary: null,
     };
   }
 
@@ -148,7 +197,9 @@ export class Store {
   applyEvents(events: readonly HubEvent[], history = true): void {
     let changes: Partial<StoreState> = {};
     for (const e of events) {
-      if (this.latches.apply(e)) changes.alarms = this.latches.list();
+      const moments = this.timeline.apply(e);
+      if (moments.length > 0) changes.momentCount = this.timeline.moments.length;
+      if (this.latches.apply(e, moments)) changes.alarms = this.latches.list();
       switch (e.kind) {
         case 'sample': {
           const cpu = this.state.cpuPercent ?? changes.cpuPercent ?? Number.NaN;
@@ -161,7 +212,6 @@ export class Store {
               cpu ?? Number.NaN,
               can ?? Number.NaN,
             ]);
-          if (e.brownout && !this.state.sample?.brownout) this.state.brownouts.push(e.t);
           this.trackMode(e.t, e.enabled, e.mode);
           changes.sample = e;
           this.state.sample = e;
@@ -179,11 +229,8 @@ export class Store {
           break;
         }
         case 'diagnostics':
-          if (e.cpuPercent !== undefined) changes.cpuPercent = this.state.cpuPercent = e.cpuPercent;
-          if (e.canUtilization !== undefined)
-            changes.canUtilization = this.state.canUtilization = e.canUtilization;
-          if (e.canBusOff !== undefined) changes.canBusOff = e.canBusOff;
-          if (e.canTxFull !== undefined) changes.canTxFull = e.canTxFull;
+          for (const f of diagnosticFields)
+            if (e[f] !== undefined) changes[f] = this.state[f] = e[f] ?? null;
           break;
         case 'console':
           this.console.push({
@@ -224,19 +271,112 @@ export class Store {
     this.update({ alarms: this.latches.list() });
   }
 
-  /** Asks the views to show this time (Unix ms): the Overview's window moves to it. */
+  /** Marks a time in every view (a click on a chart); a replay shows its state then. */
+  setCursor(t: number | null): void {
+    const at = this.replaying ? this.replayStateAt(t ?? Number.POSITIVE_INFINITY) : {};
+    this.update({ cursor: t, ...at });
+  }
+
+  /** Marks a time and moves the shared window to it (an alarm, an event, "next brownout"). */
   jumpTo(t: number): void {
-    this.update({ cursor: t });
+    this.setCursor(t);
+    this.setWindow(centredOn(this.state.timeWindow, t, ...this.held()));
+  }
+
+  /** Another span (12 s, 1 min, ..., Infinity for all) about the same centre. */
+  setSpan(seconds: number): void {
+    this.setWindow(respanned(this.state.timeWindow, seconds, ...this.held()));
+  }
+
+  /** Half a window back (-1) or forward (1); it stops at the oldest and the newest data. */
+  pan(direction: -1 | 1): void {
+    this.setWindow(panned(this.state.timeWindow, direction, ...this.held()));
+  }
+
+  /** A range dragged on a chart, Unix ms. */
+  zoom(fromMs: number, toMs: number): void {
+    this.setWindow(zoomed(fromMs, toMs, ...this.held()));
+  }
+
+  /** The window follows the newest data again (true), or stays where it is (false). */
+  followLive(on = true): void {
+    this.setWindow({ ...this.state.timeWindow, end: on ? null : this.link.lastTime });
+  }
+
+  /** A double-click on a chart: a replay shows all of it, live the last minute. */
+  resetWindow(): void {
+    this.setWindow({ seconds: this.replaying ? Number.POSITIVE_INFINITY : 60, end: null });
+  }
+
+  /** [from, to] Unix ms the shared window shows now. */
+  range(): [number, number] {
+    return windowRange(this.state.timeWindow, ...this.held());
+  }
+
+  toggleMarkers(group: MomentGroup): void {
+    const markerGroups = { ...this.state.markerGroups, [group]: !this.state.markerGroups[group] };
+    this.update({ markerGroups });
   }
 
   /** Replaces everything with a log's events (the same views serve a replay). */
-  loadReplay(events: readonly HubEvent[]): void {
+  loadReplay(events: readonly HubEvent[], summary: string | null = null): void {
     this.reset('replay');
+    for (const e of events) {
+      const list = this.replayed.get(e.kind);
+      if (list) list.push(e);
+      else this.replayed.set(e.kind, [e]);
+    }
+    for (const list of this.replayed.values()) list.sort((a, b) => a.t - b.t);
     this.applyEvents(events);
+    // A log opens on all of it, its summary kept above the views.
+    this.update({
+      timeWindow: { seconds: Number.POSITIVE_INFINITY, end: null },
+      replaySummary: summary,
+    });
+  }
+
+  /** The data held, [oldest, newest] Unix ms of the link series. */
+  private held(): [number, number] {
+    return [this.link.firstTime, this.link.lastTime];
+  }
+
+  private setWindow(timeWindow: TimeWindow): void {
+    const w = this.state.timeWindow;
+    if (w.seconds !== timeWindow.seconds || w.end !== timeWindow.end) this.update({ timeWindow });
+  }
+
+  /** What the views show at time t of a replay: the latest of each kind at or before it. */
+  private replayStateAt(t: number): Partial<StoreState> {
+    const latest = (kind: HubEvent['kind']) => {
+      const list = this.replayed.get(kind) ?? [];
+      return list[firstAfter(list, t) - 1] ?? null;
+    };
+    const changes: Partial<StoreState> = {};
+    for (const kind of atCursorKinds) (changes as Record<string, unknown>)[kind] = latest(kind);
+    const diagnostics = this.replayed.get('diagnostics') ?? [];
+    const missing = new Set<(typeof diagnosticFields)[number]>(diagnosticFields);
+    for (const f of diagnosticFields) changes[f] = null;
+    // Back from the cursor until every field is found; a log sends most in every entry.
+    for (
+      let i = firstAfter(diagnostics, t) - 1, seen = 0;
+      i >= 0 && missing.size > 0;
+      i--, seen++
+    ) {
+      const e = diagnostics[i] as Extract<HubEvent, { kind: 'diagnostics' }>;
+      for (const f of [...missing])
+        if (e[f] !== undefined) {
+          changes[f] = e[f] ?? null;
+          missing.delete(f);
+        }
+      if (seen > 500) break;
+    }
+    return changes;
   }
 
   private reset(connection: StoreState['connection']): void {
     this.latches = new Alarms();
+    this.timeline = new Timeline();
+    this.replayed = new Map();
     this.link.clear();
     this.currents.clear();
     this.console.length = 0;

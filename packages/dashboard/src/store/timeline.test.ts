@@ -1,36 +1,111 @@
-// The timeline: matches where auto follows a disabled stretch, brownouts, errors; next/previous.
+// The timeline's moments from an event stream: a match (auto, disabled gap, teleop, end), mode
+// and enable changes, brownouts, code start and loss, comms, e-stop, errors placed in time order
+// even when they arrive late; next/previous with and without going round; the cap.
+import type { HubEvent } from '@frc-sim/server/wire';
 import { describe, expect, it } from 'vitest';
-import { nextEvent, timelineEvents } from './timeline.js';
+import { sampleEvent } from '../../../server/src/test-support/events.js';
+import { MAX_MOMENTS, nextMoment, nextMomentRound, Timeline } from './timeline.js';
+
+let n = 0;
+const sample = (t: number, over: Parameters<typeof sampleEvent>[0] = {}) =>
+  ({ ...sampleEvent(over), n: ++n, t }) as HubEvent;
+const line = (t: number, level: 'error' | 'warning' | 'stdout', message: string) =>
+  ({
+    kind: 'console',
+    source: 's',
+    level,
+    message,
+    sequence: null,
+    timestamp: null,
+    n: ++n,
+    t,
+  }) as HubEvent;
+
+/** A practice match: code up, auto 15 s, 2 s gap, teleop 135 s, a brownout in teleop. */
+function match(): Timeline {
+  const tl = new Timeline();
+  const off = { enabled: false, mode: 'autonomous' as const };
+  tl.apply(sample(0, { ...off, robotCode: false }));
+  tl.apply(sample(500, off));
+  tl.apply(sample(1000, { enabled: true, mode: 'autonomous' }));
+  tl.apply(sample(16_000, off));
+  tl.apply(sample(17_000, { enabled: false, mode: 'teleop' }));
+  tl.apply(sample(18_000, { enabled: true, mode: 'teleop' }));
+  tl.apply(sample(40_000, { enabled: true, mode: 'teleop', brownout: true }));
+  tl.apply(sample(40_200, { enabled: true, mode: 'teleop' }));
+  tl.apply(line(50_000, 'error', 'CAN  timeout\n on 3'));
+  tl.apply(sample(153_000, { enabled: false, mode: 'teleop' }));
+  return tl;
+}
 
 describe('timeline', () => {
-  const state = {
-    modeBands: [
-      [0, 'disabled'],
-      [1000, 'autonomous'],
-      [16_000, 'disabled'],
-      [19_000, 'teleop'],
-      [154_000, 'disabled'],
-      [600_000, 'autonomous'],
-    ] as [number, string][],
-    brownouts: [20_000, 700_000],
-  };
-  const console = [
-    { n: 1, t: 30_000, level: 'error' as const, message: 'boom', sequence: 1, timestamp: 1 },
-    { n: 2, t: 31_000, level: 'stdout' as const, message: 'hi', sequence: 2, timestamp: 2 },
-  ];
-  const events = timelineEvents(state, console);
-
-  it('finds two matches, two brownouts and the error, in time order', () => {
-    expect(events.filter((e) => e.kind === 'match').map((e) => e.t)).toEqual([1000, 600_000]);
-    expect(events.filter((e) => e.kind === 'brownout').map((e) => e.t)).toEqual([20_000, 700_000]);
-    expect(events.filter((e) => e.kind === 'error').map((e) => e.label)).toEqual(['boom']);
-    expect(events.every((e, i) => i === 0 || e.t >= events[i - 1].t)).toBe(true);
+  it('finds a match from auto through teleop, with its mode changes and the brownout', () => {
+    const kinds = match().moments.map((m) => [m.t, m.kind, m.label]);
+    expect(kinds).toEqual([
+      [500, 'code-start', 'robot code started'],
+      [1000, 'match-start', 'match start (autonomous enabled)'],
+      [1000, 'enabled', 'autonomous enabled'],
+      [16_000, 'disabled', 'disabled'],
+      [17_000, 'mode', 'mode teleop'],
+      [18_000, 'enabled', 'teleop enabled'],
+      [40_000, 'brownout', 'BROWNOUT'],
+      [50_000, 'error', 'CAN timeout on 3'],
+      [153_000, 'disabled', 'disabled'],
+      [153_000, 'match-end', 'match end'],
+    ]);
   });
 
-  it('next and previous of a kind from any time', () => {
-    expect(nextEvent(events, 'match', 1000, 1)?.t).toBe(600_000);
-    expect(nextEvent(events, 'brownout', 0, 1)?.t).toBe(20_000);
-    expect(nextEvent(events, 'brownout', 700_000, -1)?.t).toBe(20_000);
-    expect(nextEvent(events, 'match', 600_000, 1)).toBeNull();
+  it('teleop enabled without an auto first is no match; test mode ends one', () => {
+    const tl = new Timeline();
+    tl.apply(sample(0, { enabled: false, mode: 'teleop' }));
+    tl.apply(sample(20, { enabled: true, mode: 'teleop' }));
+    tl.apply(sample(40, { enabled: false, mode: 'teleop' }));
+    expect(tl.moments.some((m) => m.kind.startsWith('match'))).toBe(false);
+  });
+
+  it('code lost after 250 ms, dated when it went; comms lost and back; e-stop once', () => {
+    const tl = new Timeline();
+    tl.apply(sample(0));
+    tl.apply(sample(20, { robotCode: false })); // one empty entry: not a loss
+    tl.apply(sample(40));
+    for (let t = 60; t <= 400; t += 20) tl.apply(sample(t, { robotCode: false }));
+    tl.apply(sample(420, { comms: false, robotCode: false }));
+    tl.apply(sample(440));
+    tl.apply(sample(460, { estop: true }));
+    tl.apply(sample(480, { estop: true }));
+    expect(tl.moments.map((m) => [m.t, m.kind])).toEqual([
+      [0, 'code-start'],
+      [60, 'code-lost'],
+      [420, 'comms-lost'],
+      [440, 'comms-back'],
+      [440, 'code-start'],
+      [460, 'estop'],
+    ]);
+  });
+
+  it('a late console line lands in time order', () => {
+    const tl = new Timeline();
+    tl.apply(sample(0));
+    tl.apply(sample(1000, { brownout: true }));
+    tl.apply(line(500, 'warning', 'early'));
+    tl.apply(line(2000, 'stdout', 'not a moment'));
+    expect(tl.moments.map((m) => m.t)).toEqual([0, 500, 1000]);
+  });
+
+  it('next and previous of a kind from any time, and round past the ends', () => {
+    const m = match().moments;
+    expect(nextMoment(m, 'brownout', 0, 1)?.t).toBe(40_000);
+    expect(nextMoment(m, 'brownout', 40_000, 1)).toBeNull();
+    expect(nextMoment(m, 'enabled', 18_000, -1)?.t).toBe(1000);
+    expect(nextMomentRound(m, 'brownout', 40_000, 1)?.t).toBe(40_000);
+    expect(nextMomentRound(m, 'match-start', 0, -1)?.t).toBe(1000);
+    expect(nextMoment(m, 'estop', 0, 1)).toBeNull();
+  });
+
+  it(`keeps the newest ${MAX_MOMENTS}`, () => {
+    const tl = new Timeline();
+    for (let i = 0; i < MAX_MOMENTS + 10; i++) tl.apply(line(i, 'error', `e${i}`));
+    expect(tl.moments.length).toBe(MAX_MOMENTS);
+    expect(tl.moments[0].label).toBe('e10');
   });
 });

@@ -1,43 +1,201 @@
-// The events a drive team or CSA looks for in a log (issue 12): matches (the field takes over and
-// enables auto), mode changes, brownouts, errors and warnings, in time order, so "the next match"
-// or "the next brownout" is one click in a 2-hour log.
-import type { ConsoleEntry, StoreState } from './store.js';
+// The moments a drive team or CSA looks for (issue 12), found once as events arrive (live or
+// replay) and kept in time order: mode changes, enable/disable, match start and end, brownouts,
+// robot code starting and lost, comms lost and back, e-stop, DS errors and warnings. The event
+// list, the chart markers, "next match / next brownout" and the latching alarms all read them.
+import type { HubEvent } from '@frc-sim/server/wire';
 
-export type TimelineKind = 'match' | 'mode' | 'brownout' | 'error' | 'warning';
-export interface TimelineEvent {
+export type MomentKind =
+  | 'match-start'
+  | 'match-end'
+  | 'enabled'
+  | 'disabled'
+  | 'mode'
+  | 'brownout'
+  | 'code-start'
+  | 'code-lost'
+  | 'comms-lost'
+  | 'comms-back'
+  | 'estop'
+  | 'error'
+  | 'warning';
+
+/** What the markers and the event list toggle and colour by. */
+export type MomentGroup =
+  | 'match'
+  | 'mode'
+  | 'brownout'
+  | 'code'
+  | 'comms'
+  | 'estop'
+  | 'error'
+  | 'warning';
+
+export interface Moment {
   t: number;
-  kind: TimelineKind;
+  kind: MomentKind;
   label: string;
 }
 
-/** Every event, oldest first. A match starts where autonomous follows a disabled stretch. */
-export function timelineEvents(
-  state: Pick<StoreState, 'modeBands' | 'brownouts'>,
-  console: readonly ConsoleEntry[],
-): TimelineEvent[] {
-  const out: TimelineEvent[] = [];
-  state.modeBands.forEach(([t, mode], i) => {
-    const before = state.modeBands[i - 1]?.[1];
-    if (mode === 'autonomous' && (before === undefined || before === 'disabled'))
-      out.push({ t, kind: 'match', label: 'match start (autonomous)' });
-    out.push({ t, kind: 'mode', label: mode });
-  });
-  for (const t of state.brownouts) out.push({ t, kind: 'brownout', label: 'brownout' });
-  for (const c of console)
-    if (c.level === 'error' || c.level === 'warning')
-      out.push({ t: c.t, kind: c.level, label: c.message.slice(0, 80) });
-  return out.sort((a, b) => a.t - b.t);
+/** The one table: each kind's group and its words in the event list. */
+export const momentKinds: Record<MomentKind, { group: MomentGroup; label: string }> = {
+  'match-start': { group: 'match', label: 'match start' },
+  'match-end': { group: 'match', label: 'match end' },
+  enabled: { group: 'mode', label: 'enabled' },
+  disabled: { group: 'mode', label: 'disabled' },
+  mode: { group: 'mode', label: 'mode' },
+  brownout: { group: 'brownout', label: 'BROWNOUT' },
+  'code-start': { group: 'code', label: 'robot code started' },
+  'code-lost': { group: 'code', label: 'robot code lost' },
+  'comms-lost': { group: 'comms', label: 'comms lost' },
+  'comms-back': { group: 'comms', label: 'comms back' },
+  estop: { group: 'estop', label: 'E-STOP' },
+  error: { group: 'error', label: 'error' },
+  warning: { group: 'warning', label: 'warning' },
+};
+
+/**
+ * Marker colours, one hue per group, each at least 3:1 against both theme backgrounds (WCAG's
+ * figure for graphics). The mode group is hidden on the charts by default: the bands show it.
+ */
+export const groupColors: Record<MomentGroup, string> = {
+  match: '#2f81f7',
+  mode: '#8b949e',
+  brownout: '#d63384',
+  code: '#a371f7',
+  comms: '#e8780c',
+  estop: '#1f9e89',
+  error: '#e5342f',
+  warning: '#c69026',
+};
+export const momentGroups = Object.keys(groupColors) as MomentGroup[];
+
+/** Robot code must be gone this long (with comms) to count as lost: a real .dslog has single
+ * entries with an empty robot trace around mode changes (518 in one 4-minute log). */
+export const CODE_LOST_MS = 250;
+/** The newest kept; a day of live errors must not grow the page without end. */
+export const MAX_MOMENTS = 50_000;
+
+/** Turns the event stream into moments; fed every event in order. */
+export class Timeline {
+  readonly moments: Moment[] = [];
+  private was = {
+    seen: false,
+    comms: false,
+    code: false,
+    codeSeen: false,
+    /** When code went away (with comms), until it is called lost or comes back. */
+    codeGoneAt: null as number | null,
+    enabled: false,
+    mode: '',
+    brownout: false,
+    estop: false,
+    /** Inside a match: autonomous was enabled after a disabled stretch. */
+    inMatch: false,
+    teleopInMatch: false,
+  };
+
+  /** The moments this event makes (often none), already added. */
+  apply(e: HubEvent): Moment[] {
+    const found: Moment[] = [];
+    const add = (kind: MomentKind, t = e.t, label = momentKinds[kind].label) =>
+      found.push({ t, kind, label });
+    if (e.kind === 'sample') {
+      const w = this.was;
+      if (w.seen && e.comms !== w.comms) add(e.comms ? 'comms-back' : 'comms-lost');
+      if (e.comms) {
+        if (e.robotCode && !w.code) {
+          if (w.codeGoneAt === null) add('code-start');
+          w.codeGoneAt = null;
+        }
+        if (!e.robotCode && w.codeSeen) {
+          if (w.code) w.codeGoneAt = e.t;
+          if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
+            add('code-lost', w.codeGoneAt);
+            w.codeGoneAt = null;
+          }
+        }
+        w.code = e.robotCode;
+        if (e.robotCode) w.codeSeen = true;
+      }
+      if (w.seen && e.mode !== w.mode && !e.enabled) add('mode', e.t, `mode ${e.mode}`);
+      if (e.enabled && (!w.enabled || e.mode !== w.mode)) {
+        if (e.mode === 'autonomous' && !w.enabled) {
+          add('match-start', e.t, 'match start (autonomous enabled)');
+          w.inMatch = true;
+          w.teleopInMatch = false;
+        } else if (e.mode !== 'teleop') w.inMatch = false;
+        if (e.mode === 'teleop' && w.inMatch) w.teleopInMatch = true;
+        add('enabled', e.t, `${e.mode} enabled`);
+      } else if (!e.enabled && w.enabled) {
+        add('disabled');
+        if (w.teleopInMatch) {
+          add('match-end');
+          w.inMatch = false;
+          w.teleopInMatch = false;
+        }
+      }
+      if (e.brownout && !w.brownout) add('brownout');
+      if (e.estop && !w.estop) add('estop');
+      w.seen = true;
+      w.comms = e.comms;
+      w.enabled = e.enabled;
+      w.mode = e.mode;
+      w.brownout = e.brownout;
+      w.estop = e.estop;
+    } else if (e.kind === 'console' && (e.level === 'error' || e.level === 'warning')) {
+      add(e.level, e.t, e.message.replace(/\s+/g, ' ').trim().slice(0, 120));
+    }
+    for (const m of found) this.insert(m);
+    return found;
+  }
+
+  /** In time order: appended when in order (live), else placed (a log's console beside samples). */
+  private insert(m: Moment): void {
+    const list = this.moments;
+    if (list.length === 0 || list[list.length - 1].t <= m.t) list.push(m);
+    else list.splice(firstAfter(list, m.t), 0, m);
+    if (list.length > MAX_MOMENTS) list.splice(0, list.length - MAX_MOMENTS);
+  }
 }
 
-/** The first event of a kind after t (or before it, going back); null when there is none. */
-export function nextEvent(
-  events: readonly TimelineEvent[],
-  kind: TimelineKind,
+/** The index of the first moment later than t (binary search). */
+export function firstAfter(list: readonly { t: number }[], t: number): number {
+  let lo = 0;
+  let hi = list.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (list[mid].t <= t) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** The first moment of a kind after t (or before it, going back); null when there is none. */
+export function nextMoment(
+  moments: readonly Moment[],
+  kind: MomentKind,
   t: number,
   direction: 1 | -1,
-): TimelineEvent | null {
-  if (direction === 1) return events.find((e) => e.kind === kind && e.t > t) ?? null;
-  for (let i = events.length - 1; i >= 0; i--)
-    if (events[i].kind === kind && events[i].t < t) return events[i];
+): Moment | null {
+  if (direction === 1) {
+    for (let i = firstAfter(moments, t); i < moments.length; i++)
+      if (moments[i].kind === kind) return moments[i];
+    return null;
+  }
+  for (let i = firstAfter(moments, t) - 1; i >= 0; i--)
+    if (moments[i].kind === kind && moments[i].t < t) return moments[i];
   return null;
+}
+
+/** Like nextMoment, but past the last one (or before the first) it goes round. */
+export function nextMomentRound(
+  moments: readonly Moment[],
+  kind: MomentKind,
+  t: number,
+  direction: 1 | -1,
+): Moment | null {
+  return (
+    nextMoment(moments, kind, t, direction) ??
+    nextMoment(moments, kind, direction === 1 ? -Infinity : Infinity, direction)
+  );
 }

@@ -1,51 +1,68 @@
-// stdout, warnings and errors in one virtualized list in arrival (sequence) order: severity
-// colours, include / !exclude filters, search with highlights, pause, jump to latest, details,
-// copy and export. Only the visible rows are rendered, so 100,000 lines stay smooth.
-import { useMemo, useRef, useState } from 'react';
+// stdout, warnings and errors in one virtualized list in arrival (sequence) order: monospace rows
+// with the line's time, its level in its severity colour, the message; include / !exclude
+// filters, search with highlights, pause, jump to latest, copy and export; a click opens the
+// details beside the list and moves the shared cursor there. The cursor moving elsewhere (an
+// alarm, the event list, "next error") brings its line into view.
+import { useMemo, useState } from 'react';
 import { downloadText } from '../../download.js';
 import { useStore, useStoreObject } from '../../react/use-store.js';
+import { VirtualList } from '../../react/VirtualList.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
+import { clockMs } from '../../store/format.js';
 import type { ConsoleEntry } from '../../store/store.js';
+import { firstAfter } from '../../store/timeline.js';
+import { WindowBar } from '../overview/WindowBar.js';
 
 export const ROW_PX = 20;
-const VIEW_ROWS = 30;
 
-export function visibleRows(total: number, scrollTop: number, rows = VIEW_ROWS): [number, number] {
-  const first = Math.max(0, Math.min(total - 1, Math.floor(scrollTop / ROW_PX)));
-  return [first, Math.min(total, first + rows + 2)];
-}
-
+/** One line as text (copy, export): log time, robot time, level, code, message, location. */
 export function formatLine(e: ConsoleEntry): string {
-  const time = e.timestamp === null ? '' : `${e.timestamp.toFixed(3)} `;
+  const robot = e.timestamp === null ? '' : ` ${e.timestamp.toFixed(3)}`;
   const code = e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : '';
-  return `${time}${e.level.toUpperCase().padEnd(7)} ${code}${e.message.replace(/\n$/, '')}${e.location ? ` (${e.location})` : ''}`;
+  return `${clockMs(e.t)}${robot} ${e.level.toUpperCase().padEnd(7)} ${code}${e.message.replace(/\n$/, '')}${e.location ? ` (${e.location})` : ''}`;
 }
 
 export function Console() {
   const store = useStoreObject();
-  const count = useStore((s) => s.consoleCount);
+  const { count, cursor, timeWindow } = useStore((s) => ({
+    count: s.consoleCount,
+    cursor: s.cursor,
+    timeWindow: s.timeWindow,
+  }));
   const [filterText, setFilterText] = useState('');
   const [search, setSearch] = useState('');
   const [levels, setLevels] = useState({ stdout: true, warning: true, error: true, message: true });
+  const [windowOnly, setWindowOnly] = useState(false);
   const [paused, setPaused] = useState<number | null>(null);
-  const [scrollTop, setScrollTop] = useState(0);
   const [stick, setStick] = useState(true);
   const [open, setOpen] = useState<ConsoleEntry | null>(null);
-  const list = useRef<HTMLDivElement>(null);
   const filter = useMemo(() => parseFilter(filterText), [filterText]);
+  // biome-ignore lint/correctness/useExhaustiveDependencies: count and the window say the lines changed
   const lines = useMemo(() => {
     const upTo = paused ?? count;
+    const [from, to] = windowOnly ? store.range() : [-Infinity, Infinity];
     return store.console
       .slice(0, upTo)
-      .filter((e) => levels[e.level] && matchesFilter(`${e.message} ${e.location ?? ''}`, filter));
-  }, [store, count, paused, filter, levels]);
-  const top = stick ? Math.max(0, lines.length * ROW_PX - VIEW_ROWS * ROW_PX) : scrollTop;
-  const [first, last] = visibleRows(lines.length, top);
-  if (stick && list.current && list.current.scrollTop !== top) list.current.scrollTop = top;
+      .filter(
+        (e) =>
+          e.t >= from &&
+          e.t <= to &&
+          levels[e.level] &&
+          matchesFilter(`${e.message} ${e.location ?? ''}`, filter),
+      );
+  }, [store, count, paused, filter, levels, windowOnly, timeWindow]);
+  // The line at the cursor: the last one at or before it (lines are in time order).
+  const at = cursor === null ? null : Math.max(0, firstAfter(lines, cursor) - 1);
   const exportText = () =>
     downloadText(lines.map(formatLine).join('\n'), 'robot-console.txt', 'text/plain');
+  const shownRows = () => {
+    const el = document.querySelector('.console .virtual-list');
+    const first = Math.floor((el?.scrollTop ?? 0) / ROW_PX);
+    return lines.slice(first, first + Math.ceil((el?.clientHeight ?? 600) / ROW_PX));
+  };
   return (
     <section className="console">
+      <WindowBar />
       <div className="toolbar">
         <input
           aria-label="filter"
@@ -69,20 +86,33 @@ export function Console() {
             {l}
           </label>
         ))}
+        <label>
+          <input
+            type="checkbox"
+            aria-label="only the chart window"
+            checked={windowOnly}
+            onChange={(e) => setWindowOnly(e.target.checked)}
+          />{' '}
+          in window
+        </label>
         <button
           type="button"
           onClick={() => setPaused(paused === null ? store.console.length : null)}
         >
           {paused === null ? 'pause' : 'resume'}
         </button>
-        <button type="button" onClick={() => setStick(true)}>
+        <button
+          type="button"
+          onClick={() => {
+            store.setCursor(null);
+            setStick(true);
+          }}
+        >
           jump to latest
         </button>
         <button
           type="button"
-          onClick={() =>
-            navigator.clipboard?.writeText(lines.slice(first, last).map(formatLine).join('\n'))
-          }
+          onClick={() => navigator.clipboard?.writeText(shownRows().map(formatLine).join('\n'))}
         >
           copy
         </button>
@@ -93,42 +123,65 @@ export function Console() {
           {lines.length} lines
         </span>
       </div>
-      <div
-        className="lines"
-        ref={list}
-        style={{ height: VIEW_ROWS * ROW_PX, overflowY: 'auto', position: 'relative' }}
-        onScroll={(e) => {
-          const el = e.currentTarget;
-          setScrollTop(el.scrollTop);
-          setStick(el.scrollTop + el.clientHeight >= el.scrollHeight - ROW_PX);
-        }}
-      >
-        <div style={{ height: lines.length * ROW_PX }}>
-          {lines.slice(first, last).map((e, i) => (
-            <button
-              type="button"
-              key={e.n}
-              className={`line ${e.level}`}
-              style={{ position: 'absolute', top: (first + i) * ROW_PX, height: ROW_PX }}
-              onClick={() => setOpen(e)}
-            >
-              <Highlighted text={formatLine(e)} term={search} />
-            </button>
-          ))}
-        </div>
+      <div className={`console-body ${open ? 'with-details' : ''}`}>
+        {lines.length === 0 ? (
+          <p className="empty lines" data-testid="console-empty">
+            {count === 0
+              ? 'No console lines yet. The NI DS forwards no robot prints to dashboards; run frc-dashboard --robot ADDRESS to see them (the FIRST DS publishes them).'
+              : 'No line matches the filters.'}
+          </p>
+        ) : (
+          <VirtualList
+            className="lines"
+            items={lines}
+            rowPx={ROW_PX}
+            stick={stick && cursor === null}
+            reveal={at}
+            onScrolled={(atEnd) => setStick(atEnd)}
+            row={(e, i) => (
+              <button
+                type="button"
+                className={`line ${e.level} ${i === at ? 'at-cursor' : ''}`}
+                onClick={() => {
+                  setOpen(e);
+                  store.setCursor(e.t);
+                }}
+              >
+                <time>{clockMs(e.t)}</time>
+                <span className="level-name">{e.level.toUpperCase()}</span>
+                <span className="message">
+                  <Highlighted
+                    text={`${e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : ''}${e.message.replace(/\n$/, '')}`}
+                    term={search}
+                  />
+                </span>
+              </button>
+            )}
+          />
+        )}
+        {open && (
+          <aside className="details" data-testid="details">
+            <div className="details-head">
+              <strong className={`level-name ${open.level}`}>{open.level.toUpperCase()}</strong>{' '}
+              {clockMs(open.t)}
+              {open.timestamp !== null && ` (robot ${open.timestamp.toFixed(3)} s)`}
+              <button type="button" onClick={() => setOpen(null)}>
+                close
+              </button>
+            </div>
+            <pre>
+              {[
+                open.code !== undefined && `code ${open.code}`,
+                open.message,
+                open.location && `at ${open.location}`,
+                open.callStack,
+              ]
+                .filter(Boolean)
+                .join('\n')}
+            </pre>
+          </aside>
+        )}
       </div>
-      {open && (
-        <div className="details" data-testid="details">
-          <button type="button" onClick={() => setOpen(null)}>
-            close
-          </button>
-          <pre>
-            {[open.message, open.location && `at ${open.location}`, open.callStack]
-              .filter(Boolean)
-              .join('\n')}
-          </pre>
-        </div>
-      )}
     </section>
   );
 }

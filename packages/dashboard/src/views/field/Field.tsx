@@ -49,89 +49,91 @@ export function Field() {
           {message}
         </p>
       )}
-      <table>
-        <thead>
-          <tr>
-            <th>station</th>
-            <th>team</th>
-            <th>DS</th>
-            <th>robot</th>
-            <th>radio</th>
-            <th>roboRIO</th>
-            <th>state</th>
-            <th>battery</th>
-            <th>trip ms</th>
-            <th>lost</th>
-            {control && <th>control</th>}
-          </tr>
-        </thead>
-        <tbody>
-          {field.stations.map((s) => {
-            const empty = !s.dsConnected;
-            const state = s.estop
-              ? 'E-STOP'
-              : s.astop
-                ? 'A-STOP'
-                : s.bypassed
-                  ? 'bypassed'
-                  : empty
-                    ? ''
-                    : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
-            return (
-              <tr key={s.station} data-station={s.station}>
-                <td>{s.station}</td>
-                <td>
-                  {control ? (
-                    <>
-                      <input
-                        aria-label={`team at ${s.station}`}
-                        size={5}
-                        value={teams[s.station] ?? String(s.teamNumber ?? '')}
-                        onChange={(e) => setTeams({ ...teams, [s.station]: e.target.value })}
-                      />{' '}
+      <div className="field-box">
+        <table>
+          <thead>
+            <tr>
+              <th>station</th>
+              <th>team</th>
+              <th>DS</th>
+              <th>robot</th>
+              <th>radio</th>
+              <th>roboRIO</th>
+              <th>state</th>
+              <th>battery</th>
+              <th>trip ms</th>
+              <th>lost</th>
+              {control && <th>control</th>}
+            </tr>
+          </thead>
+          <tbody>
+            {field.stations.map((s) => {
+              const empty = !s.dsConnected;
+              const state = s.estop
+                ? 'E-STOP'
+                : s.astop
+                  ? 'A-STOP'
+                  : s.bypassed
+                    ? 'bypassed'
+                    : empty
+                      ? ''
+                      : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
+              return (
+                <tr key={s.station} data-station={s.station}>
+                  <td>{s.station}</td>
+                  <td>
+                    {control ? (
+                      <>
+                        <input
+                          aria-label={`team at ${s.station}`}
+                          size={5}
+                          value={teams[s.station] ?? String(s.teamNumber ?? '')}
+                          onChange={(e) => setTeams({ ...teams, [s.station]: e.target.value })}
+                        />{' '}
+                        <button
+                          type="button"
+                          onClick={() => {
+                            const team = Number(teams[s.station]);
+                            void act('roster', { team, station: s.station });
+                          }}
+                        >
+                          assign
+                        </button>
+                      </>
+                    ) : (
+                      (s.teamNumber ?? '')
+                    )}
+                  </td>
+                  <td>{empty ? '' : `yes (${s.protocol ?? '?'})`}</td>
+                  <td>{empty ? '' : yesNo(s.robotComms)}</td>
+                  <td>{empty ? '' : yesNo(s.radioPing)}</td>
+                  <td>{empty ? '' : yesNo(s.rioPing)}</td>
+                  <td>{state}</td>
+                  <td>{empty || s.battery === null ? '' : `${s.battery.toFixed(2)} V`}</td>
+                  <td>{empty ? '' : s.tripMs}</td>
+                  <td>{empty ? '' : s.lostPackets}</td>
+                  {control && (
+                    <td>
+                      <button type="button" onClick={() => act(`astop/${s.station}`)}>
+                        A-stop
+                      </button>{' '}
+                      <button type="button" onClick={() => act(`estop/${s.station}`)}>
+                        E-stop
+                      </button>{' '}
                       <button
                         type="button"
-                        onClick={() => {
-                          const team = Number(teams[s.station]);
-                          void act('roster', { team, station: s.station });
-                        }}
+                        onClick={() => act(`bypass/${s.station}`, { bypass: !s.bypassed })}
                       >
-                        assign
+                        {s.bypassed ? 'un-bypass' : 'bypass'}
                       </button>
-                    </>
-                  ) : (
-                    (s.teamNumber ?? '')
+                    </td>
                   )}
-                </td>
-                <td>{empty ? '' : `yes (${s.protocol ?? '?'})`}</td>
-                <td>{empty ? '' : yesNo(s.robotComms)}</td>
-                <td>{empty ? '' : yesNo(s.radioPing)}</td>
-                <td>{empty ? '' : yesNo(s.rioPing)}</td>
-                <td>{state}</td>
-                <td>{empty || s.battery === null ? '' : `${s.battery.toFixed(2)} V`}</td>
-                <td>{empty ? '' : s.tripMs}</td>
-                <td>{empty ? '' : s.lostPackets}</td>
-                {control && (
-                  <td>
-                    <button type="button" onClick={() => act(`astop/${s.station}`)}>
-                      A-stop
-                    </button>{' '}
-                    <button type="button" onClick={() => act(`estop/${s.station}`)}>
-                      E-stop
-                    </button>{' '}
-                    <button
-                      type="button"
-                      onClick={() => act(`bypass/${s.station}`, { bypass: !s.bypassed })}
-                    >
-                      {s.bypassed ? 'un-bypass' : 'bypass'}
-                    </button>
-                  </td>
-                )}
-              </tr>
-            );
-          })}
-        </tbody>
-      </table>
+                </tr>
+              );
+            })}
+          </tbody>
+        </table>
+      </div>
     </section>
   );
 }

@@ -2,6 +2,7 @@
 // large (red under 7 V), match and time left, and the WebSocket's state.
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import type { Alarm } from '../../store/alarms.js';
+import { clockMs } from '../../store/format.js';
 
 const clock = (t: number) => new Date(t).toLocaleTimeString();
 
@@ -97,5 +98,22 @@ export function Header() {
         </button>
       )}
     </header>
+  );
+}
+
+/** In a replay: what was opened (entries, start, problems) and which moment the views show. */
+export function ReplayBar() {
+  const { summary, cursor, replaying } = useStore((st) => ({
+    summary: st.replaySummary,
+    cursor: st.cursor,
+    replaying: st.connection === 'replay',
+  }));
+  if (!replaying) return null;
+  const at = cursor === null ? 'the end of the log' : clockMs(cursor);
+  return (
+    <div className="replay-bar" data-testid="replay-summary" title={summary ?? ''}>
+      Replay, showing {at}
+      {summary ? ` | ${summary}` : ''}
+    </div>
   );
 }

@@ -24,8 +24,9 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       .then((j) => setListed(j.logs))
       .catch(() => setListed([]));
   }, []);
+  // The summary stays above the views for the whole replay (the header's replay line).
   const open = (events: Parameters<typeof store.loadReplay>[0], label: string) => {
-    store.loadReplay(events);
+    store.loadReplay(events, label);
     setStatus(label);
     onOpened();
   };
@@ -47,14 +48,9 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       setStatus((error as Error).message);
     }
   };
-  // The range the Overview shows (its window and pan), as CSV.
+  // The range the shared window shows, as CSV.
   const exportCsv = () => {
-    const { seconds, endOffsetSeconds } = store.view;
-    downloadText(
-      toCsv(store.link.window(seconds, Number.POSITIVE_INFINITY, endOffsetSeconds), linkColumns),
-      'dslog.csv',
-      'text/csv',
-    );
+    downloadText(toCsv(store.link.between(...store.range()), linkColumns), 'dslog.csv', 'text/csv');
   };
   return (
     <section className="logs">
@@ -86,33 +82,35 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       ) : listed.length === 0 ? (
         <p>No folder (start frc-dashboard with --logs DIR).</p>
       ) : (
-        <table>
-          <tbody>
-            {listed.map((l) => (
-              <tr key={l.name}>
-                <td>{l.start}</td>
-                <td>{l.seconds} s</td>
-                <td>{l.match ? `${l.match.matchType} ${l.match.matchNumber}` : '-'}</td>
-                <td>{l.robot ? 'robot' : 'no robot'}</td>
-                <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
-                <td>
-                  <button
-                    type="button"
-                    onClick={async () =>
-                      open(
-                        (await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json())
-                          .events,
-                        l.name,
-                      )
-                    }
-                  >
-                    open {l.name}
-                  </button>
-                </td>
-              </tr>
-            ))}
-          </tbody>
-        </table>
+        <div className="log-list-box">
+          <table className="log-list">
+            <tbody>
+              {listed.map((l) => (
+                <tr key={l.name}>
+                  <td>{l.start}</td>
+                  <td>{l.seconds} s</td>
+                  <td>{l.match ? `${l.match.matchType} ${l.match.matchNumber}` : '-'}</td>
+                  <td>{l.robot ? 'robot' : 'no robot'}</td>
+                  <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
+                  <td>
+                    <button
+                      type="button"
+                      onClick={async () =>
+                        open(
+                          (await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json())
+                            .events,
+                          `${l.name}: ${l.seconds ?? '?'} s from ${l.start ?? '?'}${l.match ? `, ${l.match.matchType} ${l.match.matchNumber}` : ''}`,
+                        )
+                      }
+                    >
+                      open {l.name}
+                    </button>
+                  </td>
+                </tr>
+              ))}
+            </tbody>
+          </table>
+        </div>
       )}
     </section>
   );

@@ -1,8 +1,10 @@
-// Every PDP/PDH channel (16 or 24, from the data) as a live bar, the total, a history chart, and
-// channel names kept in localStorage.
+// Every PDP/PDH channel (16 or 24, from the data) as a live bar (at the cursor in a replay), the
+// total, history charts in the shared window, and channel names kept in localStorage.
 import { useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
+import { chartMarkers } from '../overview/marks.js';
+import { WindowBar } from '../overview/WindowBar.js';
 import { breakerTripTimes, loadChannelNames, saveChannelNames } from './channels.js';
 
 /** A channel's current, or a dash when it is missing (a NaN the robot sent, no data). */
@@ -11,6 +13,10 @@ const amps = (a: number | null | undefined) =>
 
 /** A trip is a channel above this falling to about zero (a 40 A breaker, the common size). */
 const BREAKER_AMPS = 40;
+/** Breaker trips on the channel chart (the moments' colours are on the total). */
+const tripColor = '#e8780c';
+/** A channel's line colour, also its swatch beside the bar (the chart has no legend). */
+const channelColor = (i: number, count: number) => `hsl(${(i * 360) / count}, 70%, 45%)`;
 
 export function Power() {
   const store = useStoreObject();
@@ -26,8 +32,20 @@ export function Power() {
     setNames(next);
     saveChannelNames(next);
   };
+  const inWindow = (maxPoints?: number) => store.currents.between(...store.range(), maxPoints);
+  // The shared window, cursor, zoom and reset: the same as the Overview's.
+  const timeline = {
+    onFrame,
+    xRange: () => store.range().map((t) => t / 1000) as [number, number],
+    cursor: () => (store.state.cursor === null ? null : store.state.cursor / 1000),
+    onZoom: (from: number, to: number) => store.zoom(from, to),
+    onPick: (t: number) => store.setCursor(t),
+    onReset: () => store.resetWindow(),
+    sync: 'timeline',
+    version: () => store.state.version,
+  };
   const totalData = () => {
-    const [t, ...cols] = store.currents.window(60, 1000);
+    const [t, ...cols] = inWindow(1000);
     const sum = new Float64Array(t.length);
     for (let c = 0; c < count; c++)
       for (let i = 0; i < t.length; i++) sum[i] += Number.isNaN(cols[c][i]) ? 0 : cols[c][i];
@@ -35,14 +53,22 @@ export function Power() {
   };
   return (
     <section className="power">
+      <WindowBar />
       <h2>
         Power distribution: {count} channels,{' '}
         <span data-testid="total-current">{total.toFixed(1)} A</span> total
+        {pdp === null && (
+          <span className="empty">
+            {' '}
+            (no PDP or PDH data yet: the robot reports it once it runs)
+          </span>
+        )}
       </h2>
       <div className="channels">
         {Array.from({ length: count }, (_, i) => (
           // biome-ignore lint/suspicious/noArrayIndexKey: the index is the channel number, its identity
           <div className="channel" key={`ch${i}`}>
+            <span className="swatch" style={{ background: channelColor(i, count) }} />
             <input
               aria-label={`channel ${i} name`}
               value={names[i] ?? ''}
@@ -57,33 +83,41 @@ export function Power() {
           </div>
         ))}
       </div>
-      <TimeChart
-        key={`channels-${count}`}
-        title="Channel currents (A), last minute"
-        series={Array.from({ length: count }, (_, i) => ({
-          label: names[i] || `ch ${i}`,
-          stroke: `hsl(${(i * 360) / count}, 70%, 45%)`,
-        }))}
-        data={() =>
-          store.currents.window(60, 1000).slice(0, count + 1) as [Float64Array, ...Float64Array[]]
-        }
-        onFrame={onFrame}
-        version={() => store.currents.lastTime}
-        height={220}
-        markers={() => {
-          // Breaker trips: a channel above its rating falling to about zero.
-          const [t, ...cols] = store.currents.window(60);
-          return cols.slice(0, count).flatMap((c) => breakerTripTimes(t, c, BREAKER_AMPS));
-        }}
-      />
-      <TimeChart
-        title="Total current (A), last minute"
-        series={[{ label: 'total', stroke: '#d1242f' }]}
-        data={totalData}
-        onFrame={onFrame}
-        version={() => store.currents.lastTime}
-        markers={() => store.state.brownouts.map((t) => t / 1000)}
-      />
+      <div className="chart-box">
+        <div className="chart-head">
+          <span className="chart-title">Channel currents (A)</span>
+        </div>
+        <TimeChart
+          key={`channels-${count}`}
+          title="Channel currents (A)"
+          series={Array.from({ length: count }, (_, i) => ({
+            label: names[i] || `ch ${i}`,
+            stroke: channelColor(i, count),
+          }))}
+          data={() => inWindow(1000).slice(0, count + 1) as [Float64Array, ...Float64Array[]]}
+          markers={() => {
+            // Breaker trips: a channel above its rating falling to about zero.
+            const [t, ...cols] = inWindow();
+            return cols
+              .slice(0, count)
+              .flatMap((c) => breakerTripTimes(t, c, BREAKER_AMPS))
+              .map((at) => ({ t: at, color: tripColor }));
+          }}
+          {...timeline}
+        />
+      </div>
+      <div className="chart-box">
+        <div className="chart-head">
+          <span className="chart-title">Total current (A)</span>
+        </div>
+        <TimeChart
+          title="Total current (A)"
+          series={[{ label: 'total', stroke: '#d1242f' }]}
+          data={totalData}
+          markers={() => chartMarkers(store)}
+          {...timeline}
+        />
+      </div>
     </section>
   );
 }

@@ -1,6 +1,7 @@
 // Version info, the usage report, disable and rail fault counters, CAN metrics.
 import { u32ToIp } from '@frc-sim/proto';
 import { useStore } from '../../react/use-store.js';
+import { bytes, withUnit } from '../../store/format.js';
 import { Joysticks } from '../joysticks/Joysticks.js';
 import { usageRows } from './usage-rows.js';
 
@@ -10,73 +11,86 @@ export function Robot() {
     usage: st.usageReport,
     faults: st.faults,
     can: [st.canUtilization, st.canBusOff, st.canTxFull],
+    rio: { cpu: st.cpuPercent, ram: st.ramFreeBytes, disk: st.diskFreeBytes },
     dsStatus: st.dsStatus,
   }));
   return (
     <section className="robot">
-      <h2>Versions</h2>
-      {!s.versions && (
-        <p className="empty" data-testid="versions-empty">
-          No versions yet: the robot sends them when the DS asks (the NI DS and frc-ds ask every few
-          seconds; the FIRST DS publishes VersionInfo).
+      <div className="panel">
+        <h2>Versions</h2>
+        {!s.versions && (
+          <p className="empty" data-testid="versions-empty">
+            No versions yet: the robot sends them when the DS asks (the NI DS and frc-ds ask every
+            few seconds; the FIRST DS publishes VersionInfo).
+          </p>
+        )}
+        <table>
+          <tbody>
+            {(s.versions?.versions ?? []).map((v) => (
+              <tr key={`${v.deviceType}-${v.id}-${v.name}`}>
+                <td>{v.name}</td>
+                <td>{v.version}</td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+        <h2>roboRIO</h2>
+        <p data-testid="rio">
+          CPU {withUnit(s.rio.cpu, '%', 0)}, RAM free {bytes(s.rio.ram)}, disk free{' '}
+          {bytes(s.rio.disk)}
         </p>
-      )}
-      <table>
-        <tbody>
-          {(s.versions?.versions ?? []).map((v) => (
-            <tr key={`${v.deviceType}-${v.id}-${v.name}`}>
-              <td>{v.name}</td>
-              <td>{v.version}</td>
-            </tr>
-          ))}
-        </tbody>
-      </table>
-      <h2>Usage report{s.usage ? ` (team ${s.usage.teamNumber})` : ''}</h2>
-      {!s.usage && (
-        <p className="empty" data-testid="usage-empty">
-          No usage report: the robot sends it on TCP 1740, which the NI DS does not forward to
-          dashboards; run frc-dashboard --robot ADDRESS to see it.
+        <h2>CAN</h2>
+        <p>
+          Utilization {withUnit(s.can[0], '%', 0)}, bus-off {s.can[1] ?? '--'}, TX full{' '}
+          {s.can[2] ?? '--'}
         </p>
-      )}
-      <table className="usage" data-testid="usage">
-        <thead>
-          <tr>
-            <th>resource</th>
-            <th>instance</th>
-            <th>context</th>
-            <th>what it means</th>
-          </tr>
-        </thead>
-        <tbody>
-          {usageRows(s.usage?.entries ?? []).map((r, i) => (
-            // biome-ignore lint/suspicious/noArrayIndexKey: entries may repeat; their place in the report is their identity
-            <tr key={`${r.code}-${i}`}>
-              <td>{r.resource}</td>
-              <td>{r.instance}</td>
-              <td>{r.context}</td>
-              <td>{r.meaning}</td>
+      </div>
+      <div className="panel">
+        <h2>Usage report{s.usage ? ` (team ${s.usage.teamNumber})` : ''}</h2>
+        {!s.usage && (
+          <p className="empty" data-testid="usage-empty">
+            No usage report: the robot sends it on TCP 1740, which the NI DS does not forward to
+            dashboards; run frc-dashboard --robot ADDRESS to see it.
+          </p>
+        )}
+        <table className="usage" data-testid="usage">
+          <thead>
+            <tr>
+              <th>resource</th>
+              <th>instance</th>
+              <th>context</th>
+              <th>what it means</th>
             </tr>
-          ))}
-        </tbody>
-      </table>
-      <h2>Faults</h2>
-      <p>
-        Disable: comms {s.faults?.disable?.comms ?? '-'}, 12 V{' '}
-        {s.faults?.disable?.twelveVolt ?? '-'}; rails: 6 V {s.faults?.rail?.sixVolt ?? '-'}, 5 V{' '}
-        {s.faults?.rail?.fiveVolt ?? '-'}, 3.3 V {s.faults?.rail?.threeThreeVolt ?? '-'}
-      </p>
-      <h2>Driver Station</h2>
-      <p data-testid="ds-status">
-        {s.dsStatus
-          ? `${s.dsStatus.driverStation === 'first' ? 'FIRST DS' : 'NI DS'}: robot IP ${u32ToIp(s.dsStatus.robotIp)}, robot ${s.dsStatus.robotConnected ? 'connected' : 'not connected'}, code ${s.dsStatus.robotCode ? 'yes' : 'no'}, FMS ${s.dsStatus.fmsConnected ? 'connected' : 'no'}${s.dsStatus.station ? `, station ${s.dsStatus.station}` : ''}${s.dsStatus.dsCpuPercent != null ? `; laptop CPU ${s.dsStatus.dsCpuPercent.toFixed(0)} %` : ''}${s.dsStatus.dsMemoryPercent != null ? `, memory ${s.dsStatus.dsMemoryPercent.toFixed(0)} %` : ''}${s.dsStatus.dsBatteryPercent != null ? `, battery ${s.dsStatus.dsBatteryPercent.toFixed(0)} %` : ''}`
-          : 'no status line from the DS (TCP 1742)'}
-      </p>
-      <h2>Joysticks</h2>
-      <Joysticks />
-      <h2>CAN</h2>
-      <p>
-        Utilization {s.can[0] ?? '-'} %, bus-off {s.can[1] ?? '-'}, TX full {s.can[2] ?? '-'}
-      </p>
+          </thead>
+          <tbody>
+            {usageRows(s.usage?.entries ?? []).map((r, i) => (
+              // biome-ignore lint/suspicious/noArrayIndexKey: entries may repeat; their place in the report is their identity
+              <tr key={`${r.code}-${i}`}>
+                <td>{r.resource}</td>
+                <td>{r.instance}</td>
+                <td>{r.context}</td>
+                <td>{r.meaning}</td>
+              </tr>
+            ))}
+          </tbody>
+        </table>
+      </div>
+      <div className="panel">
+        <h2>Faults</h2>
+        <p>
+          Disable: comms {s.faults?.disable?.comms ?? '-'}, 12 V{' '}
+          {s.faults?.disable?.twelveVolt ?? '-'}; rails: 6 V {s.faults?.rail?.sixVolt ?? '-'}, 5 V{' '}
+          {s.faults?.rail?.fiveVolt ?? '-'}, 3.3 V {s.faults?.rail?.threeThreeVolt ?? '-'}
+        </p>
+        <h2>Driver Station</h2>
+        <p data-testid="ds-status">
+          {s.dsStatus
+            ? `${s.dsStatus.driverStation === 'first' ? 'FIRST DS' : 'NI DS'}: robot IP ${u32ToIp(s.dsStatus.robotIp)}, robot ${s.dsStatus.robotConnected ? 'connected' : 'not connected'}, code ${s.dsStatus.robotCode ? 'yes' : 'no'}, FMS ${s.dsStatus.fmsConnected ? 'connected' : 'no'}${s.dsStatus.station ? `, station ${s.dsStatus.station}` : ''}${s.dsStatus.dsCpuPercent != null ? `; laptop CPU ${s.dsStatus.dsCpuPercent.toFixed(0)} %` : ''}${s.dsStatus.dsMemoryPercent != null ? `, memory ${s.dsStatus.dsMemoryPercent.toFixed(0)} %` : ''}${s.dsStatus.dsBatteryPercent != null ? `, battery ${s.dsStatus.dsBatteryPercent.toFixed(0)} %` : ''}`
+            : 'no status line from the DS (TCP 1742)'}
+        </p>
+        <h2>Joysticks</h2>
+        <Joysticks />
+      </div>
     </section>
   );
 }

@@ -1,0 +1,91 @@
+// The shared window's controls, above every view that shows time (issue 12): its span, panning,
+// follow live, and jumps to the previous or next match, brownout and error. The window, the
+// cursor and the jumps are the store's, so the Overview, Power, Console and Packets move together.
+import { useStore, useStoreObject } from '../../react/use-store.js';
+import { clockMs } from '../../store/format.js';
+import { type SpanName, spans } from '../../store/time-window.js';
+import { type MomentKind, nextMomentRound } from '../../store/timeline.js';
+
+const jumps: [MomentKind, string][] = [
+  ['match-start', 'match'],
+  ['brownout', 'brownout'],
+  ['error', 'error'],
+];
+
+export function WindowBar() {
+  const store = useStoreObject();
+  const { timeWindow, cursor } = useStore((s) => ({ timeWindow: s.timeWindow, cursor: s.cursor }));
+  const [from, to] = store.range();
+  const following = timeWindow.end === null;
+  /** From the cursor, else the window's start (next) or end (previous); it goes round. */
+  const jump = (kind: MomentKind, direction: 1 | -1) => {
+    const t = cursor ?? (direction === 1 ? from - 1 : to + 1);
+    const m = nextMomentRound(store.timeline.moments, kind, t, direction);
+    if (m) store.jumpTo(m.t);
+  };
+  return (
+    <div className="toolbar window-bar" data-testid="window-bar">
+      {(Object.keys(spans) as SpanName[]).map((name) => (
+        <button
+          key={name}
+          type="button"
+          className={spans[name] === timeWindow.seconds ? 'active' : ''}
+          onClick={() => store.setSpan(spans[name])}
+        >
+          {name}
+        </button>
+      ))}
+      <button
+        type="button"
+        aria-label="pan back"
+        disabled={!Number.isFinite(timeWindow.seconds)}
+        onClick={() => store.pan(-1)}
+      >
+        ◀
+      </button>
+      <button
+        type="button"
+        aria-label="pan forward"
+        disabled={!Number.isFinite(timeWindow.seconds) || following}
+        onClick={() => store.pan(1)}
+      >
+        ▶
+      </button>
+      <label>
+        <input
+          type="checkbox"
+          data-testid="follow"
+          checked={following}
+          onChange={(e) => store.followLive(e.target.checked)}
+        />{' '}
+        {store.replaying ? 'to the end' : 'follow live'}
+      </label>
+      <span className="range" data-testid="range">
+        {Number.isFinite(from) ? `${clockMs(from).slice(0, 8)}-${clockMs(to).slice(0, 8)}` : ''}
+      </span>
+      <span className="jumps">
+        {jumps.map(([kind, name]) => (
+          <span key={kind} className="jump">
+            <button type="button" aria-label={`previous ${name}`} onClick={() => jump(kind, -1)}>
+              ◀
+            </button>
+            {name}
+            <button type="button" aria-label={`next ${name}`} onClick={() => jump(kind, 1)}>
+              ▶
+            </button>
+          </span>
+        ))}
+      </span>
+      {cursor !== null && (
+        <button
+          type="button"
+          className="cursor"
+          data-testid="cursor"
+          onClick={() => store.setCursor(null)}
+        >
+          cursor {clockMs(cursor)} ✕
+        </button>
+      )}
+    </div>
+  );
+}

@@ -1,7 +1,7 @@
 // Driving Debian's Chromium over the DevTools protocol, for the browser test and bench/dashboard:
 // no Playwright, no downloaded browser. Chromium runs headless with a throwaway profile.
 import { type ChildProcess, spawn } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import WebSocket from 'ws';
@@ -43,6 +43,8 @@ export class Cdp {
     (v: { result?: unknown; error?: { message: string } }) => void
   >();
   readonly events: { method: string; params: Record<string, unknown> }[] = [];
+  /** The browser's DevTools HTTP port (for more tabs). */
+  devtoolsPort = 0;
   constructor(private readonly ws: WebSocket) {
     ws.on('message', (data) => {
       const m = JSON.parse(String(data));
@@ -149,5 +151,138 @@ export async function startChromium(): Promise<Cdp> {
     webSocketDebuggerUrl: string;
   }[];
   const page = list.find((t) => t.type === 'page') as { webSocketDebuggerUrl: string };
-  return Cdp.open(page.webSocketDebuggerUrl);
+  const cdp = await Cdp.open(page.webSocketDebuggerUrl);
+  cdp.devtoolsPort = Number(port);
+  return cdp;
+}
+
+/** Another tab in the same browser, blank, with Runtime and Page enabled. */
+export async function newTab(browser: Cdp): Promise<Cdp> {
+  const target = (await (
+    await fetch(`http://127.0.0.1:${browser.devtoolsPort}/json/new?about:blank`, { method: 'PUT' })
+  ).json()) as { webSocketDebuggerUrl: string };
+  const cdp = await Cdp.open(target.webSocketDebuggerUrl);
+  cdp.devtoolsPort = browser.devtoolsPort;
+  await cdp.send('Runtime.enable');
+  await cdp.send('Page.enable');
+  return cdp;
+}
+
+/** The page as a DS laptop shows it: its CSS size, at 1 device pixel per CSS pixel. */
+export async function setViewport(cdp: Cdp, width: number, height: number): Promise<void> {
+  await cdp.send('Emulation.setDeviceMetricsOverride', {
+    width,
+    height,
+    deviceScaleFactor: 1,
+    mobile: false,
+  });
+}
+
+/** Clicks a view's tab in the nav. */
+export function clickView(cdp: Cdp, name: string): Promise<unknown> {
+  return cdp.evaluate(
+    `[...document.querySelectorAll('nav button')].find((b) => b.textContent === ${JSON.stringify(name)}).click()`,
+  );
+}
+
+/** Saves a screenshot as e2e/artifacts/NAME.png. */
+export async function screenshot(cdp: Cdp, name: string): Promise<void> {
+  const { data } = await cdp.send<{ data: string }>('Page.captureScreenshot', { format: 'png' });
+  writeFileSync(join(artifacts, `${name}.png`), Buffer.from(data, 'base64'));
+}
+
+/**
+ * What does not fit, in words (empty when all does): the page scrolls; an element outside the
+ * screen (unless it sits in a panel that scrolls or clips on purpose); siblings in a layout row
+ * or column that overlap.
+ */
+export function layoutProblems(cdp: Cdp): Promise<string[]> {
+  return cdp.evaluate<string[]>(`(() => {
+    const problems = [];
+    const name = (el) => el.tagName.toLowerCase() + (el.className && typeof el.className === 'string' ? '.' + el.className.trim().split(/\\s+/).join('.') : '') + (el.textContent ? ' "' + el.textContent.trim().slice(0, 30) + '"' : '');
+    const page = document.scrollingElement;
+    if (page.scrollHeight > innerHeight || page.scrollWidth > innerWidth)
+      problems.push('the page scrolls: ' + page.scrollWidth + 'x' + page.scrollHeight);
+    const shown = (el) => { const r = el.getBoundingClientRect(); return r.width > 0 && r.height > 0; };
+    const layout = new Set([document.documentElement, document.body, document.querySelector('.app'), document.querySelector('main')]);
+    // Inside a panel that scrolls or clips (a list, a chart, a cut line): that panel is checked instead.
+    const inPanel = (el) => {
+      for (let p = el.parentElement; p && !layout.has(p); p = p.parentElement) {
+        const s = getComputedStyle(p);
+        if (s.overflowX !== 'visible' || s.overflowY !== 'visible') return true;
+      }
+      return false;
+    };
+    for (const el of document.querySelectorAll('body *')) {
+      if (!shown(el) || inPanel(el)) continue;
+      const r = el.getBoundingClientRect();
+      if (r.left < -0.5 || r.top < -0.5 || r.right > innerWidth + 0.5 || r.bottom > innerHeight + 0.5)
+        problems.push('off screen: ' + name(el) + ' ' + [r.left, r.top, r.right, r.bottom].map(Math.round).join(','));
+    }
+    const rows = 'header, .alarms, nav, .toolbar, .jumps, main > section, .overview-body, .charts, .chart-box, .chart-head, .chips, .console-body, .details-head, .packet-streams, .channels, .channel, .robot';
+    for (const parent of document.querySelectorAll(rows)) {
+      const kids = [...parent.children].filter(shown).map((el) => [el, el.getBoundingClientRect()]);
+      for (let i = 0; i < kids.length; i++)
+        for (let j = i + 1; j < kids.length; j++) {
+          const [a, ra] = kids[i];
+          const [b, rb] = kids[j];
+          const w = Math.min(ra.right, rb.right) - Math.max(ra.left, rb.left);
+          const h = Math.min(ra.bottom, rb.bottom) - Math.max(ra.top, rb.top);
+          if (w > 0.5 && h > 0.5) problems.push('overlap: ' + name(a) + ' and ' + name(b));
+        }
+    }
+    return problems;
+  })()`);
+}
+
+/**
+ * Text whose colour is under WCAG AA (4.5:1) against the background behind it, in words: every
+ * visible element with its own text, outside the charts; disabled controls are exempt (WCAG).
+ */
+export function contrastProblems(cdp: Cdp): Promise<string[]> {
+  return cdp.evaluate<string[]>(`(() => {
+    const rgb = (s) => { const m = s.match(/[\\d.]+/g).map(Number); return { r: m[0], g: m[1], b: m[2], a: m[3] ?? 1 }; };
+    const lum = ({ r, g, b }) => { const f = (c) => { c /= 255; return c <= 0.03928 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4; }; return 0.2126 * f(r) + 0.7152 * f(g) + 0.0722 * f(b); };
+    const over = (top, under) => ({ r: top.r * top.a + under.r * (1 - top.a), g: top.g * top.a + under.g * (1 - top.a), b: top.b * top.a + under.b * (1 - top.a), a: 1 });
+    const background = (el) => {
+      const layers = [];
+      for (let p = el; p; p = p.parentElement) { const c = rgb(getComputedStyle(p).backgroundColor); if (c.a > 0) { layers.push(c); if (c.a >= 1) break; } }
+      let bg = { r: 255, g: 255, b: 255, a: 1 };
+      for (const c of layers.reverse()) bg = over(c, bg);
+      return bg;
+    };
+    const problems = [];
+    for (const el of document.querySelectorAll('body *')) {
+      if (el.closest('.chart, [disabled]')) continue;
+      const own = [...el.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim());
+      const r = el.getBoundingClientRect();
+      if (!own || r.width === 0 || r.height === 0) continue;
+      const bg = background(el);
+      const fg = over(rgb(getComputedStyle(el).color), bg);
+      const [hi, lo] = [lum(fg), lum(bg)].sort((x, y) => y - x);
+      const ratio = (hi + 0.05) / (lo + 0.05);
+      if (ratio < 4.5) problems.push(el.tagName.toLowerCase() + '.' + el.className + ' "' + el.textContent.trim().slice(0, 30) + '" ' + ratio.toFixed(2));
+    }
+    return problems;
+  })()`);
+}
+
+/**
+ * The contrast of a chart's axis labels as drawn: the most opaque pixel of the value axis of
+ * the first chart's canvas, over the page background, against that background.
+ */
+export function canvasAxisContrast(cdp: Cdp): Promise<number> {
+  return cdp.evaluate<number>(`(() => {
+    const canvas = document.querySelector('.chart canvas');
+    const ctx = canvas.getContext('2d');
+    const { data } = ctx.getImageData(0, 0, 44, canvas.height);
+    let best = -1;
+    for (let i = 0; i < data.length; i += 4) if (best < 0 || data[i + 3] > data[best + 3]) best = i;
+    const bg = getComputedStyle(document.body).backgroundColor.match(/\\d+/g).map(Number);
+    const a = data[best + 3] / 255;
+    const px = [0, 1, 2].map((k) => data[best + k] * a + bg[k] * (1 - a));
+    const lum = (c) => { const f = (v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; }; return 0.2126 * f(c[0]) + 0.7152 * f(c[1]) + 0.0722 * f(c[2]); };
+    const [hi, lo] = [lum(px), lum(bg)].sort((x, y) => y - x);
+    return (hi + 0.05) / (lo + 0.05);
+  })()`);
 }

@@ -1,4 +1,6 @@
 // A server on free ports for e2e stories, and a WebSocket client that keeps every message.
+
+import { join } from 'node:path';
 import { DashboardMirror, type DriverStation } from '@frc-sim/ds-sim';
 import { type Robot, startRobot } from '@frc-sim/rio-sim';
 import {
@@ -26,9 +28,11 @@ export async function startServer(
   });
   const sources: Source[] = [dsPorts, ...extra];
   for (const s of sources) await s.start(hub);
+  // The built page too, so a browser test can open this server.
   const app = await buildApp({
     hub,
     sources: () => sources,
+    dashboardDir: join(import.meta.dirname, '..', 'packages', 'server', 'dashboard'),
   });
   await app.listen({ host: '127.0.0.1', port: 0 });
   const port = (app.server.address() as { port: number }).port;

@@ -106,4 +106,12 @@ export class Series {
     }
     return lo;
   }
+
+  /** The last row at or before t (Unix ms): its time and values; null before the first. */
+  rowAt(tMs: number): { t: number; values: Float64Array } | null {
+    const i = this.firstAfter(tMs / 1000, false) - 1;
+    if (i < 0) return null;
+    const k = (this.start + i) % this.capacity;
+    return { t: this.time[k] * 1000, values: Float64Array.from(this.columns, (c) => c[k]) };
+  }
 }

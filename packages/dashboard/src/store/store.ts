@@ -69,7 +69,6 @@ export interface StoreState {
 /** The kinds a replay shows as they were at the cursor (the latest of each at or before it). */
 const atCursorKinds = [
   'sample',
-  'pdp',
   'versions',
   'usageReport',
   'faults',
@@ -100,10 +99,12 @@ export const linkColumns = [
   'canUtilization',
 ] as const;
 
+const currentColumns = Array.from({ length: 24 }, (_, i) => `ch${i}`);
+
 export class Store {
   state: StoreState = Store.empty();
-  readonly link: Series;
-  readonly currents: Series;
+  link: Series;
+  currents: Series;
   readonly console: ConsoleEntry[] = [];
   timeline = new Timeline();
   private readonly listeners = new Set<() => void>();
@@ -111,12 +112,9 @@ export class Store {
   /** A replay's events by kind, in time order, to show the state at the cursor. */
   private replayed = new Map<HubEvent['kind'], HubEvent[]>();
 
-  constructor(historySeconds = HISTORY_SECONDS) {
+  constructor(private readonly historySeconds = HISTORY_SECONDS) {
     this.link = new Series(historySeconds * 50, linkColumns);
-    this.currents = new Series(
-      historySeconds * 50,
-      Array.from({ length: 24 }, (_, i) => `ch${i}`),
-    );
+    this.currents = new Series(historySeconds * 50, currentColumns);
   }
 
   static empty(): StoreState {
@@ -321,11 +319,20 @@ export class Store {
   /** Replaces everything with a log's events (the same views serve a replay). */
   loadReplay(events: readonly HubEvent[], summary: string | null = null): void {
     this.reset('replay');
+    // A log is held whole, however long (a 2-hour log is 360,000 entries); PDP values live in
+    // the currents series only, which says them at the cursor.
     for (const e of events) {
+      if (e.kind === 'pdp') continue;
       const list = this.replayed.get(e.kind);
       if (list) list.push(e);
       else this.replayed.set(e.kind, [e]);
     }
+    const rows = (kind: HubEvent['kind']) =>
+      events.reduce((n, e) => n + (e.kind === kind ? 1 : 0), 0);
+    const samples = this.replayed.get('sample')?.length ?? 0;
+    if (samples > this.link.capacity) this.link = new Series(samples, linkColumns);
+    const pdps = rows('pdp');
+    if (pdps > this.currents.capacity) this.currents = new Series(pdps, currentColumns);
     for (const list of this.replayed.values()) list.sort((a, b) => a.t - b.t);
     this.applyEvents(events);
     // A log opens on all of it, its summary kept above the views.
@@ -353,6 +360,16 @@ export class Store {
     };
     const changes: Partial<StoreState> = {};
     for (const kind of atCursorKinds) (changes as Record<string, unknown>)[kind] = latest(kind);
+    const pdp = this.currents.rowAt(t);
+    changes.pdp = pdp && {
+      kind: 'pdp',
+      source: 'replay',
+      n: 0,
+      t: pdp.t,
+      currents: [...pdp.values.slice(0, this.state.channels || 16)].map((a) =>
+        Number.isFinite(a) ? a : null,
+      ),
+    };
     const diagnostics = this.replayed.get('diagnostics') ?? [];
     const missing = new Set<(typeof diagnosticFields)[number]>(diagnosticFields);
     for (const f of diagnosticFields) changes[f] = null;
@@ -377,6 +394,11 @@ export class Store {
     this.latches = new Alarms();
     this.timeline = new Timeline();
     this.replayed = new Map();
+    // Back to the live size after a long log (and cleared either way).
+    if (this.link.capacity !== this.historySeconds * 50) {
+      this.link = new Series(this.historySeconds * 50, linkColumns);
+      this.currents = new Series(this.historySeconds * 50, currentColumns);
+    }
     this.link.clear();
     this.currents.clear();
     this.console.length = 0;

@@ -4,7 +4,7 @@
 import type { HubEvent } from '@frc-sim/server/wire';
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../../../server/src/test-support/events.js';
-import { MAX_MOMENTS, nextMoment, nextMomentRound, Timeline } from './timeline.js';
+import { MAX_MOMENTS, nextMoment, nextMomentRound, rowAt, Timeline } from './timeline.js';
 
 let n = 0;
 const sample = (t: number, over: Parameters<typeof sampleEvent>[0] = {}) =>
@@ -107,5 +107,19 @@ describe('timeline', () => {
     for (let i = 0; i < MAX_MOMENTS + 10; i++) tl.apply(line(i, 'error', `e${i}`));
     expect(tl.moments.length).toBe(MAX_MOMENTS);
     expect(tl.moments[0].label).toBe('e10');
+  });
+});
+
+describe('the row at the cursor', () => {
+  const rows = [{ t: 10 }, { t: 20, r: 1 }, { t: 20, r: 2 }, { t: 20, r: 2 }, { t: 30 }] as {
+    t: number;
+    r?: number;
+  }[];
+  it('is the first at its time, or the highest ranked there, else the last before it', () => {
+    expect(rowAt(rows, 20)).toBe(1);
+    expect(rowAt(rows, 20, (x) => x.r ?? 0)).toBe(2);
+    expect(rowAt(rows, 25)).toBe(3);
+    expect(rowAt(rows, 5)).toBe(-1);
+    expect(rowAt(rows, 99)).toBe(4);
   });
 });

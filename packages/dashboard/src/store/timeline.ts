@@ -62,10 +62,10 @@ export const groupColors: Record<MomentGroup, string> = {
   mode: '#8b949e',
   brownout: '#d63384',
   code: '#a371f7',
-  comms: '#e8780c',
+  comms: '#d06a00',
   estop: '#1f9e89',
   error: '#e5342f',
-  warning: '#c69026',
+  warning: '#b07d0a',
 };
 export const momentGroups = Object.keys(groupColors) as MomentGroup[];
 
@@ -158,16 +158,33 @@ export class Timeline {
   }
 }
 
-/** The index of the first moment later than t (binary search). */
-export function firstAfter(list: readonly { t: number }[], t: number): number {
+/** The index of the first item later than t, or with `atOrAfter` not earlier (binary search). */
+export function firstAfter(list: readonly { t: number }[], t: number, atOrAfter = false): number {
   let lo = 0;
   let hi = list.length;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
-    if (list[mid].t <= t) lo = mid + 1;
+    if (atOrAfter ? list[mid].t < t : list[mid].t <= t) lo = mid + 1;
     else hi = mid;
   }
   return lo;
+}
+
+/**
+ * The row a cursor at t marks in a list in time order: the first one at t (a log stamps several
+ * lines alike), the highest `rank` of those (the first of equals); else the last one before it.
+ * -1 before the first.
+ */
+export function rowAt<T extends { t: number }>(
+  list: readonly T[],
+  t: number,
+  rank: (item: T) => number = () => 0,
+): number {
+  const first = firstAfter(list, t, true);
+  let best = first - 1;
+  for (let i = first; i < list.length && list[i].t === t; i++)
+    if (best < first || rank(list[i]) > rank(list[best])) best = i;
+  return best;
 }
 
 /** The first moment of a kind after t (or before it, going back); null when there is none. */

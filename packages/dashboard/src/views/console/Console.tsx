@@ -10,10 +10,12 @@ import { VirtualList } from '../../react/VirtualList.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
 import { clockMs } from '../../store/format.js';
 import type { ConsoleEntry } from '../../store/store.js';
-import { firstAfter } from '../../store/timeline.js';
+import { rowAt } from '../../store/timeline.js';
 import { WindowBar } from '../overview/WindowBar.js';
 
 export const ROW_PX = 20;
+/** Which line a cursor on several at one time marks. */
+const severity = { error: 2, warning: 1, message: 0, stdout: 0 };
 
 /** One line as text (copy, export): log time, robot time, level, code, message, location. */
 export function formatLine(e: ConsoleEntry): string {
@@ -51,8 +53,15 @@ export function Console() {
           matchesFilter(`${e.message} ${e.location ?? ''}`, filter),
       );
   }, [store, count, paused, filter, levels, windowOnly, timeWindow]);
-  // The line at the cursor: the last one at or before it (lines are in time order).
-  const at = cursor === null ? null : Math.max(0, firstAfter(lines, cursor) - 1);
+  // The line at the cursor (lines are in time order): of those at its time, the most severe,
+  // since that is what a jump or an alarm points at.
+  const at =
+    cursor === null
+      ? null
+      : Math.max(
+          0,
+          rowAt(lines, cursor, (e) => severity[e.level]),
+        );
   const exportText = () =>
     downloadText(lines.map(formatLine).join('\n'), 'robot-console.txt', 'text/plain');
   const shownRows = () => {

@@ -10,7 +10,12 @@ const clock = (t: number) => new Date(t).toLocaleTimeString();
 function AlarmBadge({ alarm }: { alarm: Alarm }) {
   const store = useStoreObject();
   return (
-    <span className={`alarm-badge ${alarm.severity}`} data-alarm={alarm.kind}>
+    <span
+      className={`alarm-badge ${alarm.severity}`}
+      data-alarm={alarm.kind}
+      data-first-t={alarm.firstT}
+      data-last-t={alarm.lastT}
+    >
       <button type="button" title="show when it happened" onClick={() => store.jumpTo(alarm.lastT)}>
         {alarm.label}
         {alarm.count > 1 ? ` x${alarm.count}` : ''} {clock(alarm.lastT)}

@@ -5,7 +5,7 @@ import { useMemo } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { VirtualList } from '../../react/VirtualList.js';
 import { clockMs } from '../../store/format.js';
-import { firstAfter, groupColors, momentGroups, momentKinds } from '../../store/timeline.js';
+import { groupColors, momentGroups, momentKinds, rowAt } from '../../store/timeline.js';
 
 const ROW_PX = 20;
 
@@ -21,8 +21,8 @@ export function EventList() {
     () => store.timeline.moments.filter((m) => groups[momentKinds[m.kind].group]),
     [store, count, groups],
   );
-  // The row at the cursor: the last moment at or before it.
-  const at = cursor === null ? null : Math.max(0, firstAfter(shown, cursor) - 1);
+  // The row at the cursor: the first moment at its time, else the last before it.
+  const at = cursor === null ? null : Math.max(0, rowAt(shown, cursor));
   return (
     <aside className="events" data-testid="events">
       <div className="chips">

@@ -81,6 +81,7 @@ export function WindowBar() {
           type="button"
           className="cursor"
           data-testid="cursor"
+          data-t={cursor}
           onClick={() => store.setCursor(null)}
         >
           cursor {clockMs(cursor)} ✕

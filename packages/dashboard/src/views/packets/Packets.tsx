@@ -4,7 +4,7 @@
 import { useEffect, useState } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { clockMs } from '../../store/format.js';
-import { firstAfter } from '../../store/timeline.js';
+import { rowAt } from '../../store/timeline.js';
 
 interface Recent {
   t: number;
@@ -58,7 +58,7 @@ export function Packets() {
         {entries.map(([source, s]) =>
           (['control', 'reply'] as const).map((stream) => {
             const list = (s?.[stream] ?? []).slice(-30);
-            const at = cursor === null ? -1 : firstAfter(list, cursor) - 1;
+            const at = cursor === null ? -1 : rowAt(list, cursor);
             return (
               <div key={`${source}-${stream}`} className="packet-stream">
                 <h2>

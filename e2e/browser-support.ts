@@ -43,8 +43,6 @@ export class Cdp {
     (v: { result?: unknown; error?: { message: string } }) => void
   >();
   readonly events: { method: string; params: Record<string, unknown> }[] = [];
-  /** The browser's DevTools HTTP port (for more tabs). */
-  devtoolsPort = 0;
   constructor(private readonly ws: WebSocket) {
     ws.on('message', (data) => {
       const m = JSON.parse(String(data));
@@ -151,21 +149,7 @@ export async function startChromium(): Promise<Cdp> {
     webSocketDebuggerUrl: string;
   }[];
   const page = list.find((t) => t.type === 'page') as { webSocketDebuggerUrl: string };
-  const cdp = await Cdp.open(page.webSocketDebuggerUrl);
-  cdp.devtoolsPort = Number(port);
-  return cdp;
-}
-
-/** Another tab in the same browser, blank, with Runtime and Page enabled. */
-export async function newTab(browser: Cdp): Promise<Cdp> {
-  const target = (await (
-    await fetch(`http://127.0.0.1:${browser.devtoolsPort}/json/new?about:blank`, { method: 'PUT' })
-  ).json()) as { webSocketDebuggerUrl: string };
-  const cdp = await Cdp.open(target.webSocketDebuggerUrl);
-  cdp.devtoolsPort = browser.devtoolsPort;
-  await cdp.send('Runtime.enable');
-  await cdp.send('Page.enable');
-  return cdp;
+  return Cdp.open(page.webSocketDebuggerUrl);
 }
 
 /** The page as a DS laptop shows it: its CSS size, at 1 device pixel per CSS pixel. */

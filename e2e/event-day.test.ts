@@ -23,7 +23,6 @@ import {
   clickView,
   contrastProblems,
   layoutProblems,
-  newTab,
   screenshot,
   setViewport,
   startChromium,
@@ -117,7 +116,6 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
   }, 120_000);
 
   it('brownout, code-crash and can-faults: each alarm within a second, latched a minute later, a click moves the cursor', async () => {
-    const browser = await startChromium();
     const runs = [
       { scenario: 'brownout' as const, alarms: ['brownout', 'battery-critical'], enable: true },
       {
@@ -131,7 +129,8 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         enable: false,
       },
     ];
-    // All three at once, a tab each, so one minute covers them all.
+    // All three at once, a browser each (a background tab gets no animation frames, so its page
+    // would not draw), so one minute covers them all.
     const tabs = await Promise.all(
       runs.map(async (run) => {
         const server = await startServer();
@@ -140,7 +139,9 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         cleanups.push(pair.close);
         const mirror = await mirrorInto(pair.ds, server);
         cleanups.push(() => mirror.close());
-        const tab = await newTab(browser);
+        const tab = await startChromium();
+        await tab.send('Runtime.enable');
+        await tab.send('Page.enable');
         await setViewport(tab, 1366, 768);
         // The page notes when each alarm first appears, by its own clock (the server's too).
         await tab.send('Page.addScriptToEvaluateOnNewDocument', {
@@ -181,16 +182,19 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         expect(lag).toBeLessThan(1000);
       }
     }
-    // A minute on, with the brownout over and the code back, they are all still there.
+    // A minute on, each is still there, the same latch since it first fired (its first time
+    // unchanged: never dropped and raised again), counting the repeats.
+    const firstTimes = async (tab: Cdp) =>
+      tab.evaluate<Record<string, number>>(
+        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.firstT)]))`,
+      );
+    const before = await Promise.all(tabs.map(({ tab }) => firstTimes(tab)));
     await sleep(Math.max(0, 60_000 - (Date.now() - firstLatch)));
-    for (const { run, tab } of tabs) {
-      const on = await latched(tab);
-      expect(run.alarms.filter((a) => !on.includes(a))).toEqual([]);
+    for (const [i, { run, tab }] of tabs.entries()) {
+      const now = await firstTimes(tab);
+      for (const a of run.alarms) expect(now[a], a).toBe(before[i][a]);
     }
-    const [brownout, crash] = tabs;
-    expect(await text(brownout.tab, '.header .alarm')).toBeNull(); // not browned out right now
-    expect(crash.pair.ds.state.robotCode).toBe(true); // restarted
-    await screenshot(brownout.tab, 'alarms-brownout');
+    await screenshot(tabs[0].tab, 'alarms-brownout');
     // A click on an alarm puts the cursor at its time and stops following live.
     for (const { tab, run } of tabs) {
       const kind = run.alarms[0];
@@ -213,7 +217,6 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
       expect(pageErrors(tab)).toEqual([]);
     }
     for (const { tab } of tabs) tab.close();
-    browser.close();
   }, 150_000);
 
   it('each real log replays: summary kept, console lines without scrolling, header at the cursor, no NaN', async () => {

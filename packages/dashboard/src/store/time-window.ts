@@ -26,10 +26,14 @@ export function clampEnd(end: number, seconds: number, first: number, last: numb
   return Math.max(Math.min(last, first + seconds * 1000), end);
 }
 
-/** The window centred on t (a jump), in the same span or JUMP_SECONDS when it shows all. */
+/**
+ * The window centred on t (a jump), in the same span or JUMP_SECONDS when it shows all. It stops
+ * following live: a moment looked at must not slide out of view as new data comes.
+ */
 export function centredOn(w: TimeWindow, t: number, first: number, last: number): TimeWindow {
   const seconds = Number.isFinite(w.seconds) ? w.seconds : JUMP_SECONDS;
-  return { seconds, end: clampEnd(t + seconds * 500, seconds, first, last) };
+  const end = clampEnd(t + seconds * 500, seconds, first, last);
+  return { seconds, end: end ?? (Number.isFinite(last) ? last : null) };
 }
 
 /** The window moved by half its span, back (-1) or forward (1). */

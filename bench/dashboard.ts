@@ -1,8 +1,15 @@
-// bench/dashboard: the dashboard in headless Chromium against frc-dashboard --demo (50 Hz, PDP):
-// frames per second, main-thread busy time per second, JS heap after each minute
+// bench/dashboard: the dashboard in headless Chromium against frc-dashboard --demo (50 Hz, PDP),
+// at a DS laptop's 1366x768: frames per second, main-thread busy time per second over 20 s per
+// view (10 s varied by a third from run to run), JS heap after each minute
 // (BENCH_DASHBOARD_MINUTES, default 1; the issue's figure is 10).
 
-import { type Cdp, startChromium, startDashboard, stopAll } from '../e2e/browser-support.js';
+import {
+  type Cdp,
+  setViewport,
+  startChromium,
+  startDashboard,
+  stopAll,
+} from '../e2e/browser-support.js';
 import { printTable, type Row } from './harness.js';
 
 interface Metrics {
@@ -22,6 +29,7 @@ export async function runDashboardBench(): Promise<void> {
   const cdp: Cdp = await startChromium();
   await cdp.send('Performance.enable', { timeDomain: 'timeTicks' });
   await cdp.send('Page.enable');
+  await setViewport(cdp, 1366, 768);
   await cdp.send('Page.navigate', { url });
   await new Promise((r) => setTimeout(r, 5000)); // load, connect, demo robot code starts
   // Frames counted in the page with requestAnimationFrame; busy time from the task durations.
@@ -36,7 +44,7 @@ export async function runDashboardBench(): Promise<void> {
     await new Promise((r) => setTimeout(r, 1000));
     const before = await metrics(cdp);
     const frames0 = await cdp.evaluate<number>('window.__frames');
-    const seconds = 10;
+    const seconds = 20;
     await new Promise((r) => setTimeout(r, seconds * 1000));
     const after = await metrics(cdp);
     const frames1 = await cdp.evaluate<number>('window.__frames');
@@ -54,7 +62,7 @@ export async function runDashboardBench(): Promise<void> {
       'JS heap MiB': +(after.JSHeapUsedSize / 2 ** 20).toFixed(1),
     });
   }
-  printTable('dashboard: headless Chromium, demo at 50 Hz (10 s per view)', rows);
+  printTable('dashboard: headless Chromium at 1366x768, demo at 50 Hz (20 s per view)', rows);
   await cdp.evaluate(
     `[...document.querySelectorAll('nav button')].find((b) => b.textContent === 'overview').click()`,
   );

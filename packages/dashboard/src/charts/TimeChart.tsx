@@ -24,7 +24,7 @@ export interface TimeChartProps {
   markers?: () => { t: number; color: string }[];
   /** The shared cursor (Unix s), a dashed line; null: none. */
   cursor?: () => number | null;
-  /** Horizontal reference lines (e.g. the 6.8 V brownout threshold). */
+  /** Horizontal reference lines (e.g. 7 V on the battery chart). */
   levels?: { value: number; color: string }[];
   /** A range dragged on the chart (Unix ms). */
   onZoom?: (fromMs: number, toMs: number) => void;
@@ -35,16 +35,31 @@ export interface TimeChartProps {
   /** Show uPlot's legend (a chart of many series, where colour alone does not say which). */
   legend?: boolean;
   sync?: string;
-  /** Changes when the data does; an unchanged chart is not redrawn (a paused or replayed log costs nothing). */
-  version?: () => number;
+  /** Changes when what it shows does; an unchanged chart is not redrawn (a panned window or a replay costs nothing). */
+  version?: () => number | string;
 }
 
-/** Charts redraw at most this often: 20 Hz reads as live and leaves the main thread mostly idle. */
+/**
+ * Charts redraw at most this often (20 Hz), and a moving window no more often than it moves a
+ * pixel (a minute over 1,000 px: every 60 ms; 5 minutes: every 300 ms). Painting is most of what
+ * the charts cost.
+ */
 const REDRAW_MS = 50;
 
-/** A design token of the page's theme (styles.css), read when the chart draws. */
-const token = (name: string, fallback: string) => () =>
-  getComputedStyle(document.body).getPropertyValue(name).trim() || fallback;
+/**
+ * A design token of the page's theme (styles.css), read once per theme: reading computed style on
+ * every draw made the browser recompute styles 100 times a second.
+ */
+const tokens = new Map<string, string>();
+const token = (name: string, fallback: string) => () => {
+  const key = `${document.body.className}${name}`;
+  let v = tokens.get(key);
+  if (v === undefined) {
+    v = getComputedStyle(document.body).getPropertyValue(name).trim() || fallback;
+    tokens.set(key, v);
+  }
+  return v;
+};
 /** Axis text, ticks and grid in the theme's colours (black on black in the dark theme before). */
 const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   stroke: token('--axis', '#4a4f57'),
@@ -149,6 +164,8 @@ export function TimeChart(props: TimeChartProps) {
       {
         width: el.clientWidth || 600,
         height: height(),
+        // Room for the top tick label only: uPlot's own padding left 17 px empty above each plot.
+        padding: [8, 12, 0, 0],
         cursor: {
           ...(props.sync ? { sync: { key: props.sync } } : {}),
           drag: { x: true, y: false, setScale: false },
@@ -203,11 +220,16 @@ export function TimeChart(props: TimeChartProps) {
     const theme = new MutationObserver(() => plot.redraw(false));
     theme.observe(document.body, { attributes: true, attributeFilter: ['class'] });
     let drawnAt = 0;
-    let drawnVersion = Number.NaN;
+    let drawnVersion: number | string = Number.NaN;
     const stop = props.onFrame(() => {
       const now = performance.now();
       const version = latest.current.version?.() ?? now;
-      if (now - drawnAt < REDRAW_MS || version === drawnVersion) return;
+      const range = latest.current.xRange?.();
+      const msPerPixel = range
+        ? ((range[1] - range[0]) * 1000) / Math.max(1, plot.bbox.width / devicePixelRatio)
+        : 0;
+      const wait = Number.isFinite(msPerPixel) ? Math.max(REDRAW_MS, msPerPixel) : REDRAW_MS;
+      if (now - drawnAt < wait || version === drawnVersion) return;
       drawnAt = now;
       drawnVersion = version;
       plot.setData(latest.current.data());

@@ -306,6 +306,17 @@ export class Store {
     this.setWindow({ seconds: this.replaying ? Number.POSITIVE_INFINITY : 60, end: null });
   }
 
+  /**
+   * What the charts show, as a key that changes when it does: the window, the cursor, the
+   * markers, and the data only while the window follows it (a panned window stays still).
+   */
+  drawKey(): string {
+    const s = this.state;
+    const groups = Object.values(s.markerGroups).map(Number).join('');
+    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentCount}|${groups}`;
+    return s.timeWindow.end === null ? `${key}|${s.version}` : key;
+  }
+
   /** [from, to] Unix ms the shared window shows now. */
   range(): [number, number] {
     return windowRange(this.state.timeWindow, ...this.held());

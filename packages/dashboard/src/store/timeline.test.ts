@@ -102,6 +102,20 @@ describe('timeline', () => {
     expect(nextMoment(m, 'estop', 0, 1)).toBeNull();
   });
 
+  it('a channel above 40 A falling to about zero is a breaker trip', () => {
+    const tl = new Timeline();
+    const pdp = (t: number, currents: (number | null)[]) =>
+      tl.apply({ kind: 'pdp', source: 's', currents, n: ++n, t } as HubEvent);
+    pdp(0, [10, 45, 20]);
+    pdp(20, [45, 0.1, null]); // channel 1 trips; a missing value is no trip
+    pdp(40, [0, 0.1, 0]); // channel 0 trips
+    pdp(60, [42, 0, 0]);
+    expect(tl.moments.map((m) => [m.t, m.kind, m.label])).toEqual([
+      [20, 'breaker-trip', 'breaker trip? channel 1: 45 A to 0'],
+      [40, 'breaker-trip', 'breaker trip? channel 0: 45 A to 0'],
+    ]);
+  });
+
   it(`keeps the newest ${MAX_MOMENTS}`, () => {
     const tl = new Timeline();
     for (let i = 0; i < MAX_MOMENTS + 10; i++) tl.apply(line(i, 'error', `e${i}`));

@@ -17,7 +17,8 @@ export type MomentKind =
   | 'comms-back'
   | 'estop'
   | 'error'
-  | 'warning';
+  | 'warning'
+  | 'breaker-trip';
 
 /** What the markers and the event list toggle and colour by. */
 export type MomentGroup =
@@ -28,7 +29,8 @@ export type MomentGroup =
   | 'comms'
   | 'estop'
   | 'error'
-  | 'warning';
+  | 'warning'
+  | 'power';
 
 export interface Moment {
   t: number;
@@ -51,6 +53,7 @@ export const momentKinds: Record<MomentKind, { group: MomentGroup; label: string
   estop: { group: 'estop', label: 'E-STOP' },
   error: { group: 'error', label: 'error' },
   warning: { group: 'warning', label: 'warning' },
+  'breaker-trip': { group: 'power', label: 'breaker trip' },
 };
 
 /**
@@ -66,12 +69,15 @@ export const groupColors: Record<MomentGroup, string> = {
   estop: '#1f9e89',
   error: '#e5342f',
   warning: '#b07d0a',
+  power: '#0f8a5f',
 };
 export const momentGroups = Object.keys(groupColors) as MomentGroup[];
 
 /** Robot code must be gone this long (with comms) to count as lost: a real .dslog has single
  * entries with an empty robot trace around mode changes (518 in one 4-minute log). */
 export const CODE_LOST_MS = 250;
+/** A channel above this falling to about zero is a breaker trip (a 40 A breaker, the common size). */
+export const BREAKER_AMPS = 40;
 /** The newest kept; a day of live errors must not grow the page without end. */
 export const MAX_MOMENTS = 50_000;
 
@@ -92,6 +98,8 @@ export class Timeline {
     /** Inside a match: autonomous was enabled after a disabled stretch. */
     inMatch: false,
     teleopInMatch: false,
+    /** The last PDP currents by channel (NaN: none). */
+    currents: new Float64Array(24).fill(Number.NaN),
   };
 
   /** The moments this event makes (often none), already added. */
@@ -144,6 +152,14 @@ export class Timeline {
       w.estop = e.estop;
     } else if (e.kind === 'console' && (e.level === 'error' || e.level === 'warning')) {
       add(e.level, e.t, e.message.replace(/\s+/g, ' ').trim().slice(0, 120));
+    } else if (e.kind === 'pdp') {
+      const before = this.was.currents;
+      for (let ch = 0; ch < before.length; ch++) {
+        const amps = e.currents[ch] ?? Number.NaN;
+        if (before[ch] > BREAKER_AMPS && amps < 0.5)
+          add('breaker-trip', e.t, `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0`);
+        before[ch] = amps;
+      }
     }
     for (const m of found) this.insert(m);
     return found;

@@ -12,12 +12,7 @@ import { Store } from '../store/store.js';
 import { Console } from './console/Console.js';
 import { Field } from './field/Field.js';
 import { importLogFiles } from './logs/import-logs.js';
-import {
-  breakerTripTimes,
-  detectChannels,
-  loadChannelNames,
-  saveChannelNames,
-} from './power/channels.js';
+import { detectChannels, loadChannelNames, saveChannelNames } from './power/channels.js';
 import { Power } from './power/Power.js';
 import { Robot } from './robot/Robot.js';
 import { usageRows } from './robot/usage-rows.js';
@@ -153,7 +148,6 @@ describe('power channels', () => {
     };
     saveChannelNames(['left drive', '', 'shooter'], storage);
     expect(loadChannelNames(storage)).toEqual(['left drive', '', 'shooter']);
-    expect(breakerTripTimes([0, 1, 2, 3, 4, 5], [10, 45, 0.1, 0.1, 42, 0], 40)).toEqual([2, 5]);
   });
 
   it('shows 24 bars for a REV PDH log (Sun) and 16 for a CTRE one (Fri)', () => {

@@ -3,7 +3,7 @@ import { useStore } from '../../react/use-store.js';
 
 export function Joysticks() {
   const joysticks = useStore((s) => s.joysticks);
-  const descriptors = useStore((s) => s.descriptors?.descriptors ?? []);
+  const descriptors = useStore((s) => s.descriptors)?.descriptors ?? [];
   if (!joysticks || joysticks.sticks.length === 0) return <p>No joysticks in the DS's packets.</p>;
   return (
     <div className="joysticks">

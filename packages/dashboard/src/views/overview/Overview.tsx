@@ -4,12 +4,13 @@
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
 import { withUnit } from '../../store/format.js';
+import type { StoreState } from '../../store/store.js';
 import { EventList } from './EventList.js';
 import { chartMarkers, modeBands } from './marks.js';
 import { WindowBar } from './WindowBar.js';
 
 const charts = [
-  // Around a real battery, with the roboRIO's brownout line at 6.8 V drawn (issue 12).
+  // Around a real battery, with a line at 7 V, where the header's battery turns red (issue 12).
   {
     title: 'Battery',
     unit: 'V',
@@ -17,7 +18,7 @@ const charts = [
     column: 1,
     stroke: '#2a9d3a',
     yRange: [6, 13] as [number, number],
-    levels: [{ value: 6.8, color: 'rgba(209, 36, 47, 0.7)' }],
+    levels: [{ value: 7, color: 'rgba(209, 36, 47, 0.7)' }],
   },
   { title: 'Round trip', unit: 'ms', digits: 1, column: 2, stroke: '#1f6feb' },
   {
@@ -46,16 +47,27 @@ const charts = [
   },
 ];
 
+/** The latest value of a column (at the cursor in a replay). */
+const latest: Record<number, (s: StoreState) => number | null> = {
+  1: (s) => (s.sample?.comms ? s.sample.battery : null),
+  2: (s) => (s.sample?.comms ? s.sample.tripMs : null),
+  3: (s) => (s.sample?.comms ? s.sample.lostPercent : null),
+  4: (s) => s.cpuPercent,
+  5: (s) => s.canUtilization,
+};
+
+/** A chart's live value, its own component: only it re-renders as values arrive. */
+function LiveValue({ column, unit, digits }: { column: number; unit: string; digits: number }) {
+  const v = useStore(latest[column]);
+  return (
+    <span className="live-value" data-testid={`live-${column}`}>
+      {withUnit(v, unit, digits)}
+    </span>
+  );
+}
+
 export function Overview() {
   const store = useStoreObject();
-  // The latest value beside each chart (at the cursor in a replay).
-  const live = useStore((s) => [
-    s.sample?.comms ? s.sample.battery : null,
-    s.sample?.comms ? s.sample.tripMs : null,
-    s.sample?.comms ? s.sample.lostPercent : null,
-    s.cpuPercent,
-    s.canUtilization,
-  ]);
   // Long windows are decimated to min/max per pixel-ish bucket (1,000 points).
   const data = (column: number) => () => {
     const [from, to] = store.range();
@@ -73,9 +85,7 @@ export function Overview() {
                 <span className="chart-title">
                   {c.title} ({c.unit})
                 </span>
-                <span className="live-value" data-testid={`live-${c.column}`}>
-                  {withUnit(live[c.column - 1], c.unit, c.digits)}
-                </span>
+                <LiveValue column={c.column} unit={c.unit} digits={c.digits} />
               </div>
               <TimeChart
                 title={`${c.title} (${c.unit})`}
@@ -95,7 +105,7 @@ export function Overview() {
                 onPick={(t) => store.setCursor(t)}
                 onReset={() => store.resetWindow()}
                 sync="timeline"
-                version={() => store.state.version}
+                version={() => store.drawKey()}
               />
             </div>
           ))}

@@ -14,7 +14,12 @@ const jumps: [MomentKind, string][] = [
 
 export function WindowBar() {
   const store = useStoreObject();
-  const { timeWindow, cursor } = useStore((s) => ({ timeWindow: s.timeWindow, cursor: s.cursor }));
+  // The second of the newest sample too: a window that follows live shows its range moving.
+  const { timeWindow, cursor } = useStore((s) => ({
+    timeWindow: s.timeWindow,
+    cursor: s.cursor,
+    second: Math.floor((s.sample?.t ?? 0) / 1000),
+  }));
   const [from, to] = store.range();
   const following = timeWindow.end === null;
   /** From the cursor, else the window's start (next) or end (previous); it goes round. */

@@ -1,7 +1,7 @@
 // What the charts draw behind their lines: mode bands, and the moments of the groups switched on,
 // only those inside the shared window (a 2-hour log's thousands of errors cost a binary search).
 import type { Store } from '../../store/store.js';
-import { firstAfter, groupColors, momentKinds } from '../../store/timeline.js';
+import { firstAfter, groupColors, type MomentGroup, momentKinds } from '../../store/timeline.js';
 
 const bandColors: Record<string, string> = {
   autonomous: 'rgba(255, 170, 0, 0.12)',
@@ -21,11 +21,12 @@ export function modeBands(store: Store): { from: number; to: number; color: stri
   return out;
 }
 
-/** Moments in the window, in their group's colour (Unix s). */
-export function chartMarkers(store: Store): { t: number; color: string }[] {
+/** Moments in the window, in their group's colour (Unix s): the groups switched on, or these. */
+export function chartMarkers(store: Store, only?: MomentGroup[]): { t: number; color: string }[] {
   const [from, to] = store.range();
   const moments = store.timeline.moments;
-  const groups = store.state.markerGroups;
+  const on = store.state.markerGroups;
+  const groups = only ? Object.fromEntries(only.map((g) => [g, on[g]])) : on;
   const out: { t: number; color: string }[] = [];
   for (let i = firstAfter(moments, from - 1); i < moments.length && moments[i].t <= to; i++) {
     const group = momentKinds[moments[i].kind].group;

@@ -3,18 +3,15 @@
 import { useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
+import { withUnit } from '../../store/format.js';
 import { chartMarkers } from '../overview/marks.js';
 import { WindowBar } from '../overview/WindowBar.js';
-import { breakerTripTimes, loadChannelNames, saveChannelNames } from './channels.js';
+import { loadChannelNames, saveChannelNames } from './channels.js';
 
 /** A channel's current, or a dash when it is missing (a NaN the robot sent, no data). */
 const amps = (a: number | null | undefined) =>
   a === null || a === undefined ? '-- A' : `${a.toFixed(2)} A`;
 
-/** A trip is a channel above this falling to about zero (a 40 A breaker, the common size). */
-const BREAKER_AMPS = 40;
-/** Breaker trips on the channel chart (the moments' colours are on the total). */
-const tripColor = '#e8780c';
 /** A channel's line colour, also its swatch beside the bar (the chart has no legend). */
 const channelColor = (i: number, count: number) => `hsl(${(i * 360) / count}, 70%, 45%)`;
 
@@ -42,7 +39,7 @@ export function Power() {
     onPick: (t: number) => store.setCursor(t),
     onReset: () => store.resetWindow(),
     sync: 'timeline',
-    version: () => store.state.version,
+    version: () => store.drawKey(),
   };
   const totalData = () => {
     const [t, ...cols] = inWindow(1000);
@@ -95,20 +92,16 @@ export function Power() {
             stroke: channelColor(i, count),
           }))}
           data={() => inWindow(1000).slice(0, count + 1) as [Float64Array, ...Float64Array[]]}
-          markers={() => {
-            // Breaker trips: a channel above its rating falling to about zero.
-            const [t, ...cols] = inWindow();
-            return cols
-              .slice(0, count)
-              .flatMap((c) => breakerTripTimes(t, c, BREAKER_AMPS))
-              .map((at) => ({ t: at, color: tripColor }));
-          }}
+          markers={() => chartMarkers(store, ['power'])}
           {...timeline}
         />
       </div>
       <div className="chart-box">
         <div className="chart-head">
           <span className="chart-title">Total current (A)</span>
+          <span className="live-value" data-testid="live-total">
+            {withUnit(pdp ? total : null, 'A', 1)}
+          </span>
         </div>
         <TimeChart
           title="Total current (A)"

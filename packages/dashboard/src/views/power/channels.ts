@@ -22,15 +22,3 @@ export function saveChannelNames(
 ): void {
   storage.setItem(KEY, JSON.stringify(names));
 }
-
-/** Times (as given) where a channel fell from above its rating to about zero: breaker markers. */
-export function breakerTripTimes(
-  time: ArrayLike<number>,
-  amps: ArrayLike<number>,
-  ratingAmps: number,
-): number[] {
-  const out: number[] = [];
-  for (let i = 1; i < amps.length; i++)
-    if (amps[i - 1] > ratingAmps && amps[i] < 0.5) out.push(time[i]);
-  return out;
-}

@@ -10,8 +10,12 @@ export function Robot() {
     versions: st.versions,
     usage: st.usageReport,
     faults: st.faults,
-    can: [st.canUtilization, st.canBusOff, st.canTxFull],
-    rio: { cpu: st.cpuPercent, ram: st.ramFreeBytes, disk: st.diskFreeBytes },
+    canUtilization: st.canUtilization,
+    canBusOff: st.canBusOff,
+    canTxFull: st.canTxFull,
+    cpu: st.cpuPercent,
+    ram: st.ramFreeBytes,
+    disk: st.diskFreeBytes,
     dsStatus: st.dsStatus,
   }));
   return (
@@ -36,13 +40,12 @@ export function Robot() {
         </table>
         <h2>roboRIO</h2>
         <p data-testid="rio">
-          CPU {withUnit(s.rio.cpu, '%', 0)}, RAM free {bytes(s.rio.ram)}, disk free{' '}
-          {bytes(s.rio.disk)}
+          CPU {withUnit(s.cpu, '%', 0)}, RAM free {bytes(s.ram)}, disk free {bytes(s.disk)}
         </p>
         <h2>CAN</h2>
         <p>
-          Utilization {withUnit(s.can[0], '%', 0)}, bus-off {s.can[1] ?? '--'}, TX full{' '}
-          {s.can[2] ?? '--'}
+          Utilization {withUnit(s.canUtilization, '%', 0)}, bus-off {s.canBusOff ?? '--'}, TX full{' '}
+          {s.canTxFull ?? '--'}
         </p>
       </div>
       <div className="panel">

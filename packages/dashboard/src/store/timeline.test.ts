@@ -43,7 +43,7 @@ describe('timeline', () => {
     const kinds = match().moments.map((m) => [m.t, m.kind, m.label]);
     expect(kinds).toEqual([
       [500, 'code-start', 'robot code started'],
-      [1000, 'match-start', 'match start (autonomous enabled)'],
+      [1000, 'match-start', 'match start'],
       [1000, 'enabled', 'autonomous enabled'],
       [16_000, 'disabled', 'disabled'],
       [17_000, 'mode', 'mode teleop'],

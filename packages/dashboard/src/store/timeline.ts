@@ -128,7 +128,7 @@ export class Timeline {
       if (w.seen && e.mode !== w.mode && !e.enabled) add('mode', e.t, `mode ${e.mode}`);
       if (e.enabled && (!w.enabled || e.mode !== w.mode)) {
         if (e.mode === 'autonomous' && !w.enabled) {
-          add('match-start', e.t, 'match start (autonomous enabled)');
+          add('match-start');
           w.inMatch = true;
           w.teleopInMatch = false;
         } else if (e.mode !== 'teleop') w.inMatch = false;

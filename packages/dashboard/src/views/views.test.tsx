@@ -3,6 +3,7 @@
 // and importing the real .dslog/.dsevents files into the same store the live views read.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
+import type { HubEvent } from '@frc-sim/server/wire';
 import { act } from 'react';
 import { createRoot, type Root } from 'react-dom/client';
 import { afterEach, describe, expect, it } from 'vitest';
@@ -403,5 +404,86 @@ describe('saying what is missing', () => {
     const header = render(store, <Header />);
     expect(header.textContent).not.toContain('none 0');
     expect(header.querySelector('[title=FMS]')?.className).toContain('off');
+  });
+});
+
+describe('one timeline for every view', () => {
+  const base = {
+    kind: 'sample' as const,
+    source: 's',
+    sequence: 1,
+    comms: true,
+    robotCode: true,
+    mode: 'teleop' as const,
+    estop: false,
+    codeInitializing: false,
+    tripMs: 1,
+    lostPercent: 0,
+  };
+  /** Ten minutes at 50 Hz: enabled from 60 s, a brownout at 300 s, PDP on every sample. */
+  function session(): HubEvent[] {
+    const events: HubEvent[] = [];
+    for (let i = 0; i < 600 * 50; i++) {
+      const t = 1_000_000 + i * 20;
+      const brownout = i >= 300 * 50 && i < 300 * 50 + 10;
+      events.push({
+        ...base,
+        enabled: i >= 60 * 50,
+        brownout,
+        battery: brownout ? 6.5 : 12,
+        n: 2 * i,
+        t,
+      });
+      events.push({ kind: 'pdp', source: 's', currents: [brownout ? 90 : 5, 1], n: 2 * i + 1, t });
+    }
+    events.push(line('error', 'first\nsecond\nthird'));
+    return events;
+  }
+
+  it('a replay shows the state at the cursor: the header, the PDP, the window around it', () => {
+    const store = new Store();
+    store.loadReplay(session(), 'a session');
+    expect(store.state.replaySummary).toBe('a session');
+    expect(store.state.timeWindow.seconds).toBe(Number.POSITIVE_INFINITY);
+    const brownout = store.timeline.moments.find((m) => m.kind === 'brownout');
+    expect(brownout?.t).toBe(1_000_000 + 300_000);
+    store.jumpTo(brownout?.t as number);
+    expect(store.state.sample).toMatchObject({ brownout: true, battery: 6.5, enabled: true });
+    expect(store.state.pdp?.currents.slice(0, 2)).toEqual([90, 1]); // of the 16 a PDP has
+    expect(store.range()).toEqual([1_000_000 + 270_000, 1_000_000 + 330_000]);
+    // The cursor cleared: the end of the log again.
+    store.setCursor(null);
+    expect(store.state.sample).toMatchObject({ brownout: false, battery: 12 });
+  });
+
+  it('the event list: a click moves the cursor and window; a chip hides its group everywhere', async () => {
+    const { EventList } = await import('./overview/EventList.js');
+    const store = new Store();
+    store.loadReplay(session());
+    const el = render(store, <EventList />);
+    const row = el.querySelector('[data-kind=brownout]') as HTMLButtonElement;
+    expect(row.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3} BROWNOUT$/);
+    act(() => row.click());
+    expect(store.state.cursor).toBe(1_300_000);
+    expect(store.state.timeWindow).toEqual({ seconds: 60, end: 1_330_000 });
+    await act(async () => {
+      (el.querySelector('[data-group=brownout]') as HTMLButtonElement).click();
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect(store.state.markerGroups.brownout).toBe(false);
+    expect(el.querySelector('[data-kind=brownout]')).toBeNull();
+  });
+
+  it('console rows: time, level, the first line; a click opens the details and sets the cursor', () => {
+    const store = new Store();
+    store.loadReplay(session());
+    const el = render(store, <Console />);
+    const row = el.querySelector('.line.error') as HTMLButtonElement;
+    expect(row.querySelector('time')?.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3}$/);
+    expect(row.querySelector('.level-name')?.textContent).toBe('ERROR');
+    expect(row.querySelector('.message')?.textContent).toBe('first (+2 lines)');
+    act(() => row.click());
+    expect(el.querySelector('[data-testid=details] pre')?.textContent).toBe('first\nsecond\nthird');
+    expect(store.state.cursor).toBe(row ? store.console[0].t : null);
   });
 });

@@ -17,6 +17,12 @@ export const ROW_PX = 20;
 /** Which line a cursor on several at one time marks. */
 const severity = { error: 2, warning: 1, message: 0, stdout: 0 };
 
+/** A message's first line for its row; the rest is in the details ("+3 lines"). */
+export function firstLine(message: string): string {
+  const lines = message.replace(/\n+$/, '').split('\n');
+  return lines.length > 1 ? `${lines[0]} (+${lines.length - 1} lines)` : lines[0];
+}
+
 /** One line as text (copy, export): log time, robot time, level, code, message, location. */
 export function formatLine(e: ConsoleEntry): string {
   const robot = e.timestamp === null ? '' : ` ${e.timestamp.toFixed(3)}`;
@@ -160,7 +166,7 @@ export function Console() {
                 <span className="level-name">{e.level.toUpperCase()}</span>
                 <span className="message">
                   <Highlighted
-                    text={`${e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : ''}${e.message.replace(/\n$/, '')}`}
+                    text={`${e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : ''}${firstLine(e.message)}`}
                     term={search}
                   />
                 </span>

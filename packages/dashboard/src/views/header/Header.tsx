@@ -4,7 +4,8 @@ import { useStore, useStoreObject } from '../../react/use-store.js';
 import type { Alarm } from '../../store/alarms.js';
 import { clockMs } from '../../store/format.js';
 
-const clock = (t: number) => new Date(t).toLocaleTimeString();
+/** The time as every view says it, to the second. */
+const clock = (t: number) => clockMs(t).slice(0, 8);
 
 /** One latched alarm: what, how often, when last; click to see it, the tick to acknowledge. */
 function AlarmBadge({ alarm }: { alarm: Alarm }) {

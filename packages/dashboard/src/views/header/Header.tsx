@@ -53,7 +53,9 @@ export function Header() {
     s.dsStatus?.driverStation ??
     (sample?.source === 'first-ds' ? 'first' : sample?.source === 'ds-ports' ? 'ni' : null);
   const battery = sample?.comms ? sample.battery : null;
-  const remaining = s.field?.remainingSeconds;
+  // Time left only while the field runs a match (not "0 s" before one starts).
+  const running = s.field && s.field.phase !== 'pre' && s.field.phase !== 'post';
+  const remaining = running ? s.field?.remainingSeconds : undefined;
   return (
     <header className="header">
       <Light

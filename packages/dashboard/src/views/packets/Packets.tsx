@@ -66,6 +66,7 @@ export function Packets() {
                   {list.length})
                 </h2>
                 <div className="lines">
+                  {list.length === 0 && <p className="empty">No packets on this link yet.</p>}
                   {list.map((p, i) => (
                     <button
                       type="button"

@@ -53,6 +53,16 @@ async function until(what: string, probe: () => Promise<boolean>, ms = 20_000): 
   }
   throw new Error(`the page never showed ${what}`);
 }
+/** frc-dashboard (with `args`) and a Chromium showing it at a DS laptop's 1366x768. */
+async function laptop(args: string[] = []): Promise<{ url: string; cdp: Cdp }> {
+  const { url } = await startDashboard(args);
+  const cdp = await startChromium();
+  for (const domain of ['Runtime', 'Page', 'DOM']) await cdp.send(`${domain}.enable`);
+  await setViewport(cdp, 1366, 768);
+  await cdp.send('Page.navigate', { url });
+  await until('the page', async () => (await text(cdp, '.connection')) !== null);
+  return { url, cdp };
+}
 const setTheme = async (cdp: Cdp, theme: 'light' | 'dark') => {
   if ((await cdp.evaluate<string>('document.body.className')) !== theme)
     await cdp.evaluate(`window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }))`);
@@ -69,13 +79,8 @@ const pageErrors = (cdp: Cdp) =>
 
 describeWith([external.chromium])('the event-day dashboard in headless Chromium', () => {
   it('every view fits 1366x768 and 1366x520 in both themes, AA contrast, axes readable; screenshots', async () => {
-    const { url } = await startDashboard(['--field']);
-    const cdp = await startChromium();
-    await cdp.send('Runtime.enable');
-    await cdp.send('Page.enable');
     mkdirSync(artifacts, { recursive: true });
-    await setViewport(cdp, 1366, 768);
-    await cdp.send('Page.navigate', { url });
+    const { cdp } = await laptop(['--field']);
     await until('the demo robot', async () =>
       /^\d+\.\d\d V$/.test((await text(cdp, '[data-testid=battery]')) ?? ''),
     );
@@ -222,12 +227,7 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
   }, 150_000);
 
   it('each real log replays: summary kept, console lines without scrolling, header at the cursor, no NaN', async () => {
-    const { url } = await startDashboard();
-    const cdp = await startChromium();
-    await cdp.send('Runtime.enable');
-    await cdp.send('Page.enable');
-    await cdp.send('DOM.enable');
-    await setViewport(cdp, 1366, 768);
+    const { url, cdp } = await laptop();
     const logs = [
       ['2022_02_25 21_25_39 Fri', true],
       ['2022_02_27 15_17_59 Sun', true],
@@ -307,14 +307,7 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
     const file = join(dir, 'event day.dslog');
     writeFileSync(file, eventDayDslog());
     const log = readDslog(new Uint8Array(readFileSync(file)));
-    const { url } = await startDashboard();
-    const cdp = await startChromium();
-    await cdp.send('Runtime.enable');
-    await cdp.send('Page.enable');
-    await cdp.send('DOM.enable');
-    await setViewport(cdp, 1366, 768);
-    await cdp.send('Page.navigate', { url });
-    await until('the page', async () => (await text(cdp, '.connection')) !== null);
+    const { cdp } = await laptop();
     await clickView(cdp, 'logs');
     await sleep(300);
     const started = Date.now();

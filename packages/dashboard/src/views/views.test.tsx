@@ -7,6 +7,7 @@ import type { HubEvent } from '@frc-sim/server/wire';
 import { act } from 'react';
 import { createRoot, type Root } from 'react-dom/client';
 import { afterEach, describe, expect, it } from 'vitest';
+import { sampleEvent } from '../../../server/src/test-support/events.js';
 import { StoreContext } from '../react/use-store.js';
 import { highlight, matchesFilter, parseFilter } from '../store/console-filter.js';
 import { Store } from '../store/store.js';
@@ -333,20 +334,7 @@ describe('alarm strip', () => {
   it('latched alarms carry data-alarm; a click moves the cursor, the tick acknowledges', async () => {
     const { Header } = await import('./header/Header.js');
     const store = new Store();
-    const base = {
-      kind: 'sample' as const,
-      source: 's',
-      sequence: 1,
-      comms: true,
-      robotCode: true,
-      enabled: true,
-      mode: 'teleop' as const,
-      estop: false,
-      codeInitializing: false,
-      battery: 12,
-      tripMs: 1,
-      lostPercent: 0,
-    };
+    const base = sampleEvent({ enabled: true, battery: 12 });
     store.applyEvents([
       { ...base, brownout: false, n: 1, t: 1000 },
       { ...base, brownout: true, n: 2, t: 1020 },
@@ -408,32 +396,14 @@ describe('saying what is missing', () => {
 });
 
 describe('one timeline for every view', () => {
-  const base = {
-    kind: 'sample' as const,
-    source: 's',
-    sequence: 1,
-    comms: true,
-    robotCode: true,
-    mode: 'teleop' as const,
-    estop: false,
-    codeInitializing: false,
-    tripMs: 1,
-    lostPercent: 0,
-  };
   /** Ten minutes at 50 Hz: enabled from 60 s, a brownout at 300 s, PDP on every sample. */
   function session(): HubEvent[] {
     const events: HubEvent[] = [];
     for (let i = 0; i < 600 * 50; i++) {
       const t = 1_000_000 + i * 20;
       const brownout = i >= 300 * 50 && i < 300 * 50 + 10;
-      events.push({
-        ...base,
-        enabled: i >= 60 * 50,
-        brownout,
-        battery: brownout ? 6.5 : 12,
-        n: 2 * i,
-        t,
-      });
+      const sample = sampleEvent({ enabled: i >= 60 * 50, brownout, battery: brownout ? 6.5 : 12 });
+      events.push({ ...sample, n: 2 * i, t });
       events.push({ kind: 'pdp', source: 's', currents: [brownout ? 90 : 5, 1], n: 2 * i + 1, t });
     }
     events.push(line('error', 'first\nsecond\nthird'));

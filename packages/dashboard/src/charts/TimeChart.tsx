@@ -40,11 +40,12 @@ export interface TimeChartProps {
 }
 
 /**
- * Charts redraw at most this often (20 Hz), and a moving window no more often than it moves a
- * pixel (a minute over 1,000 px: every 60 ms; 5 minutes: every 300 ms). Painting is most of what
- * the charts cost.
+ * Charts redraw at most this often (20 Hz), and a moving window only once it has moved
+ * PIXELS_PER_REDRAW (a minute over 1,000 px: every 120 ms; 12 s: 20 Hz). Painting is most of
+ * what the charts cost, and a strip chart stepping 2 px reads as smooth.
  */
 const REDRAW_MS = 50;
+const PIXELS_PER_REDRAW = 2;
 
 /**
  * A design token of the page's theme (styles.css), read once per theme: reading computed style on
@@ -228,7 +229,9 @@ export function TimeChart(props: TimeChartProps) {
       const msPerPixel = range
         ? ((range[1] - range[0]) * 1000) / Math.max(1, plot.bbox.width / devicePixelRatio)
         : 0;
-      const wait = Number.isFinite(msPerPixel) ? Math.max(REDRAW_MS, msPerPixel) : REDRAW_MS;
+      const wait = Number.isFinite(msPerPixel)
+        ? Math.max(REDRAW_MS, msPerPixel * PIXELS_PER_REDRAW)
+        : REDRAW_MS;
       if (now - drawnAt < wait || version === drawnVersion) return;
       drawnAt = now;
       drawnVersion = version;

@@ -1,11 +1,12 @@
 // Picks the view; nothing else. Hidden views are not mounted, so they cost nothing.
 import { useEffect, useState } from 'react';
-import { useStore } from './react/use-store.js';
+import { useStore, useStoreObject } from './react/use-store.js';
 import { Console } from './views/console/Console.js';
 import { Field } from './views/field/Field.js';
 import { Header, ReplayBar } from './views/header/Header.js';
 import { Logs } from './views/logs/Logs.js';
 import { Overview } from './views/overview/Overview.js';
+import { jumps } from './views/overview/WindowBar.js';
 import { Packets } from './views/packets/Packets.js';
 import { Power } from './views/power/Power.js';
 import { Robot } from './views/robot/Robot.js';
@@ -34,6 +35,7 @@ function useDockedOverlap(): number {
 }
 
 export function App() {
+  const store = useStoreObject();
   const overlap = useDockedOverlap();
   const [view, setView] = useState<View>('overview');
   const [dark, setDark] = useState(
@@ -50,10 +52,15 @@ export function App() {
       if (n >= 1 && n <= views.length) setView(views[n - 1]);
       else if (e.key === 't') setDark((d) => !d);
       else if (e.key === '?') setHelp((h) => !h);
+      else if (e.key === 'Escape') store.setCursor(null);
+      else {
+        const jump = jumps.find(([, , key]) => key === e.key.toLowerCase());
+        if (jump) store.jumpToNext(jump[0], e.shiftKey ? -1 : 1);
+      }
     };
     window.addEventListener('keydown', onKey);
     return () => window.removeEventListener('keydown', onKey);
-  }, []);
+  }, [store]);
   return (
     <div
       className="app"
@@ -84,7 +91,8 @@ export function App() {
       </nav>
       {help && (
         <div className="help" role="dialog">
-          Keys: 1-{views.length} views ({views.join(', ')}), t theme, ? this help.
+          Keys: 1-{views.length} views ({views.join(', ')}), m / b / e the next match, brownout,
+          error (with shift the previous), Esc clears the cursor, t theme, ? this help.
         </div>
       )}
       <main>

@@ -11,7 +11,14 @@ import {
   windowRange,
   zoomed,
 } from './time-window.js';
-import { firstAfter, type MomentGroup, momentGroups, Timeline } from './timeline.js';
+import {
+  firstAfter,
+  type MomentGroup,
+  type MomentKind,
+  momentGroups,
+  nextMomentRound,
+  Timeline,
+} from './timeline.js';
 
 export type Level = 'stdout' | 'warning' | 'error' | 'message';
 export interface ConsoleEntry {
@@ -279,6 +286,18 @@ export class Store {
   jumpTo(t: number): void {
     this.setCursor(t);
     this.setWindow(centredOn(this.state.timeWindow, t, ...this.held()));
+  }
+
+  /**
+   * The next (1) or previous (-1) moment of a kind, from the cursor, else from the window's start
+   * (next) or end (previous); past the last it goes round. False when there is none.
+   */
+  jumpToNext(kind: MomentKind, direction: 1 | -1): boolean {
+    const [from, to] = this.range();
+    const t = this.state.cursor ?? (direction === 1 ? from - 1 : to + 1);
+    const m = nextMomentRound(this.timeline.moments, kind, t, direction);
+    if (m) this.jumpTo(m.t);
+    return m !== null;
   }
 
   /** Another span (12 s, 1 min, ..., Infinity for all) about the same centre. */

@@ -456,4 +456,23 @@ describe('one timeline for every view', () => {
     expect(el.querySelector('[data-testid=details] pre')?.textContent).toBe('first\nsecond\nthird');
     expect(store.state.cursor).toBe(row ? store.console[0].t : null);
   });
+
+  it('keys: b the next brownout, e the next error, shift goes back, Escape clears the cursor', async () => {
+    const { App } = await import('../App.js');
+    const store = new Store();
+    store.loadReplay(session());
+    render(store, <App />);
+    const key = (k: string, shiftKey = false) =>
+      act(() => window.dispatchEvent(new KeyboardEvent('keydown', { key: k, shiftKey })));
+    key('b');
+    expect(store.state.cursor).toBe(1_300_000);
+    key('e');
+    expect(store.state.cursor).toBe(store.console[0].t);
+    key('B', true); // back from the error (the log's first line), round to the brownout
+    expect(store.state.cursor).toBe(1_300_000);
+    key('m'); // no match in this session: nothing moves
+    expect(store.state.cursor).toBe(1_300_000);
+    key('Escape');
+    expect(store.state.cursor).toBeNull();
+  });
 });

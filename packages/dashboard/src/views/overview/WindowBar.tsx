@@ -4,12 +4,13 @@
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { clockMs } from '../../store/format.js';
 import { type SpanName, spans } from '../../store/time-window.js';
-import { type MomentKind, nextMomentRound } from '../../store/timeline.js';
+import type { MomentKind } from '../../store/timeline.js';
 
-const jumps: [MomentKind, string][] = [
-  ['match-start', 'match'],
-  ['brownout', 'brownout'],
-  ['error', 'error'],
+/** The jumps, with their keys (shift: previous). */
+export const jumps: [MomentKind, string, string][] = [
+  ['match-start', 'match', 'm'],
+  ['brownout', 'brownout', 'b'],
+  ['error', 'error', 'e'],
 ];
 
 export function WindowBar() {
@@ -22,12 +23,6 @@ export function WindowBar() {
   }));
   const [from, to] = store.range();
   const following = timeWindow.end === null;
-  /** From the cursor, else the window's start (next) or end (previous); it goes round. */
-  const jump = (kind: MomentKind, direction: 1 | -1) => {
-    const t = cursor ?? (direction === 1 ? from - 1 : to + 1);
-    const m = nextMomentRound(store.timeline.moments, kind, t, direction);
-    if (m) store.jumpTo(m.t);
-  };
   return (
     <div className="toolbar window-bar" data-testid="window-bar">
       {(Object.keys(spans) as SpanName[]).map((name) => (
@@ -69,13 +64,21 @@ export function WindowBar() {
         {Number.isFinite(from) ? `${clockMs(from).slice(0, 8)}-${clockMs(to).slice(0, 8)}` : ''}
       </span>
       <span className="jumps">
-        {jumps.map(([kind, name]) => (
-          <span key={kind} className="jump">
-            <button type="button" aria-label={`previous ${name}`} onClick={() => jump(kind, -1)}>
+        {jumps.map(([kind, name, key]) => (
+          <span key={kind} className="jump" title={`key ${key}, shift+${key} back`}>
+            <button
+              type="button"
+              aria-label={`previous ${name}`}
+              onClick={() => store.jumpToNext(kind, -1)}
+            >
               ◀
             </button>
             {name}
-            <button type="button" aria-label={`next ${name}`} onClick={() => jump(kind, 1)}>
+            <button
+              type="button"
+              aria-label={`next ${name}`}
+              onClick={() => store.jumpToNext(kind, 1)}
+            >
               ▶
             </button>
           </span>

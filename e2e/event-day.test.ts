@@ -205,10 +205,12 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
     // A click on an alarm puts the cursor at its time and stops following live.
     for (const { tab, run } of tabs) {
       const kind = run.alarms[0];
-      const last = await tab.evaluate<number>(
-        `Number(document.querySelector('[data-alarm=${kind}]').dataset.lastT)`,
-      );
-      await click(tab, `[data-alarm=${kind}] button`);
+      // Read and click in one go: a fault still going updates its last time between two calls.
+      const last = await tab.evaluate<number>(`(() => {
+        const badge = document.querySelector('[data-alarm=${kind}]');
+        badge.querySelector('button').click();
+        return Number(badge.dataset.lastT);
+      })()`);
       await until('the cursor', async () => (await text(tab, '[data-testid=cursor]')) !== null);
       expect(
         await tab.evaluate<boolean>(`document.querySelector('[data-testid=follow]').checked`),
@@ -218,9 +220,14 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
           'Number(document.querySelector("[data-testid=cursor]").dataset.t)',
         ),
       ).toBe(last);
-      // The tick acknowledges: gone from the strip.
+      // The tick acknowledges: that latch is gone from the strip. A fault still going (the tired
+      // battery browns out every few seconds) raises a new one, with a later first time.
+      const firstT = (await firstTimes(tab))[kind];
       await click(tab, `[data-alarm=${kind}] button[aria-label^=acknowledge]`);
-      await until(`${kind} acknowledged`, async () => !(await latched(tab)).includes(kind));
+      await until(`${kind} acknowledged`, async () => {
+        const now = (await firstTimes(tab))[kind];
+        return now === undefined || now > firstT;
+      });
       expect(pageErrors(tab)).toEqual([]);
     }
     for (const { tab } of tabs) tab.close();

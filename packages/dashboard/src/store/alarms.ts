@@ -102,10 +102,10 @@ export class Alarms {
     let changed = false;
     const fire = (kind: AlarmKind, t = e.t) => {
       const a = this.latched.get(kind);
-      if (a) {
-        a.count++;
-        a.lastT = t;
-      } else {
+      // A new object, never changed in place: what the page shows (and a click on it jumps to)
+      // is the alarm as it was rendered.
+      if (a) this.latched.set(kind, { ...a, count: a.count + 1, lastT: t });
+      else {
         const [label, severity] = labels[kind];
         this.latched.set(kind, { kind, label, severity, count: 1, firstT: t, lastT: t });
       }

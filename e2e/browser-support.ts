@@ -139,9 +139,10 @@ export async function startChromium(): Promise<Cdp> {
   );
   children.push(child);
   const active = join(profile, 'DevToolsActivePort');
-  const [port] = await waitFor(
+  // The file can be there before its port is written (seen with three browsers starting at once).
+  const port = await waitFor(
     'DevToolsActivePort',
-    () => existsSync(active) && readFileSync(active, 'utf8').split('\n').filter(Boolean),
+    () => existsSync(active) && /^(\d+)\n/.exec(readFileSync(active, 'utf8'))?.[1],
     20_000,
   );
   const list = (await (await fetch(`http://127.0.0.1:${port}/json/list`)).json()) as {

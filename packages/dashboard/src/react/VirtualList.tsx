@@ -3,9 +3,13 @@
 // (live) or bring one row into view (the shared cursor moved).
 import { type ReactNode, useEffect, useLayoutEffect, useRef, useState } from 'react';
 
+/** Every list's row height (console, moments): one line of 12 px monospace with its padding. */
+export const ROW_PX = 20;
+
 export interface VirtualListProps<T> {
   items: readonly T[];
-  rowPx: number;
+  /** Row height; ROW_PX unless given. */
+  rowPx?: number;
   row: (item: T, index: number) => ReactNode;
   /** Stay at the newest row as rows arrive. */
   stick?: boolean;
@@ -18,7 +22,7 @@ export interface VirtualListProps<T> {
 }
 
 /** Rows [first, last) to render for a scroll offset and a height, with one spare either side. */
-export function visibleRows(
+function visibleRows(
   total: number,
   scrollTop: number,
   rowPx: number,
@@ -32,7 +36,7 @@ export function visibleRows(
 const UNMEASURED_ROWS = 30;
 
 export function VirtualList<T>(props: VirtualListProps<T>) {
-  const { items, rowPx, stick = false, reveal = null } = props;
+  const { items, rowPx = ROW_PX, stick = false, reveal = null } = props;
   const box = useRef<HTMLDivElement>(null);
   const [height, setHeight] = useState(UNMEASURED_ROWS * rowPx);
   const [scrollTop, setScrollTop] = useState(0);

@@ -23,7 +23,7 @@ export function onFrame(draw: () => void): () => void {
 }
 
 /** Equal at the first level: the same array items or object values (Object.is). */
-export function shallowEqual(a: unknown, b: unknown): boolean {
+function shallowEqual(a: unknown, b: unknown): boolean {
   if (Object.is(a, b)) return true;
   if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null) return false;
   if (Array.isArray(a) !== Array.isArray(b)) return false;

@@ -6,25 +6,24 @@
 import { useMemo, useState } from 'react';
 import { downloadText } from '../../download.js';
 import { useStore, useStoreObject } from '../../react/use-store.js';
-import { VirtualList } from '../../react/VirtualList.js';
+import { ROW_PX, VirtualList } from '../../react/VirtualList.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
 import { clockMs } from '../../store/format.js';
 import type { ConsoleEntry } from '../../store/store.js';
 import { rowAt } from '../../store/timeline.js';
 import { WindowBar } from '../overview/WindowBar.js';
 
-export const ROW_PX = 20;
 /** Which line a cursor on several at one time marks. */
 const severity = { error: 2, warning: 1, message: 0, stdout: 0 };
 
 /** A message's first line for its row; the rest is in the details ("+3 lines"). */
-export function firstLine(message: string): string {
+function firstLine(message: string): string {
   const lines = message.replace(/\n+$/, '').split('\n');
   return lines.length > 1 ? `${lines[0]} (+${lines.length - 1} lines)` : lines[0];
 }
 
 /** One line as text (copy, export): log time, robot time, level, code, message, location. */
-export function formatLine(e: ConsoleEntry): string {
+function formatLine(e: ConsoleEntry): string {
   const robot = e.timestamp === null ? '' : ` ${e.timestamp.toFixed(3)}`;
   const code = e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : '';
   return `${clockMs(e.t)}${robot} ${e.level.toUpperCase().padEnd(7)} ${code}${e.message.replace(/\n$/, '')}${e.location ? ` (${e.location})` : ''}`;
@@ -149,7 +148,6 @@ export function Console() {
           <VirtualList
             className="lines"
             items={lines}
-            rowPx={ROW_PX}
             stick={stick && cursor === null}
             reveal={at}
             onScrolled={(atEnd) => setStick(atEnd)}

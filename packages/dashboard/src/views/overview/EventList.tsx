@@ -7,8 +7,6 @@ import { VirtualList } from '../../react/VirtualList.js';
 import { clockMs } from '../../store/format.js';
 import { groupColors, momentGroups, momentKinds, rowAt } from '../../store/timeline.js';
 
-const ROW_PX = 20;
-
 export function EventList() {
   const store = useStoreObject();
   const { count, groups, cursor } = useStore((s) => ({
@@ -47,7 +45,6 @@ export function EventList() {
       ) : (
         <VirtualList
           items={shown}
-          rowPx={ROW_PX}
           reveal={at}
           stick={cursor === null}
           testId="event-rows"

@@ -84,8 +84,12 @@ export {
   writeDslogEntry,
 } from './logs/dslog-writer.js';
 export { checkLogHeader, type LogHeader, logHeadCheck } from './logs/log-header.js';
+export { MAX_PROBLEMS_KEPT, ProblemList } from './logs/problems.js';
 export {
   readWpilog,
+  readWpilogAsync,
+  WPILOG_MAX_STARTS_PER_ENTRY,
+  WPILOG_MAX_TOPICS,
   type Wpilog,
   WpilogBuilder,
   WpilogTopic,

@@ -1,10 +1,12 @@
 // buildApp(options, hub): registers the plugins; never listens (fastify's testing split), so HTTP
 // tests use app.inject() and need no port.
 import websocket from '@fastify/websocket';
+import { MAX_PROBLEMS_KEPT } from '@frc-sim/proto';
 import Fastify, { type FastifyInstance } from 'fastify';
 import { apiRoutes } from './http/api.js';
 import { fieldRoutes } from './http/field.js';
 import { type Access, guardRequest } from './http/guard.js';
+import { MAX_LOG_BYTES } from './http/log-folder.js';
 import { pageRoutes } from './http/page.js';
 import type { Hub } from './hub/hub.js';
 import { websocketSink } from './sinks/websocket.js';
@@ -22,6 +24,9 @@ export interface AppOptions {
   maxWsBufferBytes?: number;
   /** The limits in force (flag name -> value), shown in /api/metrics. */
   limits?: Record<string, number>;
+  /** The largest log the server reads (one limit for every kind and route), and problems kept. */
+  maxLogBytes?: number;
+  logProblems?: number;
   field?: FmsSource | null;
   /**
    * The per-run secret that control routes need (with a JSON body); without one, no endpoint
@@ -50,6 +55,8 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
     logsDir: options.logsDir ?? null,
     startedAt: Date.now(),
     limits: options.limits ?? {},
+    maxLogBytes: options.maxLogBytes ?? MAX_LOG_BYTES,
+    logProblems: options.logProblems ?? MAX_PROBLEMS_KEPT,
   });
   await app.register(fieldRoutes, { field: options.field ?? null, access });
   await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', token: access.token });

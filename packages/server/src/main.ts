@@ -22,7 +22,11 @@ import { serverFlags } from './options.js';
 import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
-import { FirstDsSource } from './sources/first-ds/first-ds.js';
+import {
+  type FirstDsLimits,
+  FirstDsSource,
+  firstDsLimitFlags,
+} from './sources/first-ds/first-ds.js';
 import { FmsSource, stationNames } from './sources/fms.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
@@ -123,6 +127,9 @@ export async function main(argv: string[]): Promise<number | undefined> {
           host: v['first-ds-host'] as string,
           ntPort: v['first-ds-port'] as number,
           infoPort: v['first-ds-info-port'] as number,
+          limits: Object.fromEntries(
+            Object.entries(firstDsLimitFlags).map(([limit, flag]) => [limit, v[flag] as number]),
+          ) as unknown as FirstDsLimits,
         });
   if (firstDs) sources.push(firstDs);
   const robot = v.robot
@@ -161,12 +168,18 @@ export async function main(argv: string[]): Promise<number | undefined> {
     allowedHosts: allowedHosts(host, v['allow-host'] as string | undefined),
     maxWsClients: v['max-ws-clients'] as number,
     maxWsBufferBytes: v['max-ws-buffer-bytes'] as number,
-    // Every limit a flag sets, for /api/metrics (flag name -> value).
+    // Every limit a flag sets, for /api/metrics (flag name -> value; drops counted beside).
     limits: Object.fromEntries(
       serverFlags
-        .filter((f) => /^(max-|console-|snapshot-|record-max|history)/.test(f.name))
+        .filter((f) =>
+          /^(max-|console-|snapshot-|record-max|history|log-|nt4-|schema|waiting-|alert-)/.test(
+            f.name,
+          ),
+        )
         .map((f) => [f.name, v[f.name] as number]),
     ),
+    maxLogBytes: v['max-log-bytes'] as number,
+    logProblems: v['log-problems'] as number,
     field,
     controlToken,
   });

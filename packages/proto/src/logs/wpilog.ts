@@ -6,20 +6,25 @@
 // smallest, costs 16).
 import { concatBytes } from '../wire/bytes.js';
 import type { LogProblem } from './dslog.js';
+import { MAX_PROBLEMS_KEPT, ProblemList } from './problems.js';
 import {
   encodeWpilogControl,
   encodeWpilogHeader,
   encodeWpilogRecord,
   parseWpilogControl,
   WPILOG_MAX_RECORD_BYTES,
+  type WpilogControl,
   type WpilogHeader,
   type WpilogRecord,
   WpilogRecordStream,
 } from './wpilog-records.js';
 import { decodeWpilogValue, encodeWpilogValue, type WpilogValue } from './wpilog-values.js';
 
-/** Problems kept in full; past this they are only counted. */
-const MAX_PROBLEMS = 100;
+/** Topics one file may start: past this a Start record is a problem (each topic costs memory). */
+export const WPILOG_MAX_TOPICS = 65_536;
+/** Starts of one entry id that make new topics; later ones are problems (datalog.adoc leaves a
+ * second Start unspecified, and a file of repeated Starts must not cost a topic each). */
+export const WPILOG_MAX_STARTS_PER_ENTRY = 16;
 
 type Fixed = Uint8Array | Float32Array | Float64Array | BigInt64Array;
 // One scratch view for reading scalars: no DataView per value (a log has millions).
@@ -176,14 +181,16 @@ export class WpilogBuilder {
   private readonly stream: WpilogRecordStream;
   private readonly open = new Map<number, WpilogTopic>();
   private readonly topics: WpilogTopic[] = [];
-  private readonly problems: LogProblem[] = [];
-  private problemCount = 0;
+  private readonly problems: ProblemList;
+  /** Starts seen per entry id (bounded by WPILOG_MAX_STARTS_PER_ENTRY). */
+  private readonly starts = new Map<number, number>();
   private records = 0;
   private firstUs = Number.POSITIVE_INFINITY;
   private lastUs = 0;
 
-  constructor(maxRecordBytes = WPILOG_MAX_RECORD_BYTES) {
+  constructor(maxRecordBytes = WPILOG_MAX_RECORD_BYTES, maxProblems = MAX_PROBLEMS_KEPT) {
     this.stream = new WpilogRecordStream(maxRecordBytes);
+    this.problems = new ProblemList(maxProblems);
   }
 
   /** Chunks are not copied until their records are read: do not reuse their memory. */
@@ -193,7 +200,7 @@ export class WpilogBuilder {
 
   end(): Wpilog {
     const damage = this.stream.end();
-    if (damage) this.problem(damage.offset, `${damage.reason}; the rest is not read`);
+    if (damage) this.problems.add(damage.offset, `${damage.reason}; the rest is not read`);
     for (const t of this.topics) t.seal();
     return {
       header: this.stream.header as WpilogHeader,
@@ -201,13 +208,13 @@ export class WpilogBuilder {
       records: this.records,
       firstUs: this.records ? this.firstUs : 0,
       lastUs: this.lastUs,
-      problems: this.problems,
-      problemCount: this.problemCount,
+      problems: this.problems.kept,
+      problemCount: this.problems.count,
     };
   }
 
   private problem(offset: number, reason: string): void {
-    if (this.problemCount++ < MAX_PROBLEMS) this.problems.push({ offset, reason });
+    this.problems.add(offset, reason);
   }
 
   private readonly take = (r: WpilogRecord): void => {
@@ -234,13 +241,8 @@ export class WpilogBuilder {
       return;
     }
     const topic = this.open.get(c.entry);
-    if (c.control === 'start') {
-      // The spec leaves a second Start unspecified; the newer one wins from here on.
-      if (topic) this.problem(r.offset, `entry ${c.entry} started again without a finish`);
-      const t = new WpilogTopic(c.entry, c.name, c.type, c.metadata, r.timestampUs);
-      this.open.set(c.entry, t);
-      this.topics.push(t);
-    } else if (!topic) {
+    if (c.control === 'start') this.start(c, r);
+    else if (!topic) {
       this.problem(r.offset, `a ${c.control} record for entry ${c.entry}, which is not started`);
     } else if (c.control === 'finish') {
       topic.finishUs = r.timestampUs;
@@ -249,6 +251,57 @@ export class WpilogBuilder {
       topic.metadata = c.metadata;
     }
   };
+
+  /** A Start record: a new topic, within the per-entry and per-file bounds. */
+  private start(c: Extract<WpilogControl, { control: 'start' }>, r: WpilogRecord): void {
+    const open = this.open.get(c.entry);
+    // The spec leaves a second Start unspecified; the newer one wins from here on.
+    if (open) this.problem(r.offset, `entry ${c.entry} started again without a finish`);
+    if (open && open.count === 0 && open.name === c.name && open.type === c.type) {
+      open.metadata = c.metadata; // the same empty topic again: nothing new to keep
+      return;
+    }
+    const starts = (this.starts.get(c.entry) ?? 0) + 1;
+    this.starts.set(c.entry, starts);
+    if (starts > WPILOG_MAX_STARTS_PER_ENTRY || this.topics.length >= WPILOG_MAX_TOPICS) {
+      this.open.delete(c.entry); // its records are problems from here on, not a topic's values
+      this.problem(
+        r.offset,
+        starts > WPILOG_MAX_STARTS_PER_ENTRY
+          ? `entry ${c.entry} started more than ${WPILOG_MAX_STARTS_PER_ENTRY} times; this start is not read`
+          : `more than ${WPILOG_MAX_TOPICS} topics; ${c.name} is not read`,
+      );
+      return;
+    }
+    const t = new WpilogTopic(c.entry, c.name, c.type, c.metadata, r.timestampUs);
+    this.open.set(c.entry, t);
+    this.topics.push(t);
+  }
+}
+
+/** Hands the event loop back between slices (a browser has no setImmediate). */
+const nextTurn = (): Promise<void> =>
+  new Promise((resolve) =>
+    typeof setImmediate === 'function' ? setImmediate(resolve) : setTimeout(resolve, 0),
+  );
+
+/** Bytes read between turns of the event loop by readWpilogAsync (a few ms of work). */
+export const WPILOG_SLICE_BYTES = 256 << 10;
+
+/**
+ * readWpilog for a server or a page: the same result, read in slices with a turn of the event
+ * loop between them, so a large file never stalls everything else.
+ */
+export async function readWpilogAsync(
+  bytes: Uint8Array,
+  maxProblems = MAX_PROBLEMS_KEPT,
+): Promise<Wpilog> {
+  const b = new WpilogBuilder(Number.POSITIVE_INFINITY, maxProblems);
+  for (let at = 0; at < bytes.length; at += WPILOG_SLICE_BYTES) {
+    b.push(bytes.subarray(at, at + WPILOG_SLICE_BYTES));
+    if (at + WPILOG_SLICE_BYTES < bytes.length) await nextTurn();
+  }
+  return b.end();
 }
 
 /** A whole .wpilog; a file that is not one is a DecodeError, damage is in `problems`. */

@@ -4,6 +4,7 @@ import { basename, extname, join } from 'node:path';
 import { readDsevents } from '../logs/dsevents.js';
 import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
 import { logHeadCheck } from '../logs/log-header.js';
+import { ProblemList } from '../logs/problems.js';
 import {
   checkWpilogHead,
   parseWpilogControl,
@@ -170,7 +171,7 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
   const prefix = (flags.topic as string | undefined) ?? '';
   const stream = new WpilogRecordStream(Number.POSITIVE_INFINITY);
   const entries = new Map<number, { name: string; type: string }>();
-  const problems: { offset: number; reason: string }[] = [];
+  const problems = new ProblemList();
   const header = readWpilogHeader(bytes);
   if (flags.csv) out('time,topic,type,value');
   else
@@ -183,26 +184,20 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
   stream.push(bytes, (r) => {
     if (r.entry === 0) {
       const c = parseWpilogControl(r.payload);
-      if (typeof c === 'string') problems.push({ offset: r.offset, reason: c });
+      if (typeof c === 'string') problems.add(r.offset, c);
       else if (c.control === 'start') entries.set(c.entry, { name: c.name, type: c.type });
       else if (c.control === 'finish') entries.delete(c.entry);
       return;
     }
     const entry = entries.get(r.entry);
     if (!entry) {
-      problems.push({
-        offset: r.offset,
-        reason: `a record for entry ${r.entry}, which is not started`,
-      });
+      problems.add(r.offset, `a record for entry ${r.entry}, which is not started`);
       return;
     }
     if (!entry.name.startsWith(prefix)) return;
     const value = decodeWpilogValue(entry.type, r.payload);
     if (value === null) {
-      problems.push({
-        offset: r.offset,
-        reason: `${r.payload.length} bytes cannot be a ${entry.type} (${entry.name})`,
-      });
+      problems.add(r.offset, `${r.payload.length} bytes cannot be a ${entry.type} (${entry.name})`);
       return;
     }
     const time = r.timestampUs / 1e6;
@@ -212,12 +207,10 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
       out(JSON.stringify({ time, topic: entry.name, type: entry.type, value: jsonValue(value) }));
   });
   const damage = stream.end();
-  if (damage)
-    problems.push({ offset: damage.offset, reason: `${damage.reason}; the rest is not read` });
-  printProblems(problems.slice(0, 100));
-  if (problems.length > 100)
-    process.stderr.write(`frc-proto: and ${problems.length - 100} more problems\n`);
-  return problems.length > 0 ? 1 : 0;
+  if (damage) problems.add(damage.offset, `${damage.reason}; the rest is not read`);
+  printProblems(problems.kept);
+  if (problems.more > 0) process.stderr.write(`frc-proto: and ${problems.more} more problems\n`);
+  return problems.count > 0 ? 1 : 0;
 }
 
 /** One line per .dslog in a folder: start, duration, match (from its .dsevents), robot. */

@@ -1,13 +1,13 @@
 // GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
-import { readDsevents, readDslog, readWpilog } from '@frc-sim/proto';
+import { ProblemList, readDsevents, readDslog, readWpilogAsync } from '@frc-sim/proto';
 import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
-import { replayEvents, replayWpilogEvents, wpilogReplayInfo } from '../sources/replay.js';
+import { replayEvents, wpilogReplayInfo, wpilogReplaySteps } from '../sources/replay.js';
 import { LogFolder, publicError } from './log-folder.js';
 import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js';
 
-/** An uploaded pair as base64 JSON: a 2-hour .dslog (~16 MB) with its .dsevents fits. */
-const MAX_REPLAY_BODY_BYTES = 32 << 20;
+/** An upload's body: a pair of logs as base64 (4/3 of their bytes), each up to the log limit. */
+const replayBodyBytes = (maxLogBytes: number) => 2 * Math.ceil(maxLogBytes / 3) * 4 + (64 << 10);
 
 export interface ApiOptions {
   hub: Hub;
@@ -15,7 +15,13 @@ export interface ApiOptions {
   logsDir: string | null;
   startedAt: number;
   limits: Record<string, number>;
+  /** The largest log read (every kind, every route), and problems kept per log. */
+  maxLogBytes: number;
+  logProblems: number;
 }
+
+/** Limits whose drops are counted by name (the others count theirs in their own sections). */
+const countedLimit = /^(nt4-|schema|waiting-|alert-|log-problems)/;
 
 export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Promise<void> {
   const { hub } = options;
@@ -41,11 +47,26 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     historySamples: hub.historyLength,
     events: hub.lastEventNumber,
     console: hub.console,
-    limits: options.limits,
+    limits: Object.fromEntries(
+      Object.entries(options.limits).map(([name, limit]) => [
+        name,
+        countedLimit.test(name) ? { limit, drops: hub.metrics.limitDrops[name] ?? 0 } : { limit },
+      ]),
+    ),
     memory: { rssBytes: process.memoryUsage.rss(), heapUsedBytes: process.memoryUsage().heapUsed },
   }));
 
-  const folder = options.logsDir ? new LogFolder(options.logsDir) : null;
+  const folder = options.logsDir ? new LogFolder(options.logsDir, options.maxLogBytes) : null;
+  const tooLarge = (bytes: Uint8Array) =>
+    bytes.length > options.maxLogBytes
+      ? `the log is ${bytes.length} bytes, over the ${options.maxLogBytes}-byte limit (--max-log-bytes)`
+      : null;
+  /** Problems past those kept are counted under log-problems. */
+  const problemsOf = (list: ProblemList) => {
+    if (list.more > 0)
+      hub.metrics.dropped('api', 'log-problems', `${list.more} problems`, list.more);
+    return list.kept;
+  };
   const noFolder = { error: 'no log folder: start with --logs DIR' };
 
   app.get('/api/logs', async (_request, reply) => {
@@ -64,6 +85,11 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     if (!slot)
       return reply.code(503).send({ error: `busy: ${MAX_ACTIVE_REPLAYS} replays are being sent` });
     try {
+      const big = tooLarge(dslog) ?? (dsevents ? tooLarge(dsevents) : null);
+      if (big) {
+        slot.release();
+        return reply.code(413).send({ error: big });
+      }
       const log = readDslog(dslog);
       const events = dsevents ? readDsevents(dsevents) : null;
       return reply
@@ -82,22 +108,37 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
   };
 
   /** A FIRST DS .wpilog, replayed the same way (its clock from systemTime, else its file time). */
-  const sendWpilog = (reply: FastifyReply, bytes: Uint8Array, fileUnixMs: number) => {
+  const sendWpilog = async (reply: FastifyReply, bytes: Uint8Array, fileUnixMs: number) => {
+    const big = tooLarge(bytes);
+    if (big) return reply.code(413).send({ error: big });
     const slot = replaySlot();
     if (!slot)
       return reply.code(503).send({ error: `busy: ${MAX_ACTIVE_REPLAYS} replays are being sent` });
     try {
-      const log = readWpilog(bytes);
+      const log = await readWpilogAsync(bytes, options.logProblems);
       const info = wpilogReplayInfo(log, fileUnixMs);
       const head = {
         start: new Date(info.startUnixMs).toISOString(),
         problems: log.problems,
+        problemCount: log.problemCount,
         clock: info.clock,
         missingSchemas: info.missingSchemas,
       };
-      return reply
-        .type('application/json')
-        .send(replayStream(head, replayWpilogEvents(log, fileUnixMs), slot.release));
+      if (log.problemCount > log.problems.length)
+        hub.metrics.dropped(
+          'api',
+          'log-problems',
+          'problems of a replayed .wpilog',
+          log.problemCount - log.problems.length,
+        );
+      // Values the replay could not take come after the events, as `skipped`.
+      const skipped = new ProblemList(options.logProblems);
+      return reply.type('application/json').send(
+        replayStream(head, wpilogReplaySteps(log, fileUnixMs, skipped), slot.release, () => ({
+          skipped: problemsOf(skipped),
+          skippedCount: skipped.count,
+        })),
+      );
     } catch (error) {
       slot.release();
       return reply.code(400).send({ error: publicError(error) });
@@ -127,7 +168,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
   // the same events.
   app.post<{ Body: { dslog?: unknown; dsevents?: unknown; wpilog?: unknown } }>(
     '/api/replay',
-    { bodyLimit: MAX_REPLAY_BODY_BYTES },
+    { bodyLimit: replayBodyBytes(options.maxLogBytes) },
     async (request, reply) => {
       const { dslog, dsevents, wpilog } = request.body ?? {};
       const bytes = (text: string) => new Uint8Array(Buffer.from(text, 'base64'));

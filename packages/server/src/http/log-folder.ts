@@ -11,16 +11,17 @@ import {
   logHeadCheck,
   readDsevents,
   readDslog,
-  readWpilog,
+  readWpilogAsync,
   WPILOG_HEAD_BYTES,
 } from '@frc-sim/proto';
 import { CliError, readRegularFileAsync } from '@frc-sim/proto/node';
 import { wpilogSummary } from '../sources/replay.js';
 
-/** A .dslog a request may make the server read (a 2-hour log is ~16 MB). */
+/**
+ * The largest log of any kind a request may make the server read (--max-log-bytes; a 2-hour
+ * .dslog is ~16 MB, and the FIRST DS rotates its .wpilog files): the one limit, enforced here.
+ */
 export const MAX_LOG_BYTES = 64 << 20;
-/** A FIRST DS .wpilog logs every DS value at 50 Hz: a long session is larger than a .dslog. */
-export const MAX_WPILOG_BYTES = 256 << 20;
 
 export interface LogSummary {
   name: string;
@@ -45,7 +46,10 @@ export class LogFolder {
   private real: string | null = null;
   private readonly summaries = new Map<string, { key: string; summary: LogSummary }>();
 
-  constructor(readonly dir: string) {}
+  constructor(
+    readonly dir: string,
+    readonly maxBytes = MAX_LOG_BYTES,
+  ) {}
 
   /** The folder's own name, for answers (never its absolute path). */
   get label(): string {
@@ -70,16 +74,16 @@ export class LogFolder {
   }
 
   /** A listed log's bytes, or null when the folder has no such file. */
-  async read(name: string, maxBytes = MAX_LOG_BYTES): Promise<Uint8Array | null> {
+  async read(name: string): Promise<Uint8Array | null> {
     const path = await this.resolve(name);
     if (path === null) return null;
     if (name.endsWith('.wpilog'))
-      return readRegularFileAsync(path, name, Math.max(maxBytes, MAX_WPILOG_BYTES), {
+      return readRegularFileAsync(path, name, this.maxBytes, {
         bytes: WPILOG_HEAD_BYTES,
         check: checkWpilogHead,
       });
     const kind = name.endsWith('.dslog') ? 'dslog' : 'dsevents';
-    return readRegularFileAsync(path, name, maxBytes, logHeadCheck(kind));
+    return readRegularFileAsync(path, name, this.maxBytes, logHeadCheck(kind));
   }
 
   /** A listed log's bytes and modification time (a .wpilog without systemTime is placed by it). */
@@ -121,7 +125,7 @@ export class LogFolder {
     try {
       if (name.endsWith('.wpilog')) {
         const file = await this.readWithTime(name);
-        const log = readWpilog(file?.bytes as Uint8Array);
+        const log = await readWpilogAsync(file?.bytes as Uint8Array);
         const s = wpilogSummary(log, file?.mtimeMs ?? 0);
         return {
           name: base,

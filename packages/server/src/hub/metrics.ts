@@ -25,6 +25,8 @@ export interface SourceCounters {
 
 export class Metrics {
   readonly sources = new Map<string, SourceCounters>();
+  /** What each peer limit turned away (by its flag name), for /api/metrics `limits`. */
+  readonly limitDrops: Record<string, number> = {};
   private readonly limiter: LogLimiter;
 
   constructor(log?: (line: string) => void) {
@@ -64,6 +66,12 @@ export class Metrics {
     if (kind === 'decode-error') c.decodeErrors++;
     if (kind === 'client-dropped') c.drops++;
     this.limiter.line(`${source} ${kind}`, `frc-dashboard: ${source}: ${kind}: ${detail}`);
+  }
+
+  /** Counts something a limit (by its flag) turned away, logged at most once a second. */
+  dropped(source: string, limit: string, detail: string, count = 1): void {
+    this.limitDrops[limit] = (this.limitDrops[limit] ?? 0) + count;
+    this.limiter.line(`${source} ${limit}`, `frc-dashboard: ${source}: over --${limit}: ${detail}`);
   }
 
   toJSON(): Record<string, SourceCounters> {

@@ -6,9 +6,12 @@ import { dslogFlag, PdType } from '@frc-sim/proto';
 import type { EventBody, HubEvent } from '../wire/schema.js';
 
 export {
+  REPLAY_PAUSE,
+  type ReplayStep,
   replayWpilogEvents,
   type WpilogReplayInfo,
   wpilogReplayInfo,
+  wpilogReplaySteps,
   wpilogSummary,
 } from './first-ds/wpilog-replay.js';
 

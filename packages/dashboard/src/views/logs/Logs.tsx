@@ -48,6 +48,20 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       setStatus((error as Error).message);
     }
   };
+  // A log of the server's folder: its events, or the server's words when it could not send them
+  // all (a refusal, or a replay that stopped part way: what came is still shown).
+  const openListed = async (l: ListedLog) => {
+    try {
+      const answer = await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json();
+      const label = `${l.name}: ${l.seconds ?? '?'} s from ${l.start ?? '?'}${l.match ? `, ${l.match.matchType} ${l.match.matchNumber}` : ''}`;
+      if (!Array.isArray(answer.events))
+        return setStatus(`${l.name}: ${answer.error ?? 'not sent'}`);
+      const skipped = answer.skippedCount ? `; ${answer.skippedCount} values skipped` : '';
+      open(answer.events, `${label}${skipped}${answer.error ? `; ${answer.error}` : ''}`);
+    } catch (error) {
+      setStatus(`${l.name}: ${(error as Error).message}`);
+    }
+  };
   // The range the shared window shows, as CSV.
   const exportCsv = () => {
     downloadText(toCsv(store.link.between(...store.range()), linkColumns), 'dslog.csv', 'text/csv');
@@ -93,16 +107,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
                   <td>{l.robot ? 'robot' : 'no robot'}</td>
                   <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
                   <td>
-                    <button
-                      type="button"
-                      onClick={async () =>
-                        open(
-                          (await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json())
-                            .events,
-                          `${l.name}: ${l.seconds ?? '?'} s from ${l.start ?? '?'}${l.match ? `, ${l.match.matchType} ${l.match.matchNumber}` : ''}`,
-                        )
-                      }
-                    >
+                    <button type="button" onClick={() => void openListed(l)}>
                       open {l.name}
                     </button>
                   </td>

@@ -32,6 +32,13 @@ const num = (v: unknown): number | null =>
     : typeof v === 'bigint'
       ? Number(v)
       : null;
+/** A 64-bit mask from a u64 field (a peer's schema may make it a double: 1.5 is no mask). */
+const bits64 = (v: unknown): bigint =>
+  typeof v === 'bigint'
+    ? BigInt.asUintN(64, v)
+    : typeof v === 'number' && Number.isSafeInteger(v)
+      ? BigInt.asUintN(64, BigInt(v))
+      : 0n;
 const bool = (v: unknown): boolean => v === true || v === 1 || v === 1n;
 const str = (v: unknown): string => (typeof v === 'string' ? v : '');
 
@@ -56,7 +63,12 @@ interface DsState {
   dsBatteryPercent: number | null;
   sticks: string;
   dsStatusKey: string;
-  alerts: Map<string, { text: string; active: number }>;
+  alerts: Map<string, { text: string; active: number; bytes: number }>;
+  /** Bytes the alerts' keys and texts hold, and the cap. */
+  alertBytes: number;
+  maxAlertBytes: number;
+  /** Alerts or texts not kept for the cap. */
+  alertsDropped: number;
 }
 
 type Handler = (s: DsState, v: DsValue, out: EventBody[]) => void;
@@ -274,8 +286,8 @@ function dsStatus(s: DsState, out: EventBody[]): void {
 /** Joystick data as the views show it (NI ranges: axes -128..127, buttons as booleans); on change. */
 function sticks(s: DsState, joysticks: ProtoFields[], out: EventBody[]): void {
   const mapped = joysticks.map((j) => {
-    const available = BigInt(num(j.availablebuttons) ?? 0);
-    const buttons = BigInt(num(j.buttons) ?? 0);
+    const available = bits64(j.availablebuttons);
+    const buttons = bits64(j.buttons);
     const count = available.toString(2).replace(/^0$/, '').length;
     return {
       axes: (Array.isArray(j.axes) ? j.axes : []).map((a) =>
@@ -292,16 +304,39 @@ function sticks(s: DsState, joysticks: ProtoFields[], out: EventBody[]): void {
   out.push({ kind: 'joysticks', source: FIRST_DS, sticks: mapped });
 }
 
+/** An alert's text is cut past this (the DS's own are a line). */
+const ALERT_TEXT_CHARS = 1024;
+/** Bytes of alert names and texts kept (default): past it a new alert is not kept. */
+export const ALERT_BYTES = 256 << 10;
+
 /** Alerts: /Dscomm/Alerts/{group}/{level}/{id}/text|active; an activation is a console line. */
 function alert(s: DsState, path: string, v: DsValue, out: EventBody[]): void {
   const m = /^Alerts\/(.+)\/(\d+)\/([^/]+)\/(text|active)$/.exec(path);
   if (!m) return;
   const [, group, level, id, field] = m;
   const key = `${group}/${level}/${id}`;
-  const a = s.alerts.get(key) ?? { text: id, active: 0 };
-  s.alerts.set(key, a);
-  if (field === 'text') a.text = str(v) || id;
-  else {
+  let a = s.alerts.get(key);
+  if (!a) {
+    const cost = 2 * key.length + id.length;
+    if (s.alertBytes + cost > s.maxAlertBytes) {
+      s.alertsDropped++;
+      return;
+    }
+    a = { text: id, active: 0, bytes: cost };
+    s.alerts.set(key, a);
+    s.alertBytes += cost;
+  }
+  if (field === 'text') {
+    const text = (str(v) || id).slice(0, ALERT_TEXT_CHARS);
+    const cost = 2 * key.length + text.length;
+    if (s.alertBytes - a.bytes + cost > s.maxAlertBytes) {
+      s.alertsDropped++;
+      return;
+    }
+    s.alertBytes += cost - a.bytes;
+    a.bytes = cost;
+    a.text = text;
+  } else {
     const active = num(v) ?? 0;
     if (active !== 0 && a.active === 0)
       out.push(
@@ -337,7 +372,19 @@ export class FirstDsMap {
     sticks: '',
     dsStatusKey: '',
     alerts: new Map(),
+    alertBytes: 0,
+    maxAlertBytes: ALERT_BYTES,
+    alertsDropped: 0,
   };
+
+  constructor(options: { alertBytes?: number } = {}) {
+    this.s.maxAlertBytes = options.alertBytes ?? ALERT_BYTES;
+  }
+
+  /** Alerts (or alert texts) not kept for the byte cap. */
+  get alertsDropped(): number {
+    return this.s.alertsDropped;
+  }
 
   /** Topics this map reads (the rest are ignored). */
   static reads(topic: string): boolean {

@@ -7,8 +7,8 @@ import { ports } from '@frc-sim/proto';
 import type { Hub } from '../../hub/hub.js';
 import type { Source } from '../source.js';
 import { DSCOMM, FIRST_DS, FirstDsMap } from './first-ds-map.js';
-import { Nt4Client, type Nt4Topic } from './nt4-client.js';
-import { ProtoSchemas, SCHEMA_PREFIX } from './proto-schemas.js';
+import { Nt4Client, type Nt4Limits, type Nt4Topic } from './nt4-client.js';
+import { ProtoSchemas, SCHEMA_PREFIX, type SchemaLimits } from './proto-schemas.js';
 
 export interface FirstDsOptions {
   /** Where the FIRST DS runs (it serves loopback only). */
@@ -16,7 +16,37 @@ export interface FirstDsOptions {
   ntPort?: number;
   /** Its dashboard JSON port; false to not connect. */
   infoPort?: number | false;
+  /** What the DS (or whatever answers on its ports) may make this source hold or do. */
+  limits?: Partial<FirstDsLimits>;
 }
+
+/** Every bound this source keeps on its peer (each a frc-dashboard flag, named in `flags`). */
+export interface FirstDsLimits extends Nt4Limits, SchemaLimits {
+  /** New schema contents taken per second (a republication of the same bytes costs nothing). */
+  schemasPerSecond: number;
+  /** Bytes of values waiting for their schema, all topics together. */
+  waitingBytes: number;
+  /** Bytes of alert names and texts kept. */
+  alertBytes: number;
+}
+
+/** Limit -> the flag that sets it, the name /api/metrics counts its drops under. */
+export const firstDsLimitFlags: Record<keyof FirstDsLimits, string> = {
+  maxMessageBytes: 'nt4-message-bytes',
+  maxTopics: 'nt4-topics',
+  maxTopicBytes: 'nt4-topic-bytes',
+  maxPropertyBytes: 'nt4-property-bytes',
+  maxQueueBytes: 'nt4-queue-bytes',
+  maxDepth: 'nt4-depth',
+  handshakeMs: 'nt4-handshake-time',
+  sliceMs: 'nt4-slice-time',
+  maxFiles: 'schema-files',
+  maxBytes: 'schema-bytes',
+  maxCost: 'schema-cost',
+  schemasPerSecond: 'schemas-per-second',
+  waitingBytes: 'waiting-value-bytes',
+  alertBytes: 'alert-bytes',
+};
 
 /** Bytes a value costs on the wire, roughly, for the packet counters. */
 const sizeOf = (v: unknown): number =>
@@ -33,15 +63,25 @@ export class FirstDsSource implements Source {
   readonly bound: { ntPort: number; infoPort: number | false };
   private nt: Nt4Client | null = null;
   private info: ReconnectingTcpClient | null = null;
-  private map = new FirstDsMap();
-  private schemas = new ProtoSchemas();
+  private readonly limits: Partial<FirstDsLimits>;
+  private map: FirstDsMap;
+  private schemas: ProtoSchemas;
   /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
-  private readonly waiting = new WaitingValues();
+  private readonly waiting: WaitingValues;
+  /** New schema contents taken in the current second (a flood is capped, not compiled). */
+  private schemaWindow = { second: 0, taken: 0 };
+  /** Said once per stuck spell, not at every redial. */
+  private stuck = false;
+  private alertsDropped = 0;
   private readonly host: string;
   /** The last dashboard line: it outlives an NT reconnect (it comes on its own connection). */
   private info6770: { dockedHeight?: number } = {};
 
   constructor(options: FirstDsOptions = {}) {
+    this.limits = options.limits ?? {};
+    this.map = this.newMap();
+    this.schemas = new ProtoSchemas(this.limits);
+    this.waiting = new WaitingValues(this.limits.waitingBytes ?? WAITING_BYTES);
     this.host = options.host ?? '127.0.0.1';
     this.bound = {
       ntPort: options.ntPort ?? ports.firstDsNt,
@@ -55,12 +95,15 @@ export class FirstDsSource implements Source {
       host: this.host,
       port: this.bound.ntPort,
       prefixes: [DSCOMM, SCHEMA_PREFIX],
+      limits: this.limits,
     });
     nt.on('open', (protocol) => {
+      this.stuck = false;
       // A new connection is a new DS session as far as state goes (topic ids start over too).
-      this.map = new FirstDsMap();
+      this.map = this.newMap();
+      this.alertsDropped = 0;
       this.map.dashboardInfo(this.info6770);
-      this.schemas = new ProtoSchemas();
+      this.schemas = new ProtoSchemas(this.limits);
       this.waiting.clear();
       hub.publish({
         kind: 'source',
@@ -73,6 +116,22 @@ export class FirstDsSource implements Source {
       hub.publish({ kind: 'source', source: FIRST_DS, up: false, detail: `FIRST DS: ${reason}` }),
     );
     nt.on('garbage', (reason) => hub.metrics.failure(FIRST_DS, 'decode-error', `nt4: ${reason}`));
+    nt.on('dropped', (limit, detail) =>
+      hub.metrics.dropped(FIRST_DS, firstDsLimitFlags[limit], `nt4: ${detail}`),
+    );
+    // A server that holds the connection without finishing the handshake: the source is down,
+    // said once (an alarm on the page), and the client redials.
+    nt.on('stuck', (reason) => {
+      hub.metrics.failure(FIRST_DS, 'peer-gone', `nt4: ${reason}`);
+      if (this.stuck) return;
+      this.stuck = true;
+      hub.publish({
+        kind: 'source',
+        source: FIRST_DS,
+        up: false,
+        detail: `FIRST DS: NT4 at ${this.host}:${this.bound.ntPort} is stuck: ${reason}`,
+      });
+    });
     nt.on('value', (topic, _time, value) => {
       hub.metrics.packet(FIRST_DS, sizeOf(value));
       this.value(hub, topic, value);
@@ -106,25 +165,55 @@ export class FirstDsSource implements Source {
     this.info?.stop();
   }
 
+  private newMap(): FirstDsMap {
+    return new FirstDsMap({ alertBytes: this.limits.alertBytes });
+  }
+
+  /** Whether a new schema content may be taken now (at most schemasPerSecond of them). */
+  private schemaAllowed(): boolean {
+    const second = Math.floor(Date.now() / 1000);
+    if (second !== this.schemaWindow.second) this.schemaWindow = { second, taken: 0 };
+    return this.schemaWindow.taken++ < (this.limits.schemasPerSecond ?? SCHEMAS_PER_SECOND);
+  }
+
   private value(hub: Hub, topic: Nt4Topic, value: unknown): void {
     if (ProtoSchemas.isSchemaTopic(topic.name, topic.type)) {
-      if (!this.schemas.add(value as Uint8Array)) {
-        hub.metrics.failure(FIRST_DS, 'decode-error', `${topic.name}: not a FileDescriptorProto`);
+      const bytes = value as Uint8Array;
+      if (!this.schemas.has(bytes) && !this.schemaAllowed()) {
+        hub.metrics.dropped(
+          FIRST_DS,
+          firstDsLimitFlags.schemasPerSecond,
+          `${topic.name}: a new schema past the rate`,
+        );
         return;
       }
-      for (const w of this.waiting.take((type) => this.schemas.knows(type)))
-        this.value(hub, w.topic, w.value);
+      if (!this.schemas.add(bytes)) {
+        hub.metrics.failure(
+          FIRST_DS,
+          'decode-error',
+          `${topic.name}: not a FileDescriptorProto, or past --schema-files/--schema-bytes`,
+        );
+        return;
+      }
+      if (this.waiting.size > 0)
+        for (const w of this.waiting.take((type) => this.schemas.knows(type)))
+          this.value(hub, w.topic, w.value);
       return;
     }
     let mapped: unknown = value;
     if (topic.type.startsWith('proto:')) {
       const decoded = this.schemas.decode(topic.type, value as Uint8Array);
       if (decoded === undefined) {
+        const refused = this.schemas.whyNot(topic.type);
+        if (refused && !refused.startsWith('no schema')) {
+          hub.metrics.dropped(FIRST_DS, firstDsLimitFlags.maxCost, `${topic.name}: ${refused}`);
+          return;
+        }
         if (!this.waiting.set(topic, value as Uint8Array))
-          hub.metrics.failure(
+          hub.metrics.dropped(
             FIRST_DS,
-            'decode-error',
-            `${topic.name}: no schema for ${topic.type} yet, and ${WAITING_BYTES} bytes already wait; dropped`,
+            firstDsLimitFlags.waitingBytes,
+            `${topic.name}: no schema for ${topic.type} yet, and the waiting values are full`,
           );
         return;
       }
@@ -134,22 +223,42 @@ export class FirstDsSource implements Source {
       }
       mapped = decoded;
     }
-    for (const e of this.map.apply(topic.name, mapped)) hub.publish(e);
+    let events: ReturnType<FirstDsMap['apply']>;
+    try {
+      events = this.map.apply(topic.name, mapped);
+    } catch (error) {
+      // A value the map cannot take is this value's problem, never the source's end.
+      hub.metrics.failure(FIRST_DS, 'decode-error', `${topic.name}: ${(error as Error).message}`);
+      return;
+    }
+    for (const e of events) hub.publish(e);
+    if (this.map.alertsDropped > this.alertsDropped) {
+      this.alertsDropped = this.map.alertsDropped;
+      hub.metrics.dropped(FIRST_DS, firstDsLimitFlags.alertBytes, `${topic.name}: not kept`);
+    }
   }
 }
 
-/** Bytes of values waiting for their schema, all topics together. */
+/** Bytes of values waiting for their schema, all topics together (default). */
 export const WAITING_BYTES = 1 << 20;
+/** New schema contents taken per second (default). */
+export const SCHEMAS_PER_SECOND = 16;
 
 /** The latest value per topic until its schema comes, bounded in bytes (a newer one replaces). */
 export class WaitingValues {
   private readonly map = new Map<string, { topic: Nt4Topic; value: Uint8Array }>();
   private bytes = 0;
 
-  /** False (and nothing kept) when the value would take the total past WAITING_BYTES. */
+  constructor(private readonly maxBytes = WAITING_BYTES) {}
+
+  get size(): number {
+    return this.map.size;
+  }
+
+  /** False (and nothing kept) when the value would take the total past maxBytes. */
   set(topic: Nt4Topic, value: Uint8Array): boolean {
     const old = this.map.get(topic.name)?.value.length ?? 0;
-    if (this.bytes - old + value.length > WAITING_BYTES) return false;
+    if (this.bytes - old + value.length > this.maxBytes) return false;
     this.map.set(topic.name, { topic, value });
     this.bytes += value.length - old;
     return true;

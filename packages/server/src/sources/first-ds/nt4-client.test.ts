@@ -44,7 +44,7 @@ const announce = (id: number, name: string, type: string) =>
 /** Resolves when `count` events of the name have come (or fails after 3 s). */
 function collect<T extends unknown[]>(
   client: Nt4Client,
-  event: 'value' | 'garbage' | 'open' | 'close',
+  event: 'value' | 'garbage' | 'open' | 'close' | 'dropped' | 'stuck',
   count: number,
 ): Promise<T[]> {
   const got: T[] = [];
@@ -167,13 +167,12 @@ describe('NT4 client', () => {
       for (let id = 1; id <= 4; id++) ws.send(announce(id, `/Dscomm/t${id}`, 'double'));
       if (connects === 1) ws.send(Buffer.alloc(4096));
     });
-    const client = start(fake, { maxTopics: 3, maxMessageBytes: 1024 });
+    const client = start(fake, { limits: { maxTopics: 3, maxMessageBytes: 1024 } });
     const opens = collect(client, 'open', 2);
-    const garbage = await collect<[string]>(client, 'garbage', 2);
-    expect(garbage.map(([r]) => r)).toEqual([
-      'more than 3 topics; /Dscomm/t4 is ignored',
-      'a message over 1024 bytes',
-    ]);
+    const dropped = collect<[string, string]>(client, 'dropped', 1);
+    const garbage = await collect<[string]>(client, 'garbage', 1);
+    expect(garbage.map(([r]) => r)).toEqual(['a message over 1024 bytes']);
+    expect(await dropped).toEqual([['maxTopics', '3 topics; /Dscomm/t4']]);
     await opens; // dialled again after the drop
     expect(connects).toBe(2);
   });

@@ -3,7 +3,7 @@
 // source, in time order, decoded with the schemas the log carries. Times: the log's `systemTime`
 // entry (WPILib's convention: Unix µs at a log time) places it; without one, the caller's start.
 // Runs in the browser too.
-import type { Wpilog, WpilogTopic } from '@frc-sim/proto';
+import { ProblemList, type Wpilog, type WpilogTopic } from '@frc-sim/proto';
 import type { EventBody, HubEvent } from '../../wire/schema.js';
 import { DSCOMM, FirstDsMap } from './first-ds-map.js';
 import { ProtoSchemas } from './proto-schemas.js';
@@ -46,9 +46,11 @@ export function wpilogReplayInfo(
   log: Wpilog,
   fallbackEndUnixMs = 0,
 ): WpilogReplayInfo & { topics: WpilogTopic[]; schemas: ProtoSchemas } {
+  // The latest publication of each schema file serves the whole log: a file that republishes
+  // one schema thousands of times costs one read of it, not a registry per copy.
   const schemas = new ProtoSchemas();
-  for (const t of log.topics.filter(isSchema))
-    for (let i = 0; i < t.count; i++) schemas.add(t.valueAt(i) as Uint8Array);
+  for (const t of log.topics.filter((x) => isSchema(x) && x.count > 0))
+    schemas.add(t.valueAt(t.count - 1) as Uint8Array);
   const topics = log.topics.filter((t) => t.count > 0 && dsTopicName(t.name) !== null);
   const missingSchemas = [
     ...new Set(
@@ -86,50 +88,123 @@ function timeOrder(t: WpilogTopic): Uint32Array {
   return sorted ? order : order.sort((a, b) => t.timestamps[a] - t.timestamps[b] || a - b);
 }
 
-/** Whether value a of topic x comes before value b of topic y: by time, then file order. */
-function before(x: WpilogTopic, a: number, y: WpilogTopic, b: number): boolean {
+/** One topic's place in the merge: its time order and the next value to hand out. */
+interface Cursor {
+  t: WpilogTopic;
+  name: string;
+  order: Uint32Array;
+  next: number;
+}
+
+/** Whether cursor x's next value comes before y's: by time, then file order. */
+function before(x: Cursor, y: Cursor): boolean {
+  const a = x.order[x.next];
+  const b = y.order[y.next];
   return (
-    x.timestamps[a] < y.timestamps[b] ||
-    (x.timestamps[a] === y.timestamps[b] && x.records[a] < y.records[b])
+    x.t.timestamps[a] < y.t.timestamps[b] ||
+    (x.t.timestamps[a] === y.t.timestamps[b] && x.t.records[a] < y.t.records[b])
   );
 }
 
+/** A binary min-heap of cursors: the earliest next value in O(log topics), not a scan of all. */
+class CursorHeap {
+  private readonly items: Cursor[] = [];
+
+  get size(): number {
+    return this.items.length;
+  }
+
+  push(c: Cursor): void {
+    const h = this.items;
+    h.push(c);
+    for (let i = h.length - 1; i > 0; ) {
+      const up = (i - 1) >> 1;
+      if (!before(h[i], h[up])) break;
+      [h[i], h[up]] = [h[up], h[i]];
+      i = up;
+    }
+  }
+
+  /** The earliest cursor (left in place: advance it, then call settle). */
+  get top(): Cursor {
+    return this.items[0];
+  }
+
+  /** Restores the order after the top cursor moved on (or takes it out when it is done). */
+  settle(): void {
+    const h = this.items;
+    if (h[0].next >= h[0].t.count) {
+      const last = h.pop() as Cursor;
+      if (h.length === 0) return;
+      h[0] = last;
+    }
+    for (let i = 0; ; ) {
+      const l = 2 * i + 1;
+      const r = l + 1;
+      let m = i;
+      if (l < h.length && before(h[l], h[m])) m = l;
+      if (r < h.length && before(h[r], h[m])) m = r;
+      if (m === i) return;
+      [h[i], h[m]] = [h[m], h[i]];
+      i = m;
+    }
+  }
+}
+
+/** Handed out between values now and then: a place to give the event loop a turn. */
+export const REPLAY_PAUSE = Symbol('replay pause');
+export type ReplayStep = HubEvent | typeof REPLAY_PAUSE;
+/** Values merged between pauses. */
+const PAUSE_EVERY = 1024;
+
 /**
- * The hub events of a FIRST DS log, one at a time in time order (a merge over its topics, so a
- * 2-hour log is never sorted or held whole), numbered from 1 and stamped with Unix ms.
+ * The hub events of a FIRST DS log in time order (a heap merge over its topics, so a 2-hour log
+ * is never sorted or held whole, and 100,000 topics cost log2 of that per value), numbered from 1
+ * and stamped with Unix ms, with a REPLAY_PAUSE every 1,024 values. A value the map cannot take
+ * is a problem on its record (in `problems`), never the end of the replay.
  */
-export function* replayWpilogEvents(log: Wpilog, fallbackEndUnixMs = 0): Generator<HubEvent> {
+export function* wpilogReplaySteps(
+  log: Wpilog,
+  fallbackEndUnixMs = 0,
+  problems = new ProblemList(),
+): Generator<ReplayStep> {
   const info = wpilogReplayInfo(log, fallbackEndUnixMs);
   const map = new FirstDsMap();
-  const topics = info.topics.map((t) => ({
-    t,
-    name: dsTopicName(t.name) as string,
-    order: timeOrder(t),
-    next: 0,
-  }));
+  const heap = new CursorHeap();
+  for (const t of info.topics)
+    heap.push({ t, name: dsTopicName(t.name) as string, order: timeOrder(t), next: 0 });
   let n = 0;
-  for (;;) {
-    // The topic whose next value is earliest (ties: the one written first).
-    let best = -1;
-    for (let k = 0; k < topics.length; k++) {
-      const c = topics[k];
-      if (c.next >= c.t.count) continue;
-      const b = topics[best];
-      if (best < 0 || before(c.t, c.order[c.next], b.t, b.order[b.next])) best = k;
-    }
-    if (best < 0) return;
-    const c = topics[best];
+  for (let done = 1; heap.size > 0; done++) {
+    if (done % PAUSE_EVERY === 0) yield REPLAY_PAUSE;
+    const c = heap.top;
     const i = c.order[c.next++];
-    const bestUs = c.t.timestamps[i];
-    let value: unknown = c.t.valueAt(i);
-    if (c.t.type.startsWith('proto:')) {
-      value = info.schemas.decode(c.t.type, value as Uint8Array);
-      if (!value) continue; // no schema (listed in missingSchemas) or a damaged payload
+    heap.settle();
+    const us = c.t.timestamps[i];
+    let bodies: EventBody[];
+    try {
+      let value: unknown = c.t.valueAt(i);
+      if (c.t.type.startsWith('proto:')) {
+        value = info.schemas.decode(c.t.type, value as Uint8Array);
+        if (!value) continue; // no schema (listed in missingSchemas) or a damaged payload
+      }
+      bodies = map.apply(c.name, value);
+    } catch (error) {
+      problems.add(-1, `${c.t.name} at ${us} µs: ${(error as Error).message}`);
+      continue;
     }
-    const t = info.zeroUnixMs + bestUs / 1000;
-    for (const body of map.apply(c.name, value))
-      yield { ...(body as EventBody), n: ++n, t } as HubEvent;
+    const t = info.zeroUnixMs + us / 1000;
+    for (const body of bodies) yield { ...body, n: ++n, t } as HubEvent;
   }
+}
+
+/** The events alone (a page that replays a log it was handed). */
+export function* replayWpilogEvents(
+  log: Wpilog,
+  fallbackEndUnixMs = 0,
+  problems = new ProblemList(),
+): Generator<HubEvent> {
+  for (const step of wpilogReplaySteps(log, fallbackEndUnixMs, problems))
+    if (step !== REPLAY_PAUSE) yield step;
 }
 
 /** What a log list shows of a FIRST DS log: its span, whether a robot answered, its match. */

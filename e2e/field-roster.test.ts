@@ -1,6 +1,7 @@
 // The practice field's roster (--stations 254=blue2): a listed team gets its station, a team not
-// on it waits (no squatting an empty station), and a team's second DS takes over its station,
-// never a second one. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
+// on it waits (no squatting an empty station), and a team's second DS takes over its station once
+// the first has gone quiet for 2 s (on the field's injected clock), never a second one; while
+// the first is live, the second is told "waiting" and closed. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
 // `00 03 19 04 00` (blue 2, good) and `00 03 19 00 02` (waiting).
 import { connect, type Socket } from 'node:net';
 import { encodeDsToFmsFrame, toHex } from '@frc-sim/proto';
@@ -14,8 +15,8 @@ afterEach(async () => {
 });
 
 /** A DS that names its team and keeps what the field answers, as hex. */
-async function join(port: number, team: number) {
-  const socket: Socket = connect(port, '127.0.0.1');
+async function join(port: number, team: number, localAddress = '127.0.0.1') {
+  const socket: Socket = connect({ port, host: '127.0.0.1', localAddress });
   socket.on('error', () => {});
   let heard = '';
   let closed = false;
@@ -37,7 +38,14 @@ describe('the field roster', () => {
   it('places listed teams, makes others wait, and gives a team one station only', async () => {
     expect(toHex(encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: 254 }))).toBe('00031800fe');
     const hub = new Hub();
-    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC', teams: { 254: 'blue2' } });
+    let now = 1_000_000;
+    const fms = new FmsSource({
+      tcpPort: 0,
+      udpPort: 0,
+      eventCode: 'CC',
+      teams: { 254: 'blue2' },
+      now: () => now,
+    });
     await fms.start(hub);
     cleanups.push(() => fms.stop());
     const port = fms.bound.tcp as number;
@@ -46,7 +54,15 @@ describe('the field roster', () => {
     const stranger = await join(port, 999);
     await waitFor('waiting', () => stranger.heard().startsWith('0003190002'));
     expect(fms.state().stations.find((s) => s.teamNumber === 999)).toBeUndefined();
-    // 254's second DS takes blue 2 over; the first connection is closed; 254 holds one station.
+    // While the first is live (it spoke 1.9 s ago), a second claim is refused and closed.
+    now += 1900;
+    const early = await join(port, 254);
+    await waitFor('refused: waiting, closed', () => early.closed());
+    expect(early.heard()).toBe('0003190002');
+    expect(first.closed()).toBe(false);
+    // Quiet for 2 s: 254's second DS takes blue 2 over; the first connection is closed; 254
+    // holds one station.
+    now += 100;
     const second = await join(port, 254);
     await waitFor('blue 2 again', () => second.heard().startsWith('0003190400'));
     await waitFor('the first closed', () => first.closed());
@@ -60,7 +76,8 @@ describe('the field roster', () => {
 
   it('without a roster a DS takes the first free station, and a reconnecting team keeps its own', async () => {
     const hub = new Hub();
-    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC' });
+    let now = 1_000_000;
+    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC', now: () => now });
     await fms.start(hub);
     cleanups.push(() => fms.stop());
     const port = fms.bound.tcp as number;
@@ -68,8 +85,33 @@ describe('the field roster', () => {
     await waitFor('red 1', () => a.heard().startsWith('0003190000'));
     const b = await join(port, 2);
     await waitFor('red 2', () => b.heard().startsWith('0003190100'));
+    now += 2000; // team 1's first DS has gone quiet
     const a2 = await join(port, 1);
     await waitFor('red 1 again', () => a2.heard().startsWith('0003190000'));
     expect(fms.state().stations.filter((s) => s.teamNumber === 1)).toHaveLength(1);
+  });
+
+  it('a roster address binding: a claim from elsewhere is refused, one from there takes over at once', async () => {
+    const hub = new Hub();
+    const fms = new FmsSource({
+      tcpPort: 0,
+      udpPort: 0,
+      eventCode: 'CC',
+      teams: { 254: 'blue2' },
+      addresses: { 254: '127.0.0.2' },
+    });
+    await fms.start(hub);
+    cleanups.push(() => fms.stop());
+    const port = fms.bound.tcp as number;
+    const elsewhere = await join(port, 254, '127.0.0.1');
+    await waitFor('refused and closed', () => elsewhere.closed());
+    expect(elsewhere.heard()).toBe('0003190002');
+    const bound = await join(port, 254, '127.0.0.2');
+    await waitFor('blue 2, good', () => bound.heard().startsWith('0003190400'));
+    // The bound address again, while the first is live: it takes the station at once.
+    const again = await join(port, 254, '127.0.0.2');
+    await waitFor('blue 2 again', () => again.heard().startsWith('0003190400'));
+    await waitFor('the first closed', () => bound.closed());
+    expect(fms.addresses()).toEqual({ 254: '127.0.0.2' });
   });
 });

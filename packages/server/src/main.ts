@@ -1,6 +1,7 @@
 #!/usr/bin/env node
 // frc-dashboard: flags + env -> options, start sources, listen, one line per port.
 import { statSync } from 'node:fs';
+import { isIP } from 'node:net';
 import { networkInterfaces } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -61,22 +62,34 @@ function allowedHosts(host: string, allow: string | undefined): string[] {
   return names;
 }
 
-/** `254=blue2,1503=red1` -> { 254: 'blue2', 1503: 'red1' }; every team and station once. */
-function parseRoster(text: string | undefined): Record<number, string> {
-  const roster: Record<number, string> = {};
+/**
+ * `254=blue2,1503=red1@10.15.3.5` -> the roster (team -> station) and its address bindings
+ * (team -> the only address its DS may claim from); every team and station once.
+ */
+function parseRoster(text: string | undefined): {
+  teams: Record<number, string>;
+  addresses: Record<number, string>;
+} {
+  const teams: Record<number, string> = {};
+  const addresses: Record<number, string> = {};
   for (const pair of (text ?? '').split(',').filter(Boolean)) {
-    const m = /^(\d{1,5})=(\w+)$/.exec(pair.trim());
+    const m = /^(\d{1,5})=(\w+)(?:@([0-9a-fA-F.:]+))?$/.exec(pair.trim());
     const team = Number(m?.[1]);
     if (!m || team < 1 || team > 25599)
-      throw new FlagError(`--stations: '${pair}' is not team=station (e.g. 254=blue2)`);
+      throw new FlagError(
+        `--stations: '${pair}' is not team=station (e.g. 254=blue2 or 254=blue2@10.2.54.5)`,
+      );
     if (!(stationNames as readonly string[]).includes(m[2]))
       throw new FlagError(`--stations: '${m[2]}' is not a station (${stationNames.join(', ')})`);
-    if (roster[team]) throw new FlagError(`--stations: team ${team} is listed twice`);
-    const taken = Object.entries(roster).find(([, s]) => s === m[2]);
+    if (m[3] !== undefined && !isIP(m[3]))
+      throw new FlagError(`--stations: '${m[3]}' is not an IP address`);
+    if (teams[team]) throw new FlagError(`--stations: team ${team} is listed twice`);
+    const taken = Object.entries(teams).find(([, s]) => s === m[2]);
     if (taken) throw new FlagError(`--stations: ${m[2]} has two teams, ${taken[0]} and ${team}`);
-    roster[team] = m[2];
+    teams[team] = m[2];
+    if (m[3] !== undefined) addresses[team] = m[3];
   }
-  return roster;
+  return { teams, addresses };
 }
 
 /** A FlagError unless `path` is a folder (or, for --record, can become one). */
@@ -143,7 +156,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
         tcpPort: v['fms-tcp-port'] as number,
         udpPort: v['fms-udp-port'] as number,
         eventCode: v['event-code'] as string,
-        teams: parseRoster(v.stations as string | undefined),
+        ...parseRoster(v.stations as string | undefined),
         gameData: v['game-data'] as string,
         autoSeconds: (v['auto-time'] as number) / 1000,
         pauseSeconds: (v['pause-time'] as number) / 1000,

@@ -83,7 +83,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     name: 'stations',
     kind: 'string',
     arg: 'team=station,...',
-    help: 'with --field: the roster, e.g. 254=blue2,1503=red1 (only these teams get stations)',
+    help: 'with --field: the roster, e.g. 254=blue2,1503=red1 (only these teams get stations); team=station@address binds a team to the address its DS claims from',
   },
   {
     name: 'game-data',

@@ -88,23 +88,29 @@ export async function fieldRoutes(
       return null;
     }),
   );
-  // The roster: GET it; POST { "team": 254, "station": "blue2" } (station null takes it off).
+  // The roster: GET it; POST { "team": 254, "station": "blue2", "address"?: "10.2.54.5" }
+  // (station null takes it off; an address binds the team to the DS that claims from there).
   app.get('/api/field/roster', async (_request, reply) =>
     field ? field.roster() : reply.code(404).send({ error: 'no field: start with --field' }),
   );
-  app.post<{ Body: { team?: unknown; station?: unknown } }>(
+  app.post<{ Body: { team?: unknown; station?: unknown; address?: unknown } }>(
     '/api/field/roster',
     { onRequest },
     async (request, reply) => {
       if (!field) return reply.code(404).send({ error: 'no field: start with --field' });
-      const { team, station } = request.body ?? {};
-      if (typeof team !== 'number' || (station !== null && typeof station !== 'string'))
+      const { team, station, address } = request.body ?? {};
+      if (
+        typeof team !== 'number' ||
+        (station !== null && typeof station !== 'string') ||
+        (address !== undefined && typeof address !== 'string')
+      )
         return reply.code(400).send({
-          error: 'send { "team": 254, "station": "blue2" } (station null to take it off)',
+          error:
+            'send { "team": 254, "station": "blue2", "address": "10.2.54.5" (optional) } (station null to take it off)',
         });
-      const error = field.assignTeam(team, station);
+      const error = field.assignTeam(team, station, address);
       if (error) return reply.code(400).send({ error });
-      return { roster: field.roster(), field: field.state() };
+      return { roster: field.roster(), addresses: field.addresses(), field: field.state() };
     },
   );
 }

@@ -7,7 +7,7 @@
 // HTTP API exposes only with --allow-control.
 
 import type { Socket as UdpSocket } from 'node:dgram';
-import { createServer, type Server, type Socket } from 'node:net';
+import { createServer, isIP, type Server, type Socket } from 'node:net';
 import {
   type Alliance,
   decodeDsToFms,
@@ -37,19 +37,30 @@ export interface FmsOptions {
    * else can squat an empty one); without, a DS takes the first free station.
    */
   teams?: Record<number, string>;
+  /**
+   * Team -> the only address its DS may claim from (the roster's address binding): a claim from
+   * elsewhere is refused, and a claim from there takes the station at once, even from a live one.
+   */
+  addresses?: Record<number, string>;
   gameData?: string;
   /** Seconds per period (the 2026 season's: auto 20, pause 3, teleop 140). */
   autoSeconds?: number;
   pauseSeconds?: number;
   teleopSeconds?: number;
   controlEveryMs?: number;
+  /** The clock that says when a station's DS has gone quiet (tests inject one). */
+  now?: () => number;
 }
 
 export const stationNames = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
-/** TCP 1750 connections at once: the six stations and as many waiting. */
-const MAX_CONNECTIONS = 12;
+/** TCP 1750 connections at once, in all: memory's bound. */
+const MAX_CONNECTIONS = 64;
+/** ...and from one address: a DS needs one (two while it redials), so one host cannot squat. */
+const MAX_CONNECTIONS_PER_ADDRESS = 3;
 /** A DS sends its team number first (WIRE-NOTES); one that does not within this is dropped. */
-const TEAM_WAIT_MS = 5000;
+const TEAM_WAIT_MS = 2000;
+/** A station's DS that has sent nothing (TCP or UDP status) for this long may be replaced. */
+const QUIET_MS = 2000;
 const NAME = 'fms';
 const LINK_TIMEOUT_MS = 1000;
 
@@ -60,13 +71,22 @@ function allianceOf(station: string): Alliance {
   };
 }
 
-interface StationState extends Station {
+/** What belongs to the connection that holds a station: replaced whole when another takes it. */
+interface Holder {
   socket: Socket | null;
   address: string | null;
   /** Where control goes: the DS's hello named it (new), else the configured 1121 (classic). */
   controlPort: number | null;
   lastStatusMs: number;
+  /** Last TCP frame or UDP status from the holder: a live holder keeps its station. */
+  lastHeardMs: number;
 }
+
+interface StationState extends Station, Holder {}
+
+/** An address as the field compares them (IPv4 without its ::ffff: prefix). */
+const plainAddress = (address: string | undefined): string | null =>
+  address?.replace(/^::ffff:/, '') ?? null;
 
 /** Control byte by phase (WIRE-NOTES): pre 0x02, auto 0x06, pause 0x00, teleop 0x04, post 0x00. */
 const phaseControl: Record<MatchPhase, { enabled: boolean; mode: 'autonomous' | 'teleop' }> = {
@@ -84,6 +104,8 @@ export class FmsSource implements Source {
   private readonly options: Required<FmsOptions>;
   private readonly stations = new Map<string, StationState>();
   private readonly connections = new Set<Socket>();
+  /** Open connections per address (MAX_CONNECTIONS_PER_ADDRESS). */
+  private readonly perAddress = new Map<string, number>();
   private server: Server | null = null;
   private udp: UdpSocket | null = null;
   /** Control packets to every station on fixed deadlines, whatever the timer grain. */
@@ -105,11 +127,13 @@ export class FmsSource implements Source {
       dsControlPort: options.dsControlPort ?? ports.dsFmsUdp,
       eventCode: options.eventCode ?? 'PRACTICE',
       teams: options.teams ?? {},
+      addresses: options.addresses ?? {},
       gameData: options.gameData ?? '',
       autoSeconds: options.autoSeconds ?? 20,
       pauseSeconds: options.pauseSeconds ?? 3,
       teleopSeconds: options.teleopSeconds ?? 140,
       controlEveryMs: options.controlEveryMs ?? 500,
+      now: options.now ?? Date.now,
     };
     for (const s of stationNames) this.stations.set(s, this.emptyStation(s));
   }
@@ -122,7 +146,7 @@ export class FmsSource implements Source {
     this.server = server;
     this.bound.tcp = (server.address() as { port: number }).port;
     const udp = await bindUdp(this.options.udpPort, this.options.host);
-    udp.on('message', (msg) => this.onStatus(new Uint8Array(msg)));
+    udp.on('message', (msg, rinfo) => this.onStatus(new Uint8Array(msg), rinfo.address));
     this.udp = udp;
     this.bound.udp = udp.address().port;
     this.timer = new Metronome(this.options.controlEveryMs, () => this.tick());
@@ -193,7 +217,7 @@ export class FmsSource implements Source {
    * station only: moving it is an error to say, not a second station. A station's previous team
    * leaves the roster, and its DS is let go (it redials and waits).
    */
-  assignTeam(teamNumber: number, station: string | null): string | null {
+  assignTeam(teamNumber: number, station: string | null, address?: string): string | null {
     if (!Number.isInteger(teamNumber) || teamNumber < 1 || teamNumber > 25599)
       return `team ${teamNumber} is not 1-25599`;
     if (station !== null && !this.stations.has(station))
@@ -202,8 +226,10 @@ export class FmsSource implements Source {
     const at = roster[teamNumber];
     if (station !== null && at !== undefined && at !== station)
       return `team ${teamNumber} is at ${at} already (take it off first)`;
+    if (address !== undefined && !isIP(address)) return `address ${address} is not an IP address`;
     if (station === null) {
       delete roster[teamNumber];
+      delete this.options.addresses[teamNumber];
       for (const s of this.stations.values()) if (s.teamNumber === teamNumber) this.release(s);
       return null;
     }
@@ -214,12 +240,19 @@ export class FmsSource implements Source {
         if (held?.teamNumber === Number(team)) this.release(held);
       }
     roster[teamNumber] = station;
+    if (address !== undefined) this.options.addresses[teamNumber] = address;
+    else delete this.options.addresses[teamNumber];
     return null;
   }
 
   /** The roster: team -> station. */
   roster(): Record<number, string> {
     return { ...this.options.teams };
+  }
+
+  /** The roster's address bindings: team -> the only address its DS may claim from. */
+  addresses(): Record<number, string> {
+    return { ...this.options.addresses };
   }
 
   state(): FieldEvent {
@@ -230,7 +263,14 @@ export class FmsSource implements Source {
       remainingSeconds: this.remainingSeconds(),
       matchNumber: this.matchNumber,
       stations: [...this.stations.values()].map(
-        ({ socket: _s, address: _a, controlPort: _p, lastStatusMs: _l, ...station }) => ({
+        ({
+          socket: _s,
+          address: _a,
+          controlPort: _p,
+          lastStatusMs: _l,
+          lastHeardMs: _h,
+          ...station
+        }) => ({
           ...station,
           bypassed: this.bypassed.has(station.station),
           astop: this.astops.has(station.station),
@@ -263,6 +303,7 @@ export class FmsSource implements Source {
       address: null,
       controlPort: null,
       lastStatusMs: 0,
+      lastHeardMs: 0,
     };
   }
 
@@ -304,7 +345,7 @@ export class FmsSource implements Source {
       else if (this.phase === 'pause') this.setPhase('teleop', this.options.teleopSeconds);
       else this.stopMatch();
     }
-    const now = Date.now();
+    const now = this.options.now();
     for (const s of this.stations.values()) {
       if (s.robotComms && now - s.lastStatusMs > LINK_TIMEOUT_MS) s.robotComms = false;
     }
@@ -352,23 +393,31 @@ export class FmsSource implements Source {
 
   private accept(socket: Socket): void {
     const metrics = this.hub!.metrics;
-    // Bounded: six stations and as many DSes waiting or redialling; a connection that names no
-    // team within TEAM_WAIT_MS is dropped, so idle sockets cannot pile up.
-    if (this.connections.size >= MAX_CONNECTIONS) {
+    const address = plainAddress(socket.remoteAddress) ?? '?';
+    const fromHere = this.perAddress.get(address) ?? 0;
+    // Bounded in all and per address (a DS needs one, two while it redials): one host that opens
+    // sockets in a loop keeps out only itself. One that names no team within TEAM_WAIT_MS is
+    // dropped, so idle sockets cannot pile up.
+    if (this.connections.size >= MAX_CONNECTIONS || fromHere >= MAX_CONNECTIONS_PER_ADDRESS) {
       socket.on('error', () => {});
       socket.destroy();
       metrics.failure(
         NAME,
         'client-dropped',
-        `a DS connection was refused: ${MAX_CONNECTIONS} are open`,
+        fromHere >= MAX_CONNECTIONS_PER_ADDRESS
+          ? `a DS connection from ${address} was refused: ${fromHere} are open from there`
+          : `a DS connection was refused: ${MAX_CONNECTIONS} are open`,
       );
       return;
     }
     this.connections.add(socket);
+    this.perAddress.set(address, fromHere + 1);
     const splitter = new FrameSplitter('ds-to-fms-tcp');
     let station: StationState | null = null;
+    /** Named a team (a waiting DS may name it again on the same connection). */
+    let named = false;
     const silent = setTimeout(() => {
-      if (station) return;
+      if (named) return;
       metrics.failure(
         NAME,
         'client-dropped',
@@ -379,6 +428,7 @@ export class FmsSource implements Source {
     socket.setNoDelay(true);
     socket.on('data', (chunk) => {
       metrics.packet(NAME, chunk.length);
+      if (station?.socket === socket) station.lastHeardMs = this.options.now();
       try {
         splitter.push(chunk, (bytes) => {
           let frame: ReturnType<typeof decodeDsToFmsFrame>;
@@ -390,32 +440,8 @@ export class FmsSource implements Source {
           }
           // The first frame names the team: 0x18 (classic) or the DS hello 0x1e (new).
           if ((frame.type === 'teamNumber' || frame.type === 'dsHello') && !station) {
-            const protocol = frame.type === 'dsHello' ? 'new' : 'classic';
-            const team = frame.teamNumber;
-            station = this.assign(team, socket);
-            // No free station: "waiting" (station byte 0: none); the DS redials (WIRE-NOTES).
-            const alliance = station ? allianceOf(station.station) : allianceOf('red1');
-            const stationStatus = station ? 'good' : 'waiting';
-            socket.write(
-              encodeFmsToDsFrame(
-                protocol === 'new'
-                  ? {
-                      type: 'stationAssignment',
-                      alliance,
-                      stationStatus,
-                      flags: 1,
-                      teamNumber: team,
-                    }
-                  : { type: 'stationInfo', alliance, stationStatus },
-              ),
-            );
-            if (!station) return;
-            station.protocol = protocol;
-            if (frame.type === 'dsHello' && frame.udpPort > 0) station.controlPort = frame.udpPort;
-            socket.write(
-              encodeFmsToDsFrame({ type: 'eventCode', eventCode: this.options.eventCode }),
-            );
-            this.send();
+            named = true;
+            if (!socket.writableEnded) station = this.claim(socket, frame);
           }
         });
       } catch (error) {
@@ -427,15 +453,71 @@ export class FmsSource implements Source {
     socket.on('close', () => {
       clearTimeout(silent);
       this.connections.delete(socket);
+      const left = (this.perAddress.get(address) ?? 1) - 1;
+      if (left > 0) this.perAddress.set(address, left);
+      else this.perAddress.delete(address);
       const s = station as StationState | null;
       if (s && s.socket === socket) Object.assign(s, this.emptyStation(s.station));
     });
   }
 
-  private assign(teamNumber: number, socket: Socket): StationState | null {
+  /**
+   * A DS names its team: the station it gets (its assignment sent), or null ("waiting" sent; a
+   * claim on a station another live connection holds is refused in words and its socket ended).
+   */
+  private claim(
+    socket: Socket,
+    frame:
+      | { type: 'teamNumber'; teamNumber: number }
+      | { type: 'dsHello'; teamNumber: number; udpPort: number },
+  ): StationState | null {
+    const protocol = frame.type === 'dsHello' ? 'new' : 'classic';
+    const team = frame.teamNumber;
+    const result = this.assign(team, socket, {
+      protocol,
+      controlPort: frame.type === 'dsHello' && frame.udpPort > 0 ? frame.udpPort : null,
+    });
+    const station = typeof result === 'string' ? null : result;
+    // No station: "waiting" (station byte 0: none); the DS redials (WIRE-NOTES).
+    const alliance = station ? allianceOf(station.station) : allianceOf('red1');
+    const stationStatus = station ? 'good' : 'waiting';
+    socket.write(
+      encodeFmsToDsFrame(
+        protocol === 'new'
+          ? { type: 'stationAssignment', alliance, stationStatus, flags: 1, teamNumber: team }
+          : { type: 'stationInfo', alliance, stationStatus },
+      ),
+    );
+    if (typeof result === 'string') {
+      this.hub?.metrics.failure(NAME, 'client-dropped', result);
+      socket.end(); // refused: the live holder keeps its station
+      return null;
+    }
+    if (!station) return null;
+    socket.write(encodeFmsToDsFrame({ type: 'eventCode', eventCode: this.options.eventCode }));
+    this.send();
+    return station;
+  }
+
+  /**
+   * The station a team's claim gets: its roster station (or, with no roster, its own or the first
+   * free one); null when there is none for it; a refusal in words when another live connection
+   * holds it (a station changes hands only once its holder has gone quiet for QUIET_MS, or to
+   * the roster's bound address). The new holder's port, handshake and address replace the old
+   * holder's whole.
+   */
+  private assign(
+    teamNumber: number,
+    socket: Socket,
+    claim: Pick<Holder, 'controlPort'> & { protocol: 'new' | 'classic' },
+  ): StationState | null | string {
     const stations = [...this.stations.values()];
     const roster = this.options.teams;
     const wanted = roster[teamNumber];
+    const address = plainAddress(socket.remoteAddress);
+    const bound = this.options.addresses[teamNumber];
+    if (bound !== undefined && bound !== address)
+      return `team ${teamNumber} claimed from ${address}: the roster binds it to ${bound}`;
     // A team that is already at a station (a DS reconnecting) keeps it: never two stations.
     const held = stations.find((s) => s.socket && s.teamNumber === teamNumber);
     const free =
@@ -446,19 +528,28 @@ export class FmsSource implements Source {
           ? undefined // a roster is set and this team is not on it: it waits
           : stations.find((s) => !s.socket));
     if (!free || (free.socket && free.teamNumber !== teamNumber)) return null;
-    free.socket?.destroy();
-    Object.assign(free, {
+    const now = this.options.now();
+    if (free.socket && bound === undefined && now - free.lastHeardMs < QUIET_MS)
+      return `team ${teamNumber} claimed ${free.station} from ${address}, but its DS at ${free.address} is live`;
+    const old = free.socket;
+    Object.assign(free, this.emptyStation(free.station), {
       teamNumber,
       dsConnected: true,
+      protocol: claim.protocol,
       socket,
-      address: socket.remoteAddress?.replace(/^::ffff:/, '') ?? null,
+      address,
+      controlPort: claim.controlPort,
+      lastHeardMs: now,
     });
-    this.send();
+    old?.destroy();
     return free;
   }
 
-  /** DS status: matched by the team number inside it, whatever its source port (WIRE-NOTES). */
-  private onStatus(bytes: Uint8Array): void {
+  /**
+   * DS status: matched by the team number inside it, whatever its source port (WIRE-NOTES), and
+   * taken only from the address of the connection that holds that team's station.
+   */
+  private onStatus(bytes: Uint8Array, from: string): void {
     const metrics = this.hub!.metrics;
     metrics.packet(NAME, bytes.length);
     let status: ReturnType<typeof decodeDsToFms>;
@@ -472,6 +563,15 @@ export class FmsSource implements Source {
     metrics.source(NAME).anomalies += status.tags.filter((t) => t.type === 'empty').length;
     const s = [...this.stations.values()].find((x) => x.teamNumber === status.teamNumber);
     if (!s) return;
+    if (s.address !== plainAddress(from)) {
+      metrics.failure(
+        NAME,
+        'decode-error',
+        `ds-to-fms: status for team ${status.teamNumber} from ${from}, not from its DS at ${s.address ?? 'no address'}; ignored`,
+      );
+      return;
+    }
+    const now = this.options.now();
     Object.assign(s, {
       robotComms: status.status.robotComms,
       radioPing: status.status.radioPing,
@@ -480,7 +580,8 @@ export class FmsSource implements Source {
       mode: status.status.mode,
       estop: status.status.estop,
       battery: status.battery,
-      lastStatusMs: Date.now(),
+      lastStatusMs: now,
+      lastHeardMs: now,
     });
     const comms = status.tags.find((t) => t.type === 'commsMetrics');
     if (comms?.type === 'commsMetrics')

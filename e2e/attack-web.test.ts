@@ -171,10 +171,78 @@ describe('the WebSocket', () => {
   });
 });
 
-describe('the page', () => {
-  it('carries the control token for its own origin, never cached', async () => {
-    const page = await fetch(`${base}/`);
+describe('the page and its token (the Jupyter way)', () => {
+  it('gives the token only to a browser that visited the printed URL; frames are refused', async () => {
+    // curl with an allowed Host and no Origin: the page, but no token in it.
+    const bare = await request('GET', '/', {});
+    expect(bare.status).toBe(200);
+    expect(bare.text).toContain('<div id="root">');
+    expect(bare.text).not.toContain(TOKEN);
+    // A wrong token: refused, no cookie.
+    const wrong = await fetch(`${base}/?token=${'b'.repeat(48)}`, { redirect: 'manual' });
+    expect(wrong.status).toBe(403);
+    expect(wrong.headers.get('set-cookie')).toBeNull();
+    // The printed URL: an HttpOnly, SameSite=Strict cookie, and a redirect that drops the token.
+    const visit = await fetch(`${base}/?token=${TOKEN}`, { redirect: 'manual' });
+    expect(visit.status).toBe(303);
+    expect(visit.headers.get('location')).toBe('/');
+    const cookie = visit.headers.get('set-cookie') ?? '';
+    expect(cookie).toMatch(/^frc-token=a{48}; HttpOnly; SameSite=Strict; Path=\//);
+    // With the cookie, the page carries the token (never cached); every answer says "no frames".
+    const page = await fetch(`${base}/`, { headers: { cookie: cookie.split(';')[0] } });
     expect(page.headers.get('cache-control')).toBe('no-store');
     expect(await page.text()).toContain(`<meta name="frc-control-token" content="${TOKEN}">`);
+    for (const answer of [page, visit, await fetch(`${base}/api/health`)]) {
+      expect(answer.headers.get('x-frame-options')).toBe('DENY');
+      expect(answer.headers.get('content-security-policy')).toContain("frame-ancestors 'none'");
+      expect(answer.headers.get('content-security-policy')).toContain("default-src 'self'");
+    }
+    // A wrong cookie is no cookie.
+    const forged = await request('GET', '/', { cookie: `frc-token=${'b'.repeat(48)}` });
+    expect(forged.text).not.toContain('frc-control-token');
+  });
+
+  it('off loopback every request needs the token, reads and the WebSocket included', async () => {
+    const guarded = await buildApp({
+      hub,
+      sources: () => [],
+      readToken: TOKEN,
+      dashboardDir: `${import.meta.dirname}/../packages/server/dashboard`,
+    });
+    await guarded.listen({ host: '127.0.0.1', port: 0 });
+    const at = `http://127.0.0.1:${(guarded.server.address() as { port: number }).port}`;
+    try {
+      for (const path of ['/', '/api/health', '/api/metrics', '/api/logs', '/api/packets']) {
+        const r = await fetch(`${at}${path}`);
+        expect(r.status, path).toBe(401);
+        expect(((await r.json()) as { error: string }).error).toMatch(/\?token=/);
+      }
+      const refused = await new Promise<string>((resolve) => {
+        const ws = new WebSocket(`${at.replace('http', 'ws')}/ws`);
+        ws.once('unexpected-response', (_q, res) => resolve(`refused ${res.statusCode}`));
+        ws.once('open', () => resolve('open'));
+        ws.once('error', () => resolve('error'));
+      });
+      expect(refused).toBe('refused 401');
+      // The token as a header (a script), or the cookie from the printed URL (a browser).
+      expect((await fetch(`${at}/api/health`, { headers: { 'x-frc-token': TOKEN } })).status).toBe(
+        200,
+      );
+      const visit = await fetch(`${at}/?token=${TOKEN}`, { redirect: 'manual' });
+      const cookie = (visit.headers.get('set-cookie') ?? '').split(';')[0];
+      expect((await fetch(`${at}/api/health`, { headers: { cookie } })).status).toBe(200);
+      const page = await (await fetch(`${at}/`, { headers: { cookie } })).text();
+      expect(page).toContain('<div id="root">');
+      expect(page).not.toContain('frc-control-token'); // reads only: no control to give
+      const opened = await new Promise<string>((resolve) => {
+        const ws = new WebSocket(`${at.replace('http', 'ws')}/ws`, { headers: { cookie } });
+        ws.once('message', () => resolve('snapshot'));
+        ws.once('unexpected-response', (_q, res) => resolve(`refused ${res.statusCode}`));
+        ws.once('error', () => resolve('error'));
+      });
+      expect(opened).toBe('snapshot');
+    } finally {
+      await guarded.close();
+    }
   });
 });

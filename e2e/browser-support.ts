@@ -96,7 +96,7 @@ export class Cdp {
 export async function startDashboard(
   extra: string[] = [],
   demo = true,
-): Promise<{ url: string; pid: number }> {
+): Promise<{ url: string; pid: number; out: () => string }> {
   const bin = join(root, 'packages', 'server', 'dist', 'main.js');
   const args = [bin, ...(demo ? ['--demo'] : []), ...extra, ...freeDsPortFlags];
   const child = spawn(process.execPath, args, {
@@ -113,7 +113,7 @@ export async function startDashboard(
     () => /127\.0\.0\.1:(\d+) \(WebSocket/.exec(out)?.[1],
     15_000,
   );
-  return { url: `http://127.0.0.1:${port}`, pid: child.pid as number };
+  return { url: `http://127.0.0.1:${port}`, pid: child.pid as number, out: () => out };
 }
 
 export async function startChromium(): Promise<Cdp> {

@@ -5,7 +5,7 @@ import { MAX_PROBLEMS_KEPT } from '@frc-sim/proto';
 import Fastify, { type FastifyInstance } from 'fastify';
 import { apiRoutes } from './http/api.js';
 import { fieldRoutes } from './http/field.js';
-import { type Access, guardRequest } from './http/guard.js';
+import { type Access, guardRequest, securityHeaders } from './http/guard.js';
 import { MAX_LOG_BYTES } from './http/log-folder.js';
 import { pageRoutes } from './http/page.js';
 import type { Hub } from './hub/hub.js';
@@ -33,16 +33,29 @@ export interface AppOptions {
    * controls a robot or a match.
    */
   controlToken?: string | null;
+  /**
+   * The per-run secret every request needs, reads included (a server bound off loopback); the
+   * same as controlToken when both are set.
+   */
+  readToken?: string | null;
 }
 
 export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
   const app = Fastify({ logger: false });
+  const control = options.controlToken ?? null;
+  const read = options.readToken ?? null;
+  if (control && read && control !== read)
+    throw new Error('buildApp: one token per run (controlToken and readToken differ)');
   const access: Access = {
     hosts: options.allowedHosts ?? [],
-    token: options.controlToken ?? null,
+    token: control ?? read,
+    control: control !== null,
+    readsNeedToken: read !== null,
   };
-  // Before every route and the WebSocket upgrade: Host and Origin (docs/security.md).
+  // Before every route and the WebSocket upgrade: Host, Origin and, off loopback, the token
+  // (docs/security.md); on every answer, the headers that keep pages out of other sites' frames.
   app.addHook('onRequest', guardRequest(access));
+  app.addHook('onSend', securityHeaders);
   await app.register(websocket, { options: { maxPayload: 64 * 1024 } });
   await app.register(websocketSink, {
     hub: options.hub,
@@ -59,6 +72,6 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
     logProblems: options.logProblems ?? MAX_PROBLEMS_KEPT,
   });
   await app.register(fieldRoutes, { field: options.field ?? null, access });
-  await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', token: access.token });
+  await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', access });
   return app;
 }

@@ -50,6 +50,10 @@ Exit codes: 0 ok, 1 the HTTP port in use or another failure, 2 usage error.`;
  * The Host names besides loopback that requests may use (docs/security.md): the --host address
  * when it is one, with a wildcard every address of this machine, and every --allow-host name.
  */
+/** A loopback bind address (127.x.y.z, ::1, localhost): only this machine can reach it. */
+const isLoopbackHost = (host: string): boolean =>
+  /^127\.\d+\.\d+\.\d+$/.test(host) || host === '::1' || host === 'localhost';
+
 function allowedHosts(host: string, allow: string | undefined): string[] {
   const names = (allow ?? '')
     .split(',')
@@ -170,7 +174,11 @@ export async function main(argv: string[]): Promise<number | undefined> {
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
   const port = v.port as number;
-  const controlToken = v['allow-control'] === true ? newControlToken() : null;
+  // One token per run: control needs it in a header; a server reachable from the network needs
+  // it on every request, reads included (docs/security.md).
+  const offLoopback = !isLoopbackHost(host);
+  const token = v['allow-control'] === true || offLoopback ? newControlToken() : null;
+  const controlToken = v['allow-control'] === true ? token : null;
   // The dashboard's build lives in this package (vite writes it there), so a packed install has it.
   const dashboardDir = join(dirname(fileURLToPath(import.meta.url)), '..', 'dashboard');
   const app = await buildApp({
@@ -195,6 +203,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     logProblems: v['log-problems'] as number,
     field,
     controlToken,
+    readToken: offLoopback ? token : null,
   });
   try {
     await app.listen({ host, port });
@@ -226,10 +235,18 @@ export async function main(argv: string[]): Promise<number | undefined> {
     console.log(
       `frc-dashboard: field: TCP ${field.bound.tcp}, UDP ${field.bound.udp}; both handshakes; auto ${(v['auto-time'] as number) / 1000} s, pause ${(v['pause-time'] as number) / 1000} s, teleop ${(v['teleop-time'] as number) / 1000} s; match control ${controlToken ? 'on (POST /api/field/start|pause|stop, estop|astop|bypass/STATION, roster)' : 'off (--allow-control)'}`,
     );
-  if (controlToken)
+  if (token) {
+    // The browser's way in (as Jupyter's): the visit sets a cookie, and the page then carries
+    // the token for its buttons.
+    const pageHost = offLoopback && (host === '0.0.0.0' || host === '::') ? '127.0.0.1' : host;
+    const url = `http://${pageHost.includes(':') ? `[${pageHost}]` : pageHost}:${httpPort}/?token=${token}`;
     console.log(
-      `frc-dashboard: control token ${controlToken}: send it as the ${TOKEN_HEADER} header with Content-Type: application/json (the page at / carries it)`,
+      `frc-dashboard: open ${url} in the browser${offLoopback ? ' (off loopback, every request needs the token)' : ''}`,
     );
+    console.log(
+      `frc-dashboard: control token ${token}: scripts send it as the ${TOKEN_HEADER} header${controlToken ? ' with Content-Type: application/json' : ''}`,
+    );
+  }
   if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
   const stop = async () => {
     recorder?.stop();

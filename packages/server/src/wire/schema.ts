@@ -2,6 +2,10 @@
 // Imports only zod, so the browser can use it. Types are z.infer of the schemas.
 import { z } from 'zod';
 
+// No code generation: the page runs under a CSP without 'unsafe-eval' (docs/security.md), where
+// zod's eval probe alone is a console error; its interpreted checks are what it falls back to.
+z.config({ jitless: true });
+
 export const modeSchema = z.enum(['teleop', 'test', 'autonomous']);
 
 /**

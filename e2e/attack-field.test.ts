@@ -7,13 +7,15 @@
 // - UDP status claiming 254 (e-stopped, 3.1 V) from the attacker: ignored, the field shows the
 //   real DS's battery;
 // - 12 idle sockets reopened in a loop: the cap is per address, so a second real DS still joins;
-// and /api/health answers within 100 ms (p99) and RSS stays under 300 MB through each.
+// and /api/health answers within 100 ms (p99) of what the machine's load alone gave the second
+// before, and RSS stays under 300 MB, through each.
 import { createSocket } from 'node:dgram';
 import { connect, type Socket } from 'node:net';
 import { FmsLink } from '@frc-sim/ds-sim';
 import { encodeDsToFms, encodeDsToFmsFrame } from '@frc-sim/proto';
 import { afterEach, describe, expect, it } from 'vitest';
 import {
+  healthBudget,
   quantile,
   type ServerProcess,
   serverMetrics,
@@ -123,7 +125,7 @@ describe('a hostile DS on the practice field', () => {
     expect(real.state.tcpConnected).toBe(true);
     expect(real.state.stationStatus).toBe('good');
     expect(real.state.controlPackets - before).toBeGreaterThanOrEqual(4);
-    expect(p99(attack.latencies)).toBeLessThan(100);
+    expect(p99(attack.latencies)).toBeLessThan(healthBudget(attack));
     expect(attack.peakRss).toBeLessThan(300 << 20);
     const m = await serverMetrics(field.server.http);
     expect(m.sources.fms.failures['client-dropped']).toBeGreaterThanOrEqual(answers.length);
@@ -164,7 +166,7 @@ describe('a hostile DS on the practice field', () => {
     const station = state.stations.find((s) => s.teamNumber === 254);
     expect(station?.estop).toBe(false);
     expect(station?.battery).not.toBeCloseTo(3.1, 1);
-    expect(p99(attack.latencies)).toBeLessThan(100);
+    expect(p99(attack.latencies)).toBeLessThan(healthBudget(attack));
     const m = await serverMetrics(field.server.http);
     expect(m.sources.fms.failures['decode-error']).toBeGreaterThanOrEqual(10);
   }, 30_000);
@@ -197,7 +199,7 @@ describe('a hostile DS on the practice field', () => {
     await squat;
     expect((link as FmsLink | null)?.state.stationStatus).toBe('good');
     expect(opened).toBeGreaterThan(12);
-    expect(p99(attack.latencies)).toBeLessThan(100);
+    expect(p99(attack.latencies)).toBeLessThan(healthBudget(attack));
     const m = await serverMetrics(field.server.http);
     expect(m.sources.fms.failures['client-dropped']).toBeGreaterThan(0);
   }, 40_000);

@@ -38,7 +38,8 @@ beforeAll(async () => {
   new DataView(badTime.buffer).setBigInt64(4, 2n ** 52n);
   writeFileSync(join(dir, 'badtime.dslog'), badTime);
   writeFileSync(join(dir, 'two-hours.dslog'), syntheticDslog(360_000));
-  app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: dir });
+  // One log limit for every kind and route: 20 MiB here (the 2-hour log is 16 MB).
+  app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: dir, maxLogBytes: 20 << 20 });
   await app.listen({ host: '127.0.0.1', port: 0 });
   base = `http://127.0.0.1:${(app.server.address() as { port: number }).port}`;
 }, 60_000);
@@ -90,14 +91,21 @@ describe('hostile files in --logs', () => {
     expect(JSON.parse(bad.text).error).toBe('not a log this reader can read (at byte 4)');
   });
 
-  it('refuses an upload over the limit without reading it all; health still answers', async () => {
-    const body = JSON.stringify({ dslog: 'A'.repeat(40 << 20) });
-    const r = await fetch(`${base}/api/replay`, {
-      method: 'POST',
-      headers: { 'content-type': 'application/json' },
-      body,
-    });
+  it('refuses an upload over the limit (without reading it all when the body is); health still answers', async () => {
+    const post = (body: string) =>
+      fetch(`${base}/api/replay`, {
+        method: 'POST',
+        headers: { 'content-type': 'application/json' },
+        body,
+      });
+    // A body past what a pair of 20 MiB logs can be as base64: refused as it arrives.
+    expect((await post(JSON.stringify({ dslog: 'A'.repeat(60 << 20) }))).status).toBe(413);
+    // A body within it whose log is 30 MiB: refused in words, by the one log limit.
+    const r = await post(JSON.stringify({ wpilog: 'A'.repeat(40 << 20) }));
     expect(r.status).toBe(413);
+    expect(((await r.json()) as { error: string }).error).toMatch(
+      /over the 20971520-byte limit \(--max-log-bytes\)/,
+    );
     expect((await get('/api/health')).status).toBe(200);
   });
 

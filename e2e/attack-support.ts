@@ -3,6 +3,7 @@
 import type { ChildProcess } from 'node:child_process';
 import { connect, type Socket } from 'node:net';
 import { join } from 'node:path';
+import { Worker } from 'node:worker_threads';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
 import { spawnKept } from '../packages/proto/src/test-support/processes.js';
 import { sleep, waitFor } from './support.js';
@@ -64,34 +65,74 @@ export const serverMetrics = async (http: string) =>
 export interface UnderAttack {
   /** /api/health latencies while the attack ran, ms, sorted. */
   latencies: number[];
+  /** The same for a second before it, on the same machine: what its load alone costs. */
+  baseline: number[];
   /** Every answer was 200. */
   allOk: boolean;
   /** Highest RSS seen in /api/metrics while it ran, bytes. */
   peakRss: number;
 }
 
-/** Polls /api/health every 20 ms (and RSS every 200 ms) while `attack` runs. */
-export async function underAttack(http: string, attack: () => Promise<void>): Promise<UnderAttack> {
-  const latencies: number[] = [];
+// The poller runs on its own thread, so an attacker in this process (building and sending its
+// frames) never delays the measurement: what is measured is the server's answer alone.
+const pollerCode = `
+const { parentPort, workerData } = require('node:worker_threads');
+let polling = true;
+parentPort.on('message', () => { polling = false; });
+(async () => {
+  const latencies = [];
   let allOk = true;
   let peakRss = 0;
-  let polling = true;
-  const poll = (async () => {
-    for (let i = 0; polling; i++) {
-      const started = performance.now();
-      const r = await fetch(`${http}/api/health`);
-      allOk &&= r.status === 200;
+  for (let i = 0; polling; i++) {
+    const started = performance.now();
+    try {
+      const r = await fetch(workerData.http + '/api/health');
+      allOk = allOk && r.status === 200;
       await r.text();
-      latencies.push(performance.now() - started);
-      if (i % 10 === 0) peakRss = Math.max(peakRss, (await serverMetrics(http)).memory.rssBytes);
-      await sleep(20);
+    } catch { allOk = false; }
+    latencies.push(performance.now() - started);
+    if (i % 10 === 0) {
+      try {
+        const m = await (await fetch(workerData.http + '/api/metrics')).json();
+        peakRss = Math.max(peakRss, m.memory.rssBytes);
+      } catch { allOk = false; }
     }
-  })();
-  await attack();
-  polling = false;
-  await poll;
-  return { latencies: latencies.sort((a, b) => a - b), allOk, peakRss };
+    await new Promise((r) => setTimeout(r, 20));
+  }
+  parentPort.postMessage({ latencies, allOk, peakRss });
+})();
+`;
+
+/** Polls in a worker while `run` runs (started once the worker is); latencies, health, RSS. */
+async function poll(http: string, run: () => Promise<unknown>) {
+  const worker = new Worker(pollerCode, { eval: true, workerData: { http } });
+  const result = new Promise<Omit<UnderAttack, 'baseline'>>((resolve, reject) => {
+    worker.once('message', resolve);
+    worker.once('error', reject);
+  });
+  await new Promise((r) => worker.once('online', r));
+  try {
+    await run();
+  } finally {
+    worker.postMessage('stop');
+  }
+  const r = await result;
+  await worker.terminate();
+  return { ...r, latencies: r.latencies.sort((a, b) => a - b) };
 }
+
+/**
+ * Polls /api/health every 20 ms (and RSS every 200 ms) for a second, then while `attack` runs.
+ * Assert against `healthBudget`: 100 ms above what the machine's own load gave before it.
+ */
+export async function underAttack(http: string, attack: () => Promise<void>): Promise<UnderAttack> {
+  const before = await poll(http, () => sleep(1000));
+  const during = await poll(http, attack);
+  return { ...during, allOk: during.allOk && before.allOk, baseline: before.latencies };
+}
+
+/** The p99 an attack may reach: 100 ms over the p99 of the second before it. */
+export const healthBudget = (r: UnderAttack): number => 100 + quantile(r.baseline, 0.99);
 
 export const quantile = (sorted: number[], q: number) =>
   sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;

@@ -159,3 +159,4 @@ export {
   writeCtreCurrents,
   writeRevCurrents,
 } from './wire/pdp-packing.js';
+export { ownedPrefix } from './wire/text.js';

@@ -196,6 +196,13 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     help: 'FIRST DS: the largest NetworkTables message (a larger one drops the connection)',
   },
   {
+    name: 'nt4-text-bytes',
+    kind: 'bytes',
+    min: 65536,
+    default: 512 << 10,
+    help: 'FIRST DS: the largest NetworkTables JSON message decoded (one that cannot yield)',
+  },
+  {
     name: 'nt4-queue-bytes',
     kind: 'bytes',
     min: 65536,
@@ -247,7 +254,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     name: 'schema-bytes',
     kind: 'bytes',
     min: 65536,
-    default: 4 << 20,
+    default: 256 << 10,
     help: 'FIRST DS: protobuf schema bytes kept',
   },
   {
@@ -258,11 +265,11 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     help: 'FIRST DS: fields per protobuf value, nested ones counted where they nest',
   },
   {
-    name: 'schemas-per-second',
-    kind: 'integer',
-    min: 1,
-    default: 16,
-    help: 'FIRST DS: new schema contents taken per second (the same bytes again cost nothing)',
+    name: 'schema-bytes-per-second',
+    kind: 'bytes',
+    min: 4096,
+    default: 128 << 10,
+    help: 'FIRST DS: protobuf schema bytes parsed or compiled per second (the same bytes again cost nothing)',
   },
   {
     name: 'waiting-value-bytes',

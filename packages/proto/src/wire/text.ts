@@ -75,3 +75,14 @@ export function encodeWindows1252(text: string): Uint8Array {
   }
   return out;
 }
+
+const utf8Out = new TextDecoder();
+
+/**
+ * The first `max` characters of `text` as a string that owns them. V8's slice of a long string
+ * keeps the whole original alive, so a line cut from 1 MiB would still cost 1 MiB; this costs
+ * what it holds. A string already short enough is returned as it is.
+ */
+export function ownedPrefix(text: string, max: number): string {
+  return text.length <= max ? text : utf8Out.decode(utf8Encoder.encode(text.slice(0, max)));
+}

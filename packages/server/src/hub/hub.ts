@@ -1,5 +1,6 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
+import { ownedPrefix } from '@frc-sim/proto';
 import { type EventBody, type HubEvent, orNaN, type Snapshot } from '../wire/schema.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
@@ -32,16 +33,6 @@ export interface ConsoleCounters {
   dropped: number;
   /** Lines whose text was cut to the line limit. */
   cut: number;
-}
-
-const utf8In = new TextEncoder();
-const utf8Out = new TextDecoder();
-/**
- * A string that owns its characters. V8's slice of a long string keeps the whole original alive,
- * so a line cut from 64 KiB would still cost 64 KiB; this makes the cut line cost what it holds.
- */
-function flatCopy(text: string): string {
-  return utf8Out.decode(utf8In.encode(text));
 }
 
 /** What a console line costs in memory and on the wire, roughly: its text plus the fields. */
@@ -103,7 +94,7 @@ export class Hub {
     const c = this.console;
     const cut = (text: string | undefined) =>
       text !== undefined && text.length > c.maxLineBytes
-        ? `${flatCopy(text.slice(0, c.maxLineBytes))} ... [${text.length - c.maxLineBytes} more characters cut]`
+        ? `${ownedPrefix(text, c.maxLineBytes)} ... [${text.length - c.maxLineBytes} more characters cut]`
         : text;
     const long = [event.message, event.location, event.callStack].some(
       (t) => t !== undefined && t.length > c.maxLineBytes,

@@ -7,7 +7,7 @@
 // real DS: mode in bits 0-1 as above, 0x04 enabled, 0x80 e-stop. Brownout (0x10) is taken from the
 // NI status byte's layout: not yet seen on a FIRST DS. Rtt is read as microseconds (the docs give
 // the other timing values in µs; an unmeasured Rtt is the maximum u64).
-import type { MatchType } from '@frc-sim/proto';
+import { type MatchType, ownedPrefix } from '@frc-sim/proto';
 import type { EventBody } from '../../wire/schema.js';
 import type { ProtoFields } from './proto-schemas.js';
 
@@ -327,7 +327,8 @@ function alert(s: DsState, path: string, v: DsValue, out: EventBody[]): void {
     s.alertBytes += cost;
   }
   if (field === 'text') {
-    const text = (str(v) || id).slice(0, ALERT_TEXT_CHARS);
+    // Its own copy: a slice of a peer's 1 MiB text would keep all of it.
+    const text = ownedPrefix(str(v) || id, ALERT_TEXT_CHARS);
     const cost = 2 * key.length + text.length;
     if (s.alertBytes - a.bytes + cost > s.maxAlertBytes) {
       s.alertsDropped++;

@@ -280,7 +280,7 @@ describe('FIRST DS: topics to events', () => {
 describe('FIRST DS: protobuf through the published schema', () => {
   it('decodes the payloads @bufbuild encodes from the schema, fields by folded name', () => {
     const schemas = new ProtoSchemas();
-    expect(schemas.add(schemaBytes)).toBe(true);
+    expect(schemas.add(schemaBytes)).toBeNull();
     const control = schemas.decode(
       'proto:mrc.proto.ProtobufControlData',
       encode('ProtobufControlData', { ControlWord: 0x25, MatchTime: 97, GameData: 'L' }),
@@ -306,7 +306,10 @@ describe('FIRST DS: protobuf through the published schema', () => {
     expect(
       schemas.decode('proto:mrc.proto.ProtobufControlData', new Uint8Array(0)),
     ).toBeUndefined();
-    expect(schemas.add(new Uint8Array([0xff, 0xff, 0xff]))).toBe(false);
+    expect(schemas.add(new Uint8Array([0xff, 0xff, 0xff]))).toEqual({
+      limit: null,
+      reason: 'not a FileDescriptorProto',
+    });
     schemas.add(schemaBytes);
     expect(schemas.decode('proto:mrc.proto.Nope', new Uint8Array(0))).toBeUndefined();
     expect(
@@ -435,8 +438,8 @@ describe('FIRST DS: what a hostile peer can make it hold', () => {
         FileDescriptorProtoSchema,
         create(FileDescriptorProtoSchema, { name, package: 'p' }),
       );
-    for (let i = 0; i < MAX_SCHEMA_FILES; i++) expect(schemas.add(file(`f${i}.proto`))).toBe(true);
-    expect(schemas.add(file('one-more.proto'))).toBe(false);
-    expect(schemas.add(file('f0.proto'))).toBe(true); // the same file again replaces it
+    for (let i = 0; i < MAX_SCHEMA_FILES; i++) expect(schemas.add(file(`f${i}.proto`))).toBeNull();
+    expect(schemas.add(file('one-more.proto'))?.limit).toBe('maxFiles');
+    expect(schemas.add(file('f0.proto'))).toBeNull(); // the same file again replaces it
   });
 });

@@ -8,7 +8,12 @@ import type { Hub } from '../../hub/hub.js';
 import type { Source } from '../source.js';
 import { DSCOMM, FIRST_DS, FirstDsMap } from './first-ds-map.js';
 import { Nt4Client, type Nt4Limits, type Nt4Topic } from './nt4-client.js';
-import { ProtoSchemas, SCHEMA_PREFIX, type SchemaLimits } from './proto-schemas.js';
+import {
+  ProtoSchemas,
+  SCHEMA_PREFIX,
+  type SchemaLimits,
+  type SchemaRefusal,
+} from './proto-schemas.js';
 
 export interface FirstDsOptions {
   /** Where the FIRST DS runs (it serves loopback only). */
@@ -22,8 +27,6 @@ export interface FirstDsOptions {
 
 /** Every bound this source keeps on its peer (each a frc-dashboard flag, named in `flags`). */
 export interface FirstDsLimits extends Nt4Limits, SchemaLimits {
-  /** New schema contents taken per second (a republication of the same bytes costs nothing). */
-  schemasPerSecond: number;
   /** Bytes of values waiting for their schema, all topics together. */
   waitingBytes: number;
   /** Bytes of alert names and texts kept. */
@@ -33,6 +36,7 @@ export interface FirstDsLimits extends Nt4Limits, SchemaLimits {
 /** Limit -> the flag that sets it, the name /api/metrics counts its drops under. */
 export const firstDsLimitFlags: Record<keyof FirstDsLimits, string> = {
   maxMessageBytes: 'nt4-message-bytes',
+  maxTextBytes: 'nt4-text-bytes',
   maxTopics: 'nt4-topics',
   maxTopicBytes: 'nt4-topic-bytes',
   maxPropertyBytes: 'nt4-property-bytes',
@@ -43,7 +47,7 @@ export const firstDsLimitFlags: Record<keyof FirstDsLimits, string> = {
   maxFiles: 'schema-files',
   maxBytes: 'schema-bytes',
   maxCost: 'schema-cost',
-  schemasPerSecond: 'schemas-per-second',
+  bytesPerSecond: 'schema-bytes-per-second',
   waitingBytes: 'waiting-value-bytes',
   alertBytes: 'alert-bytes',
 };
@@ -68,8 +72,6 @@ export class FirstDsSource implements Source {
   private schemas: ProtoSchemas;
   /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
   private readonly waiting: WaitingValues;
-  /** New schema contents taken in the current second (a flood is capped, not compiled). */
-  private schemaWindow = { second: 0, taken: 0 };
   /** Said once per stuck spell, not at every redial. */
   private stuck = false;
   private alertsDropped = 0;
@@ -169,32 +171,17 @@ export class FirstDsSource implements Source {
     return new FirstDsMap({ alertBytes: this.limits.alertBytes });
   }
 
-  /** Whether a new schema content may be taken now (at most schemasPerSecond of them). */
-  private schemaAllowed(): boolean {
-    const second = Math.floor(Date.now() / 1000);
-    if (second !== this.schemaWindow.second) this.schemaWindow = { second, taken: 0 };
-    return this.schemaWindow.taken++ < (this.limits.schemasPerSecond ?? SCHEMAS_PER_SECOND);
+  /** A schema or a value its schema's limits turned away: counted under the limit's flag. */
+  private refused(hub: Hub, topic: Nt4Topic, refusal: SchemaRefusal): void {
+    const detail = `${topic.name}: ${refusal.reason}`;
+    if (refusal.limit) hub.metrics.dropped(FIRST_DS, firstDsLimitFlags[refusal.limit], detail);
+    else hub.metrics.failure(FIRST_DS, 'decode-error', detail);
   }
 
   private value(hub: Hub, topic: Nt4Topic, value: unknown): void {
     if (ProtoSchemas.isSchemaTopic(topic.name, topic.type)) {
-      const bytes = value as Uint8Array;
-      if (!this.schemas.has(bytes) && !this.schemaAllowed()) {
-        hub.metrics.dropped(
-          FIRST_DS,
-          firstDsLimitFlags.schemasPerSecond,
-          `${topic.name}: a new schema past the rate`,
-        );
-        return;
-      }
-      if (!this.schemas.add(bytes)) {
-        hub.metrics.failure(
-          FIRST_DS,
-          'decode-error',
-          `${topic.name}: not a FileDescriptorProto, or past --schema-files/--schema-bytes`,
-        );
-        return;
-      }
+      const refused = this.schemas.add(value as Uint8Array);
+      if (refused) return this.refused(hub, topic, refused);
       if (this.waiting.size > 0)
         for (const w of this.waiting.take((type) => this.schemas.knows(type)))
           this.value(hub, w.topic, w.value);
@@ -205,10 +192,7 @@ export class FirstDsSource implements Source {
       const decoded = this.schemas.decode(topic.type, value as Uint8Array);
       if (decoded === undefined) {
         const refused = this.schemas.whyNot(topic.type);
-        if (refused && !refused.startsWith('no schema')) {
-          hub.metrics.dropped(FIRST_DS, firstDsLimitFlags.maxCost, `${topic.name}: ${refused}`);
-          return;
-        }
+        if (refused) return this.refused(hub, topic, refused);
         if (!this.waiting.set(topic, value as Uint8Array))
           hub.metrics.dropped(
             FIRST_DS,
@@ -241,8 +225,6 @@ export class FirstDsSource implements Source {
 
 /** Bytes of values waiting for their schema, all topics together (default). */
 export const WAITING_BYTES = 1 << 20;
-/** New schema contents taken per second (default). */
-export const SCHEMAS_PER_SECOND = 16;
 
 /** The latest value per topic until its schema comes, bounded in bytes (a newer one replaces). */
 export class WaitingValues {
@@ -259,7 +241,8 @@ export class WaitingValues {
   set(topic: Nt4Topic, value: Uint8Array): boolean {
     const old = this.map.get(topic.name)?.value.length ?? 0;
     if (this.bytes - old + value.length > this.maxBytes) return false;
-    this.map.set(topic.name, { topic, value });
+    // A copy: the value is a view of the peer's whole frame (up to 4 MiB), which it would keep.
+    this.map.set(topic.name, { topic, value: value.slice() });
     this.bytes += value.length - old;
     return true;
   }

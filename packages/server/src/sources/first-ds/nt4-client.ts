@@ -40,6 +40,12 @@ export interface Nt4ClientEvents {
 export interface Nt4Limits {
   /** Largest WebSocket message: a larger one closes the connection. */
   maxMessageBytes: number;
+  /**
+   * Largest text (JSON) message decoded: parsing is one step that cannot yield, so its size
+   * bounds the longest pause (512 KiB: ~20 ms; a real DS announces its few hundred topics in
+   * tens of KB).
+   */
+  maxTextBytes: number;
   /** Topics kept at once: more announcements are turned away. */
   maxTopics: number;
   /** Names, types and properties of every topic kept, bytes. */
@@ -58,6 +64,7 @@ export interface Nt4Limits {
 
 export const defaultNt4Limits: Nt4Limits = {
   maxMessageBytes: 4 << 20,
+  maxTextBytes: 512 << 10,
   maxTopics: 4096,
   maxTopicBytes: 4 << 20,
   maxPropertyBytes: 4 << 10,
@@ -76,6 +83,9 @@ export interface Nt4ClientOptions {
   name?: string;
   limits?: Partial<Nt4Limits>;
 }
+
+/** A topic name longer than this is not a FIRST DS one (its longest are under 100). */
+const MAX_NAME_CHARS = 1024;
 
 /** Bytes a topic costs: its name, type and properties as JSON. */
 const topicBytes = (t: Nt4Topic, propertiesJson: string): number =>
@@ -236,6 +246,8 @@ export class Nt4Client extends EventEmitter<Nt4ClientEvents> {
         'maxQueueBytes',
         `a ${data.length}-byte frame (${this.queuedBytes} bytes wait to be decoded)`,
       );
+    if (!isBinary && data.length > this.limits.maxTextBytes)
+      return void this.emit('dropped', 'maxTextBytes', `a ${data.length}-byte text frame`);
     this.queue.push({ data, binary: isBinary });
     this.queuedBytes += data.length;
     if (!this.draining) {
@@ -318,6 +330,8 @@ export class Nt4Client extends EventEmitter<Nt4ClientEvents> {
     const { id, name, type } = p;
     if (typeof id !== 'number' || typeof name !== 'string' || typeof type !== 'string')
       return void this.emit('garbage', 'an announce without id, name and type');
+    if (name.length > MAX_NAME_CHARS || type.length > MAX_NAME_CHARS)
+      return void this.emit('garbage', `an announce of a ${name.length}-character name`);
     this.forget(id); // a new announce of an id replaces the old topic whole
     if (this.topics.size >= this.limits.maxTopics)
       return void this.emit('dropped', 'maxTopics', `${this.topics.size} topics; ${clip(name)}`);
@@ -353,6 +367,15 @@ export class Nt4Client extends EventEmitter<Nt4ClientEvents> {
   private properties(name: string, update: unknown): void {
     const held = this.byName.get(name);
     if (!held || typeof update !== 'object' || update === null) return;
+    // More keys than the cap could hold ("k":0, is 6 bytes) is over it: no merge to find out.
+    let keys = 0;
+    for (const _ in update)
+      if (++keys > this.limits.maxPropertyBytes / 6)
+        return void this.emit(
+          'dropped',
+          'maxPropertyBytes',
+          `an update of ${clip(name)}: ${keys}+ keys`,
+        );
     const next: Record<string, unknown> = { ...held.topic.properties };
     for (const [k, v] of Object.entries(update)) {
       if (v === null) delete next[k];

@@ -3,6 +3,12 @@
 // renumbers fields still decodes. Fields come out keyed by their name folded to lower case
 // without underscores: the DS names them `ControlWord` while its docs say `control_word`, and
 // both are `controlword` here. 64-bit integers are bigints. Runs in the browser too.
+//
+// What a peer's schemas may cost is bounded (docs/security.md): files, bytes and the fields a
+// value may cost (fields x depth) are capped and checked before any compile; a schema is compiled
+// with only the files it imports (never the whole set), once per content (a republication of the
+// same bytes is a comparison), and the bytes parsed or compiled per second have a budget, so a
+// flood of new schemas costs a bounded share of the CPU.
 import {
   create,
   createFileRegistry,
@@ -25,9 +31,13 @@ export type ProtoFields = { [field: string]: unknown };
 
 export const foldName = (name: string): string => name.replaceAll('_', '').toLowerCase();
 
-/** Schema files kept, and their bytes: a peer cannot make the registry grow without bound. */
+/** Schema files kept, their bytes in all, and one file's: a peer cannot grow the registry. */
 export const MAX_SCHEMA_FILES = 64;
-export const MAX_SCHEMA_BYTES = 4 << 20;
+export const MAX_SCHEMA_BYTES = 256 << 10;
+/** One file, and one message's file with all it imports: each parse or compile stays short
+ * (compiling costs about 0.7 ms per KiB). */
+export const MAX_SCHEMA_FILE_BYTES = 32 << 10;
+export const MAX_SCHEMA_CLOSURE_BYTES = 64 << 10;
 /**
  * What decoding one value of a message may cost: its fields with every nested message's fields
  * counted where they nest (fields x depth), at most this many, nested at most MAX_SCHEMA_DEPTH
@@ -36,6 +46,27 @@ export const MAX_SCHEMA_BYTES = 4 << 20;
  */
 export const MAX_SCHEMA_COST = 512;
 export const MAX_SCHEMA_DEPTH = 16;
+
+export interface SchemaLimits {
+  maxFiles: number;
+  maxBytes: number;
+  maxCost: number;
+  /** Schema bytes parsed or compiled per second (a live peer's; a log file has none). */
+  bytesPerSecond: number;
+}
+
+export const defaultSchemaLimits: SchemaLimits = {
+  maxFiles: MAX_SCHEMA_FILES,
+  maxBytes: MAX_SCHEMA_BYTES,
+  maxCost: MAX_SCHEMA_COST,
+  bytesPerSecond: Number.POSITIVE_INFINITY,
+};
+
+/** Why a schema or a type is not used: the limit it is over (null: not a schema at all). */
+export interface SchemaRefusal {
+  limit: keyof SchemaLimits | null;
+  reason: string;
+}
 
 /** The message a field holds (singular, list or map value), if any. */
 const nestedOf = (field: DescField): DescMessage | undefined =>
@@ -57,6 +88,24 @@ function costOf(desc: DescMessage, max: number, depth = 0, path = new Set<string
   return cost;
 }
 
+type MessageProto = FileDescriptorProto['messageType'][number];
+
+/** Every message a file declares (nested ones too), by full name, and the most fields any has. */
+function declared(file: FileDescriptorProto): { types: string[]; widest: number } {
+  const types: string[] = [];
+  let widest = 0;
+  const walk = (messages: MessageProto[], prefix: string) => {
+    for (const m of messages) {
+      const name = `${prefix}${m.name}`;
+      types.push(name);
+      widest = Math.max(widest, m.field.length);
+      walk(m.nestedType, `${name}.`);
+    }
+  };
+  walk(file.messageType, file.package ? `${file.package}.` : '');
+  return { types, widest };
+}
+
 /** Same bytes: a republished schema is recognised without being parsed again. */
 function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
   if (a.length !== b.length) return false;
@@ -64,29 +113,28 @@ function sameBytes(a: Uint8Array, b: Uint8Array): boolean {
   return true;
 }
 
-export interface SchemaLimits {
-  maxFiles: number;
-  maxBytes: number;
-  maxCost: number;
+interface SchemaFile {
+  file: FileDescriptorProto;
+  bytes: Uint8Array;
+  types: string[];
 }
-
-export const defaultSchemaLimits: SchemaLimits = {
-  maxFiles: MAX_SCHEMA_FILES,
-  maxBytes: MAX_SCHEMA_BYTES,
-  maxCost: MAX_SCHEMA_COST,
-};
 
 export class ProtoSchemas {
   private readonly limits: SchemaLimits;
-  private readonly files = new Map<string, { file: FileDescriptorProto; bytes: Uint8Array }>();
+  private readonly files = new Map<string, SchemaFile>();
   private bytes = 0;
-  /** Built from `files` when a value needs it, once per change (never per publication). */
-  private registry: FileRegistry | null = null;
-  private stale = false;
-  /** Message type -> its descriptor, or why it is refused; cleared with the registry. */
-  private readonly messages = new Map<string, DescMessage | string>();
+  /** Message type (full name) -> the file that declares it. */
+  private readonly declaredIn = new Map<string, string>();
+  /** File -> its registry (it and its imports) and which files went into it. */
+  private readonly compiled = new Map<string, { registry: FileRegistry; files: Set<string> }>();
+  /** `proto:<type>` -> its descriptor, or why it is refused (cleared when a file changes). */
+  private readonly messages = new Map<string, DescMessage | SchemaRefusal>();
+  private budget = { second: Number.NaN, used: 0 };
 
-  constructor(limits: Partial<SchemaLimits> = {}) {
+  constructor(
+    limits: Partial<SchemaLimits> = {},
+    private readonly now: () => number = Date.now,
+  ) {
     this.limits = { ...defaultSchemaLimits, ...limits };
   }
 
@@ -95,53 +143,72 @@ export class ProtoSchemas {
     return name.startsWith(`${SCHEMA_PREFIX}${PROTO}`) && type === 'proto:FileDescriptorProto';
   }
 
-  /**
-   * Adds a FileDescriptorProto; false when the bytes are not one or past the bounds. The same
-   * bytes again cost a comparison; new bytes are compiled when a value next needs them.
-   */
-  add(bytes: Uint8Array): boolean {
-    if (this.has(bytes)) return true;
-    let file: FileDescriptorProto;
-    try {
-      file = fromBinary(FileDescriptorProtoSchema, bytes);
-    } catch {
-      return false;
-    }
-    const old = this.files.get(file.name);
-    const replaced = old?.bytes.length ?? 0;
-    if (
-      (!old && this.files.size >= this.limits.maxFiles) ||
-      this.bytes - replaced + bytes.length > this.limits.maxBytes
-    )
-      return false;
-    this.files.set(file.name, { file, bytes: bytes.slice() });
-    this.bytes += bytes.length - replaced;
-    this.stale = true;
-    return true;
-  }
-
   /** Whether these exact bytes are a schema already kept. */
   has(bytes: Uint8Array): boolean {
     for (const f of this.files.values()) if (sameBytes(f.bytes, bytes)) return true;
     return false;
   }
 
-  /** Whether a value of this NT/log type can be decoded now. */
-  knows(type: string): boolean {
-    return typeof this.message(type) === 'object';
+  /**
+   * Adds a FileDescriptorProto: null when kept (or the same bytes are kept already), else why
+   * not. A new file is compiled only when a value of one of its types needs it.
+   */
+  add(bytes: Uint8Array): SchemaRefusal | null {
+    if (this.has(bytes)) return null;
+    if (bytes.length > MAX_SCHEMA_FILE_BYTES)
+      return {
+        limit: 'maxBytes',
+        reason: `a schema file of ${bytes.length} bytes (at most ${MAX_SCHEMA_FILE_BYTES})`,
+      };
+    if (!this.spend(bytes.length))
+      return {
+        limit: 'bytesPerSecond',
+        reason: `past ${this.limits.bytesPerSecond} schema bytes this second`,
+      };
+    let file: FileDescriptorProto;
+    try {
+      file = fromBinary(FileDescriptorProtoSchema, bytes);
+    } catch {
+      return { limit: null, reason: 'not a FileDescriptorProto' };
+    }
+    const { types, widest } = declared(file);
+    if (widest > this.limits.maxCost)
+      return {
+        limit: 'maxCost',
+        reason: `${file.name}: a message of ${widest} fields (at most ${this.limits.maxCost})`,
+      };
+    const old = this.files.get(file.name);
+    const replaced = old?.bytes.length ?? 0;
+    if (!old && this.files.size >= this.limits.maxFiles)
+      return { limit: 'maxFiles', reason: `more than ${this.limits.maxFiles} schema files` };
+    if (this.bytes - replaced + bytes.length > this.limits.maxBytes)
+      return { limit: 'maxBytes', reason: `more than ${this.limits.maxBytes} schema bytes` };
+    if (old) for (const t of old.types) this.declaredIn.delete(t);
+    this.files.set(file.name, { file, bytes: bytes.slice(), types });
+    this.bytes += bytes.length - replaced;
+    for (const t of types) this.declaredIn.set(t, file.name);
+    // What was compiled with the old version (or waited for this import) is compiled again.
+    for (const [root, c] of this.compiled) if (c.files.has(file.name)) this.compiled.delete(root);
+    this.messages.clear();
+    return null;
   }
 
-  /** Why values of this type are not decoded (no schema yet, or a schema past the bounds). */
-  whyNot(type: string): string | null {
+  /** Whether a value of this NT/log type can be decoded now. */
+  knows(type: string): boolean {
+    return this.descriptor(type) !== undefined;
+  }
+
+  /** Why values of this type are not decoded: refused (with the limit), or null (not yet known). */
+  whyNot(type: string): SchemaRefusal | null {
     const m = this.message(type);
-    return typeof m === 'string' ? m : m === undefined ? `no schema for ${type} yet` : null;
+    return m === undefined || 'typeName' in m ? null : m;
   }
 
   /** The fields of a `proto:<message>` value; undefined when its schema is unknown (or refused);
    * null when the payload is not one. */
   decode(type: string, payload: Uint8Array): ProtoFields | null | undefined {
-    const desc = this.message(type);
-    if (typeof desc !== 'object') return undefined;
+    const desc = this.descriptor(type);
+    if (!desc) return undefined;
     try {
       return plain(desc, fromBinary(desc, payload) as unknown as Record<string, unknown>);
     } catch {
@@ -149,32 +216,82 @@ export class ProtoSchemas {
     }
   }
 
-  private message(type: string): DescMessage | string | undefined {
+  private descriptor(type: string): DescMessage | undefined {
+    const m = this.message(type);
+    return m && 'typeName' in m ? m : undefined;
+  }
+
+  /** Takes `bytes` from this second's budget (a step larger than the budget once a second). */
+  private spend(bytes: number): boolean {
+    const second = Math.floor(this.now() / 1000);
+    if (second !== this.budget.second) this.budget = { second, used: 0 };
+    if (this.budget.used > 0 && this.budget.used + bytes > this.limits.bytesPerSecond) return false;
+    this.budget.used += bytes;
+    return true;
+  }
+
+  private message(type: string): DescMessage | SchemaRefusal | undefined {
     if (!type.startsWith(PROTO)) return undefined;
-    if (this.stale) this.compile();
     const cached = this.messages.get(type);
-    if (cached !== undefined || !this.registry) return cached;
-    const desc = this.registry.getMessage(type.slice(PROTO.length));
-    if (!desc) return undefined; // not published (yet): asked again next time
+    if (cached) return cached;
+    const name = type.slice(PROTO.length);
+    const root = this.declaredIn.get(name);
+    if (root === undefined) return undefined; // not published (yet): asked again next time
+    const compiled = this.compiled.get(root) ?? this.compile(root);
+    if (!compiled || !('registry' in compiled)) return compiled;
+    const desc = compiled.registry.getMessage(name);
+    if (!desc) return undefined;
     const max = this.limits.maxCost;
     const cost = costOf(desc, max);
-    const result =
+    const result: DescMessage | SchemaRefusal =
       cost <= max
         ? desc
-        : `${type} is refused: its schema costs ${Number.isFinite(cost) ? `over ${max}` : 'unbounded'} fields per value (at most ${max}, nested ${MAX_SCHEMA_DEPTH} deep, never recursive)`;
+        : {
+            limit: 'maxCost',
+            reason: `${type}: its schema costs ${Number.isFinite(cost) ? `over ${max}` : 'unbounded'} fields per value (at most ${max}, nested ${MAX_SCHEMA_DEPTH} deep, never recursive)`,
+          };
     this.messages.set(type, result);
     return result;
   }
 
-  private compile(): void {
-    this.stale = false;
-    this.messages.clear();
+  /** A file compiled with the files it imports; undefined while an import is missing. */
+  private compile(
+    root: string,
+  ): { registry: FileRegistry; files: Set<string> } | SchemaRefusal | undefined {
+    const files = new Set<string>();
+    const order: FileDescriptorProto[] = [];
+    let bytes = 0;
+    const visit = (name: string): boolean => {
+      if (files.has(name)) return true;
+      const f = this.files.get(name);
+      if (!f) return false;
+      files.add(name);
+      bytes += f.bytes.length;
+      for (const d of f.file.dependency) if (!visit(d)) return false;
+      order.push(f.file);
+      return true;
+    };
+    if (!visit(root)) {
+      this.compiled.delete(root);
+      return undefined; // an import not published yet: decoding waits for it
+    }
+    if (bytes > MAX_SCHEMA_CLOSURE_BYTES)
+      return {
+        limit: 'maxBytes',
+        reason: `${root} with its imports is ${bytes} bytes (at most ${MAX_SCHEMA_CLOSURE_BYTES})`,
+      };
+    if (!this.spend(bytes))
+      return {
+        limit: 'bytesPerSecond',
+        reason: `past ${this.limits.bytesPerSecond} schema bytes this second`,
+      };
     try {
-      this.registry = createFileRegistry(
-        create(FileDescriptorSetSchema, { file: [...this.files.values()].map((f) => f.file) }),
-      );
+      const registry = createFileRegistry(create(FileDescriptorSetSchema, { file: order }));
+      const compiled = { registry, files };
+      this.compiled.set(root, compiled);
+      return compiled;
     } catch {
-      // An import not published yet: the last registry that compiled serves until it comes.
+      return { limit: null, reason: `${root} does not compile` };
     }
   }
 }

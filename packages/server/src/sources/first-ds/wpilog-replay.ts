@@ -154,13 +154,13 @@ class CursorHeap {
 /** Handed out between values now and then: a place to give the event loop a turn. */
 export const REPLAY_PAUSE = Symbol('replay pause');
 export type ReplayStep = HubEvent | typeof REPLAY_PAUSE;
-/** Values merged between pauses. */
-const PAUSE_EVERY = 1024;
+/** Work between pauses, ms (checked every 16 values: a value's cost is bounded by its schema's). */
+const PAUSE_MS = 4;
 
 /**
  * The hub events of a FIRST DS log in time order (a heap merge over its topics, so a 2-hour log
  * is never sorted or held whole, and 100,000 topics cost log2 of that per value), numbered from 1
- * and stamped with Unix ms, with a REPLAY_PAUSE every 1,024 values. A value the map cannot take
+ * and stamped with Unix ms, with a REPLAY_PAUSE after every 4 ms of work. A value the map cannot take
  * is a problem on its record (in `problems`), never the end of the replay.
  */
 export function* wpilogReplaySteps(
@@ -174,8 +174,12 @@ export function* wpilogReplaySteps(
   for (const t of info.topics)
     heap.push({ t, name: dsTopicName(t.name) as string, order: timeOrder(t), next: 0 });
   let n = 0;
+  let since = performance.now();
   for (let done = 1; heap.size > 0; done++) {
-    if (done % PAUSE_EVERY === 0) yield REPLAY_PAUSE;
+    if ((done & 15) === 0 && performance.now() - since > PAUSE_MS) {
+      yield REPLAY_PAUSE;
+      since = performance.now();
+    }
     const c = heap.top;
     const i = c.order[c.next++];
     heap.settle();

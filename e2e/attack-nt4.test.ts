@@ -139,11 +139,17 @@ async function survives(
   attack: (ws: WebSocket) => Promise<void>,
   extra: (events: HubEvent[], server: ServerProcess) => Promise<void> | void = () => {},
 ) {
+  // The attack starts once a browser watches and the second before it has been measured.
+  let go!: () => void;
+  const started = new Promise<void>((r) => {
+    go = r;
+  });
   let done!: () => void;
   const finished = new Promise<void>((r) => {
     done = r;
   });
   const port = await hostileServer(async (ws) => {
+    await started;
     try {
       await attack(ws);
     } finally {
@@ -151,7 +157,9 @@ async function survives(
     }
   });
   const { server, browser } = await dashboardAgainst(port);
+  await waitFor('the browser snapshot', () => browser.messages[0]);
   const result = await underAttack(server.http, async () => {
+    go();
     await finished;
     await waitFor(
       `${name}: the genuine value after the attack`,

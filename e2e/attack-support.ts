@@ -83,6 +83,9 @@ parentPort.on('message', () => { polling = false; });
   const latencies = [];
   let allOk = true;
   let peakRss = 0;
+  // A first request warms the thread's HTTP client (its connection, its code): not measured.
+  await (await fetch(workerData.http + '/api/health')).text();
+  parentPort.postMessage('ready');
   for (let i = 0; polling; i++) {
     const started = performance.now();
     try {
@@ -106,11 +109,14 @@ parentPort.on('message', () => { polling = false; });
 /** Polls in a worker while `run` runs (started once the worker is); latencies, health, RSS. */
 async function poll(http: string, run: () => Promise<unknown>) {
   const worker = new Worker(pollerCode, { eval: true, workerData: { http } });
+  const ready = new Promise((r) => worker.once('message', r));
   const result = new Promise<Omit<UnderAttack, 'baseline'>>((resolve, reject) => {
-    worker.once('message', resolve);
+    worker.on('message', (m) => {
+      if (m !== 'ready') resolve(m);
+    });
     worker.once('error', reject);
   });
-  await new Promise((r) => worker.once('online', r));
+  await ready;
   try {
     await run();
   } finally {

@@ -70,10 +70,11 @@ function grow<T extends Fixed | Uint32Array>(a: T, n: number): T {
 /** One entry from its Start record to its Finish (an id reused after Finish is a new topic). */
 export class WpilogTopic {
   count = 0;
-  timestamps = new Float64Array(0);
-  /** Each value's record number in the file: the order the writer wrote them (ties in time). */
-  records = new Uint32Array(0);
   finishUs: number | null = null;
+  // Columns grow by doubling; the public views are trimmed to `count` when first read, so a file
+  // of 65,536 one-value topics costs no pass over them all at its end.
+  private ts = new Float64Array(0);
+  private recs = new Uint32Array(0);
   private fixed: Fixed | null;
   private pool = new Uint8Array(0);
   private poolBytes = 0;
@@ -109,12 +110,29 @@ export class WpilogTopic {
       this.ends = grow(this.ends, i + 1);
       this.ends[i] = this.poolBytes;
     }
-    this.timestamps = grow(this.timestamps, i + 1);
-    this.timestamps[i] = timestampUs;
-    this.records = grow(this.records, i + 1);
-    this.records[i] = record;
+    this.ts = grow(this.ts, i + 1);
+    this.ts[i] = timestampUs;
+    this.recs = grow(this.recs, i + 1);
+    this.recs[i] = record;
     this.count++;
     return true;
+  }
+
+  /** Value i's time, µs (no view made: for a pass over many topics). */
+  timeAt(i: number): number {
+    return this.ts[i];
+  }
+
+  /** Each value's time, µs. */
+  get timestamps(): Float64Array {
+    if (this.ts.length !== this.count) this.ts = this.ts.subarray(0, this.count);
+    return this.ts;
+  }
+
+  /** Each value's record number in the file: the order the writer wrote them (ties in time). */
+  get records(): Uint32Array {
+    if (this.recs.length !== this.count) this.recs = this.recs.subarray(0, this.count);
+    return this.recs;
   }
 
   /** Value i: boolean, bigint (int64), number, string, bytes, or an array of them. */
@@ -144,21 +162,10 @@ export class WpilogTopic {
   /** Bytes the columns hold. */
   get byteLength(): number {
     return (
-      this.timestamps.byteLength +
-      this.records.byteLength +
+      this.ts.buffer.byteLength +
+      this.recs.buffer.byteLength +
       (this.fixed ? this.fixed.byteLength : this.ends.byteLength + this.pool.byteLength)
     );
-  }
-
-  /** Trims the columns to their length (called once the file is read). */
-  seal(): void {
-    this.timestamps = this.timestamps.subarray(0, this.count);
-    this.records = this.records.subarray(0, this.count);
-    if (this.fixed) this.fixed = this.fixed.subarray(0, this.count);
-    else {
-      this.ends = this.ends.subarray(0, this.count);
-      this.pool = this.pool.subarray(0, this.poolBytes);
-    }
   }
 }
 
@@ -201,7 +208,6 @@ export class WpilogBuilder {
   end(): Wpilog {
     const damage = this.stream.end();
     if (damage) this.problems.add(damage.offset, `${damage.reason}; the rest is not read`);
-    for (const t of this.topics) t.seal();
     return {
       header: this.stream.header as WpilogHeader,
       topics: this.topics,
@@ -286,7 +292,7 @@ const nextTurn = (): Promise<void> =>
   );
 
 /** Bytes read between turns of the event loop by readWpilogAsync (a few ms of work). */
-export const WPILOG_SLICE_BYTES = 256 << 10;
+export const WPILOG_SLICE_BYTES = 64 << 10;
 
 /**
  * readWpilog for a server or a page: the same result, read in slices with a turn of the event
@@ -295,11 +301,12 @@ export const WPILOG_SLICE_BYTES = 256 << 10;
 export async function readWpilogAsync(
   bytes: Uint8Array,
   maxProblems = MAX_PROBLEMS_KEPT,
+  sliceBytes = WPILOG_SLICE_BYTES,
 ): Promise<Wpilog> {
   const b = new WpilogBuilder(Number.POSITIVE_INFINITY, maxProblems);
-  for (let at = 0; at < bytes.length; at += WPILOG_SLICE_BYTES) {
-    b.push(bytes.subarray(at, at + WPILOG_SLICE_BYTES));
-    if (at + WPILOG_SLICE_BYTES < bytes.length) await nextTurn();
+  for (let at = 0; at < bytes.length; at += sliceBytes) {
+    b.push(bytes.subarray(at, at + sliceBytes));
+    if (at + sliceBytes < bytes.length) await nextTurn();
   }
   return b.end();
 }

@@ -134,7 +134,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
       // Values the replay could not take come after the events, as `skipped`.
       const skipped = new ProblemList(options.logProblems);
       return reply.type('application/json').send(
-        replayStream(head, wpilogReplaySteps(log, fileUnixMs, skipped), slot.release, () => ({
+        replayStream(head, wpilogReplaySteps(log, fileUnixMs, skipped, info), slot.release, () => ({
           skipped: problemsOf(skipped),
           skippedCount: skipped.count,
         })),

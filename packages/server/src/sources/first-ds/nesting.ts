@@ -79,26 +79,32 @@ export function msgpackDepth(b: Uint8Array, max: number): number {
   while (at < b.length) {
     const t = b[at++];
     let items = 0;
+    let container = false;
     if (t <= 0x7f || t >= 0xe0) {
       // a fixint
-    } else if (t <= 0x8f) items = 2 * (t & 0x0f);
-    else if (t <= 0x9f) items = t & 0x0f;
-    else if (t <= 0xbf) at += t & 0x1f;
+    } else if (t <= 0x9f) {
+      container = true;
+      items = t <= 0x8f ? 2 * (t & 0x0f) : t & 0x0f;
+    } else if (t <= 0xbf) at += t & 0x1f;
     else if (fixedBytes.has(t)) at += fixedBytes.get(t) as number;
     else if (lengthBytes.has(t)) {
       const n = lengthBytes.get(t) as number;
       if (at + n > b.length) return -1;
       const len = beUint(b, at, n);
       at += n;
-      if (t >= 0xdc) items = t >= 0xde ? 2 * len : len;
-      else at += len + (t >= 0xc7 && t <= 0xc9 ? 1 : 0);
+      if (t >= 0xdc) {
+        container = true;
+        items = t >= 0xde ? 2 * len : len;
+      } else at += len + (t >= 0xc7 && t <= 0xc9 ? 1 : 0);
     } else return -1; // 0xc1
     if (at > b.length || items > b.length - at) return -1;
     if (left.length > 0) left[left.length - 1]--;
-    if (items > 0) {
-      left.push(items);
-      if (left.length > max) return max + 1;
-      if (left.length > deepest) deepest = left.length;
+    if (container) {
+      // An empty list or map is a level too (as in JSON), with nothing left to come in it.
+      const level = left.length + 1;
+      if (level > max) return max + 1;
+      if (level > deepest) deepest = level;
+      if (items > 0) left.push(items);
     }
     while (left.length > 0 && left[left.length - 1] === 0) left.pop();
   }

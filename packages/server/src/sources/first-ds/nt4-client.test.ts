@@ -187,4 +187,101 @@ describe('NT4 client', () => {
     await collect(client, 'open', 1);
     expect(client.connected).toBe(true);
   });
+
+  it('what a peer may make it hold: text, topics and properties past their caps are dropped and said', async () => {
+    const fake = await fakeServer((ws) => {
+      ws.send(JSON.stringify([{ pad: 'x'.repeat(3000) }])); // a text frame over maxTextBytes
+      ws.send(announce(1, '/Dscomm/a', 'double'));
+      ws.send(
+        JSON.stringify([
+          {
+            method: 'announce',
+            params: {
+              id: 2,
+              name: '/Dscomm/b',
+              type: 'double',
+              properties: { p: 'y'.repeat(600) },
+            },
+          },
+        ]),
+      );
+      // An update with more keys than 512 bytes could hold: refused before any merge.
+      const keys = Object.fromEntries(Array.from({ length: 100 }, (_, k) => [`k${k}`, k]));
+      ws.send(
+        JSON.stringify([{ method: 'properties', params: { name: '/Dscomm/a', update: keys } }]),
+      );
+      ws.send(announce(3, `/Dscomm/${'c'.repeat(990)}`, 'double')); // past maxTopicBytes
+      ws.send(Buffer.from(encode([1, 5, 1, 2.5])));
+    });
+    const client = start(fake, {
+      limits: { maxTextBytes: 2048, maxPropertyBytes: 512, maxTopicBytes: 1000 },
+    });
+    const dropped = collect<[string, string]>(client, 'dropped', 4);
+    const [[, , v]] = await collect<[Nt4Topic, number, unknown]>(client, 'value', 1);
+    expect(v).toBe(2.5);
+    expect((await dropped).map(([limit]) => limit)).toEqual([
+      'maxTextBytes',
+      'maxPropertyBytes',
+      'maxPropertyBytes',
+      'maxTopicBytes',
+    ]);
+  });
+
+  it('decodes a large frame a slice per turn: timers run between its values', async () => {
+    const one = encode([1, 0, 1, 1.5]);
+    const frame = Buffer.alloc(one.length * 200_000);
+    for (let i = 0; i < 200_000; i++) frame.set(one, i * one.length);
+    const fake = await fakeServer((ws) => {
+      ws.send(announce(1, '/Dscomm/Status/Power/Battery', 'double'));
+      ws.send(frame);
+    });
+    const client = start(fake, { limits: { sliceMs: 1 } });
+    let values = 0;
+    let atFirstTimer = -1;
+    client.on('value', () => {
+      if (values++ === 0)
+        setTimeout(() => {
+          atFirstTimer = values;
+        }, 0);
+    });
+    await waitForCount(() => values === 200_000, 20_000);
+    expect(atFirstTimer).toBeGreaterThan(0);
+    expect(atFirstTimer).toBeLessThan(200_000); // the timer ran before the frame was done
+  });
+
+  it('a server that drips its handshake is cut at the deadline and said to be stuck', async () => {
+    const { createServer } = await import('node:net');
+    const sockets: import('node:net').Socket[] = [];
+    const tcp = createServer((socket) => {
+      sockets.push(socket);
+      socket.on('error', () => {});
+      const answer = 'HTTP/1.1 101 Switching Protocols\r\n';
+      let at = 0;
+      const timer = setInterval(() => socket.write(answer[at++ % answer.length]), 50);
+      socket.on('close', () => clearInterval(timer));
+    });
+    await new Promise<void>((r) => tcp.listen(0, '127.0.0.1', () => r()));
+    const client = new Nt4Client({
+      host: '127.0.0.1',
+      port: (tcp.address() as { port: number }).port,
+      prefixes: ['/Dscomm/'],
+      limits: { handshakeMs: 300 },
+    });
+    client.start();
+    cleanup.push(() => {
+      client.stop();
+      for (const s of sockets) s.destroy();
+      tcp.close();
+    });
+    const [[reason]] = await collect<[string]>(client, 'stuck', 1);
+    expect(reason).toBe('the handshake did not finish in 300 ms');
+    expect(client.connected).toBe(false);
+  });
 });
+
+/** Polls until `done` (bounded). */
+async function waitForCount(done: () => boolean, timeoutMs: number): Promise<void> {
+  const until = Date.now() + timeoutMs;
+  while (!done() && Date.now() < until) await new Promise((r) => setTimeout(r, 10));
+  expect(done()).toBe(true);
+}

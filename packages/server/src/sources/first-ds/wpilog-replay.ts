@@ -17,6 +17,7 @@ const dsTopicName = (name: string): string | null => {
 };
 
 const isSchema = (t: WpilogTopic): boolean =>
+  t.type === 'proto:FileDescriptorProto' &&
   ProtoSchemas.isSchemaTopic(t.name.slice(Math.max(0, t.name.indexOf('/.schema/'))), t.type);
 
 export interface WpilogReplayInfo {
@@ -48,10 +49,20 @@ export function wpilogReplayInfo(
 ): WpilogReplayInfo & { topics: WpilogTopic[]; schemas: ProtoSchemas } {
   // The latest publication of each schema file serves the whole log: a file that republishes
   // one schema thousands of times costs one read of it, not a registry per copy.
+  // One pass over the topics (a file may have 65,536).
   const schemas = new ProtoSchemas();
-  for (const t of log.topics.filter((x) => isSchema(x) && x.count > 0))
-    schemas.add(t.valueAt(t.count - 1) as Uint8Array);
-  const topics = log.topics.filter((t) => t.count > 0 && dsTopicName(t.name) !== null);
+  const topics: WpilogTopic[] = [];
+  let first = Number.POSITIVE_INFINITY;
+  let last = Number.NEGATIVE_INFINITY;
+  for (const t of log.topics) {
+    if (t.count === 0) continue;
+    if (isSchema(t)) schemas.add(t.valueAt(t.count - 1) as Uint8Array);
+    else if (dsTopicName(t.name) !== null) {
+      topics.push(t);
+      first = Math.min(first, t.timeAt(0));
+      last = Math.max(last, t.timeAt(t.count - 1));
+    }
+  }
   const missingSchemas = [
     ...new Set(
       topics
@@ -60,12 +71,6 @@ export function wpilogReplayInfo(
     ),
   ];
   const clock = clockOf(log, fallbackEndUnixMs);
-  let first = Number.POSITIVE_INFINITY;
-  let last = Number.NEGATIVE_INFINITY;
-  for (const t of topics) {
-    first = Math.min(first, t.timestamps[0]);
-    last = Math.max(last, t.timestamps[t.count - 1]);
-  }
   const toMs = (us: number) => clock.zeroUnixMs + us / 1000;
   return {
     ...clock,
@@ -167,19 +172,25 @@ export function* wpilogReplaySteps(
   log: Wpilog,
   fallbackEndUnixMs = 0,
   problems = new ProblemList(),
+  info = wpilogReplayInfo(log, fallbackEndUnixMs),
 ): Generator<ReplayStep> {
-  const info = wpilogReplayInfo(log, fallbackEndUnixMs);
   const map = new FirstDsMap();
   const heap = new CursorHeap();
-  for (const t of info.topics)
-    heap.push({ t, name: dsTopicName(t.name) as string, order: timeOrder(t), next: 0 });
-  let n = 0;
   let since = performance.now();
+  /** Whether 4 ms of work have passed since the last pause (then it is time for one). */
+  const due = () => {
+    if (performance.now() - since <= PAUSE_MS) return false;
+    since = performance.now();
+    return true;
+  };
+  for (let k = 0; k < info.topics.length; k++) {
+    const t = info.topics[k];
+    heap.push({ t, name: dsTopicName(t.name) as string, order: timeOrder(t), next: 0 });
+    if ((k & 255) === 255 && due()) yield REPLAY_PAUSE;
+  }
+  let n = 0;
   for (let done = 1; heap.size > 0; done++) {
-    if ((done & 15) === 0 && performance.now() - since > PAUSE_MS) {
-      yield REPLAY_PAUSE;
-      since = performance.now();
-    }
+    if ((done & 15) === 0 && due()) yield REPLAY_PAUSE;
     const c = heap.top;
     const i = c.order[c.next++];
     heap.settle();
@@ -214,12 +225,14 @@ export function* replayWpilogEvents(
 /** What a log list shows of a FIRST DS log: its span, whether a robot answered, its match. */
 export function wpilogSummary(log: Wpilog, fallbackEndUnixMs = 0) {
   const info = wpilogReplayInfo(log, fallbackEndUnixMs);
-  const byName = new Map(info.topics.map((t) => [dsTopicName(t.name), t]));
-  const link = byName.get('/Dscomm/Status/Connection/UdpConnAddr');
+  // The two topics it reads, found by name (no map of every topic: a file may have 65,536).
+  const named = (name: string) =>
+    info.topics.find((t) => t.name.endsWith(name) && dsTopicName(t.name) === name);
+  const link = named('/Dscomm/Status/Connection/UdpConnAddr');
   const robot = link
     ? Array.from({ length: link.count }, (_, i) => link.valueAt(i)).some((v) => v !== 0n)
     : false;
-  const matchTopic = byName.get('/Dscomm/Control/Robot/MatchInfo');
+  const matchTopic = named('/Dscomm/Control/Robot/MatchInfo');
   let match: { matchType: string; matchNumber: number } | null = null;
   if (matchTopic) {
     const events = new FirstDsMap().apply(

@@ -20,11 +20,17 @@ import { waitFor, waitForAsync } from './support.js';
 
 const servers: Server[] = [];
 afterAll(async () => {
-  for (const s of servers) await new Promise((r) => s.close(r));
+  for (const s of servers) {
+    s.closeAllConnections(); // Chromium keeps its connection alive
+    await new Promise((r) => s.close(r));
+  }
   await stopAll();
 });
 
-/** A page on another origin (127.0.0.2) that frames `url`. */
+/**
+ * A page on another origin (this host, another port: same site, so the dashboard's SameSite
+ * cookie would even go along, and the frame is in the page's own frame tree) that frames `url`.
+ */
 async function framingSite(url: string): Promise<string> {
   const server = createServer((_req, res) => {
     res.setHeader('content-type', 'text/html');
@@ -33,8 +39,8 @@ async function framingSite(url: string): Promise<string> {
     );
   });
   servers.push(server);
-  await new Promise<void>((r) => server.listen(0, '127.0.0.2', () => r()));
-  return `http://127.0.0.2:${(server.address() as { port: number }).port}/`;
+  await new Promise<void>((r) => server.listen(0, '127.0.0.1', () => r()));
+  return `http://127.0.0.1:${(server.address() as { port: number }).port}/`;
 }
 
 describeWith([external.chromium])('the control token in Chromium', () => {
@@ -92,17 +98,17 @@ describeWith([external.chromium])('the control token in Chromium', () => {
     // Another site frames it: the frame is refused (Chromium's error page, no dashboard in it).
     const evil = await framingSite(`${dash.url}/`);
     await cdp.send('Page.navigate', { url: evil });
-    const frame = await waitForAsync(
-      'the framed page',
-      async () => {
-        const tree = await cdp.send<{
-          frameTree: { childFrames?: { frame: { url: string; unreachableUrl?: string } }[] };
-        }>('Page.getFrameTree');
-        return tree.frameTree.childFrames?.[0]?.frame;
-      },
-      10_000,
-    );
-    expect(frame.url.startsWith(dash.url)).toBe(false); // chrome-error://chromewebdata/
+    // Wait for the frame to have gone somewhere (it starts as about:blank): refused, it is
+    // Chromium's error page, never the dashboard.
+    const frame = await waitForAsync('the framed page', async () => {
+      const tree = await cdp.send<{
+        frameTree: { childFrames?: { frame: { url: string; unreachableUrl?: string } }[] };
+      }>('Page.getFrameTree');
+      const f = tree.frameTree.childFrames?.[0]?.frame;
+      return f && f.url !== 'about:blank' && f.url !== '' ? f : undefined;
+    });
+    expect(frame.url).toBe('chrome-error://chromewebdata/');
+    expect(frame.unreachableUrl).toBe(`${dash.url}/`);
     mkdirSync(artifacts, { recursive: true });
     await screenshot(cdp, 'token-framed-refused');
     cdp.close();

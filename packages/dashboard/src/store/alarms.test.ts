@@ -99,4 +99,26 @@ describe('alarms', () => {
       ['can-utilization', 1],
     ]);
   });
+
+  it('a source the server says is down or stuck latches in its own words; coming up does not', () => {
+    const a = latches();
+    a.apply(at(0, { kind: 'source', source: 'first-ds', up: true, detail: 'FIRST DS: NT4 up' }));
+    expect(a.list()).toEqual([]);
+    const stuck =
+      'FIRST DS: NT4 at 127.0.0.1:6767 is stuck: the handshake did not finish in 3000 ms';
+    a.apply(at(100, { kind: 'source', source: 'first-ds', up: false, detail: stuck }));
+    a.apply(
+      at(900, { kind: 'source', source: 'recorder', up: false, detail: 'recorder: disk full' }),
+    );
+    expect(a.list()).toEqual([
+      {
+        kind: 'source',
+        label: 'recorder: disk full',
+        severity: 'yellow',
+        count: 2,
+        firstT: 100,
+        lastT: 900,
+      },
+    ]);
+  });
 });

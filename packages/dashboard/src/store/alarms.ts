@@ -18,7 +18,8 @@ export type AlarmKind =
   | 'can-utilization'
   | 'lost-packets'
   | 'ds-error'
-  | 'ds-warning';
+  | 'ds-warning'
+  | 'source';
 
 export interface Alarm {
   kind: AlarmKind;
@@ -69,6 +70,9 @@ const labels: Record<AlarmKind, [string, Alarm['severity']]> = {
   'lost-packets': ['packets lost', 'yellow'],
   'ds-error': ['errors', 'red'],
   'ds-warning': ['warnings', 'yellow'],
+  // A source the server says is down or stuck (a FIRST DS that stopped answering, a recorder
+  // whose disk failed): its own words are the label.
+  source: ['source down', 'yellow'],
 };
 
 /** The latches, fed every event in order (live or replay) with the moments it made. */
@@ -100,14 +104,21 @@ export class Alarms {
   /** Applies one event and the moments it made; true when the latches changed. */
   apply(e: HubEvent, moments: readonly Moment[]): boolean {
     let changed = false;
-    const fire = (kind: AlarmKind, t = e.t) => {
+    const fire = (kind: AlarmKind, t = e.t, said?: string) => {
       const a = this.latched.get(kind);
       // A new object, never changed in place: what the page shows (and a click on it jumps to)
       // is the alarm as it was rendered.
-      if (a) this.latched.set(kind, { ...a, count: a.count + 1, lastT: t });
+      if (a) this.latched.set(kind, { ...a, count: a.count + 1, lastT: t, label: said ?? a.label });
       else {
         const [label, severity] = labels[kind];
-        this.latched.set(kind, { kind, label, severity, count: 1, firstT: t, lastT: t });
+        this.latched.set(kind, {
+          kind,
+          label: said ?? label,
+          severity,
+          count: 1,
+          firstT: t,
+          lastT: t,
+        });
       }
       changed = true;
     };
@@ -128,6 +139,8 @@ export class Alarms {
       w.low = low;
       w.critical = critical;
       w.lossy = lossy;
+    } else if (e.kind === 'source' && !e.up) {
+      fire('source', e.t, e.detail.length > 80 ? `${e.detail.slice(0, 80)}...` : e.detail);
     } else if (e.kind === 'diagnostics') {
       if (e.canBusOff !== undefined) {
         if (w.busOff !== null && e.canBusOff > w.busOff) fire('can-bus-off');

@@ -12,6 +12,7 @@ import {
   type UnderAttack,
   underAttack,
 } from '../e2e/attack-support.js';
+import { WpilogWriter } from '../packages/proto/src/index.js';
 import { syntheticDslog } from '../packages/proto/src/test-support/synthetic-log.js';
 import { printTable, type Row } from './harness.js';
 
@@ -39,6 +40,17 @@ export async function runAttackBench(): Promise<void> {
     ['100x', 360_000],
   ] as const)
     writeFileSync(join(logs, `replay-${scale}.dslog`), syntheticDslog(entries));
+  // A hostile FIRST DS log: many topics of 20 values each (issue 23: 10,000 blocked a replay 35 s).
+  for (const [scale, topics] of [
+    ['1x', 1000],
+    ['10x', 10_000],
+    ['100x', 65_536],
+  ] as const) {
+    const w = new WpilogWriter();
+    const ids = Array.from({ length: topics }, (_, i) => w.start(`/Dscomm/x/${i}`, 'double'));
+    for (let v = 0; v < 20; v++) for (const id of ids) w.append(id, v, v * 1000 + 1);
+    writeFileSync(join(logs, `topics-${scale}.wpilog`), w.take());
+  }
   const server = await startServerProcess(['--demo', '--logs', logs]);
   try {
     for (const [scale, ms] of [
@@ -77,6 +89,26 @@ export async function runAttackBench(): Promise<void> {
           bytes += chunk.length;
       });
       rows.push(row('GET /api/replay of a log', scale, `${minutes}: ${mib(bytes)} MiB of JSON`, r));
+    }
+    for (const [scale, topics] of [
+      ['1x', '1,000'],
+      ['10x', '10,000'],
+      ['100x', '65,536'],
+    ] as const) {
+      let seconds = 0;
+      const r = await underAttack(server.http, async () => {
+        const started = performance.now();
+        await (await fetch(`${server.http}/api/replay/topics-${scale}.wpilog`)).text();
+        seconds = (performance.now() - started) / 1000;
+      });
+      rows.push(
+        row(
+          'GET /api/replay of a .wpilog of many topics',
+          scale,
+          `${topics} topics x 20 values: ${seconds.toFixed(2)} s`,
+          r,
+        ),
+      );
     }
   } finally {
     server.child.kill('SIGKILL');

@@ -167,6 +167,7 @@ describe('a hostile DS on the practice field', () => {
     expect(station?.estop).toBe(false);
     expect(station?.battery).not.toBeCloseTo(3.1, 1);
     expect(p99(attack.latencies)).toBeLessThan(healthBudget(attack));
+    expect(attack.peakRss).toBeLessThan(300 << 20);
     const m = await serverMetrics(field.server.http);
     expect(m.sources.fms.failures['decode-error']).toBeGreaterThanOrEqual(10);
   }, 30_000);
@@ -200,6 +201,7 @@ describe('a hostile DS on the practice field', () => {
     expect((link as FmsLink | null)?.state.stationStatus).toBe('good');
     expect(opened).toBeGreaterThan(12);
     expect(p99(attack.latencies)).toBeLessThan(healthBudget(attack));
+    expect(attack.peakRss).toBeLessThan(300 << 20);
     const m = await serverMetrics(field.server.http);
     expect(m.sources.fms.failures['client-dropped']).toBeGreaterThan(0);
   }, 40_000);

@@ -223,6 +223,7 @@ describe('hostile .wpilog files in --logs', () => {
         `${name}: /api/health p99 ${quantile(attack.latencies, 0.99).toFixed(1)} ms (before: ${quantile(attack.baseline, 0.99).toFixed(1)} ms), peak RSS ${(attack.peakRss / 2 ** 20).toFixed(0)} MiB`,
       );
       expect(quantile(attack.latencies, 0.99)).toBeLessThan(healthBudget(attack));
+      expect(attack.peakRss).toBeLessThan(600 << 20);
       expect(answer.error).toBeUndefined();
       expect(answer.events.at(-1)).toMatchObject({ kind: 'diagnostics', cpuPercent: 42.5 });
     }, 120_000);

@@ -25,7 +25,7 @@ export interface FirstDsOptions {
   limits?: Partial<FirstDsLimits>;
 }
 
-/** Every bound this source keeps on its peer (each a frc-dashboard flag, named in `flags`). */
+/** Every bound this source keeps on its peer (each a frc-dashboard flag: firstDsLimitFlags). */
 export interface FirstDsLimits extends Nt4Limits, SchemaLimits {
   /** Bytes of values waiting for their schema, all topics together. */
   waitingBytes: number;

@@ -6,7 +6,8 @@
 // reaches a browser, so the source keeps working:
 // - 1 MiB frames of 174,762 empty values against a 5,000-field schema (refused unparsed: its
 //   size) and a 600-field one (refused by its cost);
-// - values against a schema just inside the cost limit for 3 s (decoded a slice per turn);
+// - values against a schema just inside the cost limit for 3 s (decoded a slice per turn; what
+//   overflows the queue is dropped, counted and said to the page as a warning);
 // - 100 announces with 3.5 MB of properties each; 100 property updates of 20k new keys (each
 //   refused before its merge);
 // - alert texts of 1 MiB under 300 names;
@@ -223,15 +224,27 @@ describe('a hostile NT4 server on the FIRST DS port', () => {
   it('values a schema inside the limit makes costly, for 3 s: decoded a slice per turn', async () => {
     const wide = encode([1, 0, 5, schema('wide.proto', 'Wide', 500)]);
     const frame = repeated(encode([2, 0, 5, new Uint8Array(0)]), 100_000);
-    await survives('500-field values for 3 s', async (ws) => {
-      await sendAll(ws, announce(1, '/.schema/proto:wide.proto', 'proto:FileDescriptorProto'));
-      await sendAll(ws, wide);
-      await sendAll(ws, announce(2, '/Dscomm/Control/Robot/MatchInfo', 'proto:x.Wide'));
-      const until = Date.now() + 3000;
-      for (let i = 0; Date.now() < until && i < 40; i++) await sendAll(ws, frame);
-      // The rest of the queue is the peer's problem: drop the connection (the client redials).
-      ws.terminate();
-    });
+    await survives(
+      '500-field values for 3 s',
+      async (ws) => {
+        await sendAll(ws, announce(1, '/.schema/proto:wide.proto', 'proto:FileDescriptorProto'));
+        await sendAll(ws, wide);
+        await sendAll(ws, announce(2, '/Dscomm/Control/Robot/MatchInfo', 'proto:x.Wide'));
+        const until = Date.now() + 3000;
+        for (let i = 0; Date.now() < until && i < 40; i++) await sendAll(ws, frame);
+        // The rest of the queue is the peer's problem: drop the connection (the client redials).
+        ws.terminate();
+      },
+      (events) => {
+        // Frames past the queue's cap were dropped, and the page is told (a warning: its alarm).
+        const said = events.find(
+          (e) => e.kind === 'console' && e.source === 'first-ds' && e.level === 'warning',
+        );
+        expect(said?.kind === 'console' && said.message).toMatch(
+          /^frc-dashboard cut the FIRST DS's data at its limits: \d+ over --nt4-queue-bytes/,
+        );
+      },
+    );
   }, 120_000);
 
   it('announces with 3.5 MB of properties, and updates of 20k new keys: capped', async () => {

@@ -75,6 +75,7 @@ export class FirstDsSource implements Source {
   /** Said once per stuck spell, not at every redial. */
   private stuck = false;
   private alertsDropped = 0;
+  private readonly notes = new DropNotes();
   private readonly host: string;
   /** The last dashboard line: it outlives an NT reconnect (it comes on its own connection). */
   private info6770: { dockedHeight?: number } = {};
@@ -119,7 +120,7 @@ export class FirstDsSource implements Source {
     );
     nt.on('garbage', (reason) => hub.metrics.failure(FIRST_DS, 'decode-error', `nt4: ${reason}`));
     nt.on('dropped', (limit, detail) =>
-      hub.metrics.dropped(FIRST_DS, firstDsLimitFlags[limit], `nt4: ${detail}`),
+      this.dropped(hub, firstDsLimitFlags[limit], `nt4: ${detail}`),
     );
     // A server that holds the connection without finishing the handshake: the source is down,
     // said once (an alarm on the page), and the client redials.
@@ -165,6 +166,13 @@ export class FirstDsSource implements Source {
   async stop(): Promise<void> {
     this.nt?.stop();
     this.info?.stop();
+    this.notes.stop();
+  }
+
+  /** Something a limit turned away: counted, and said on the console (an alarm on the page). */
+  private dropped(hub: Hub, flag: string, detail: string): void {
+    hub.metrics.dropped(FIRST_DS, flag, detail);
+    this.notes.add(hub, flag);
   }
 
   private newMap(): FirstDsMap {
@@ -174,7 +182,7 @@ export class FirstDsSource implements Source {
   /** A schema or a value its schema's limits turned away: counted under the limit's flag. */
   private refused(hub: Hub, topic: Nt4Topic, refusal: SchemaRefusal): void {
     const detail = `${topic.name}: ${refusal.reason}`;
-    if (refusal.limit) hub.metrics.dropped(FIRST_DS, firstDsLimitFlags[refusal.limit], detail);
+    if (refusal.limit) this.dropped(hub, firstDsLimitFlags[refusal.limit], detail);
     else hub.metrics.failure(FIRST_DS, 'decode-error', detail);
   }
 
@@ -194,8 +202,8 @@ export class FirstDsSource implements Source {
         const refused = this.schemas.whyNot(topic.type);
         if (refused) return this.refused(hub, topic, refused);
         if (!this.waiting.set(topic, value as Uint8Array))
-          hub.metrics.dropped(
-            FIRST_DS,
+          this.dropped(
+            hub,
             firstDsLimitFlags.waitingBytes,
             `${topic.name}: no schema for ${topic.type} yet, and the waiting values are full`,
           );
@@ -218,8 +226,48 @@ export class FirstDsSource implements Source {
     for (const e of events) hub.publish(e);
     if (this.map.alertsDropped > this.alertsDropped) {
       this.alertsDropped = this.map.alertsDropped;
-      hub.metrics.dropped(FIRST_DS, firstDsLimitFlags.alertBytes, `${topic.name}: not kept`);
+      this.dropped(hub, firstDsLimitFlags.alertBytes, `${topic.name}: not kept`);
     }
+  }
+}
+
+/** Drops are said at most this often (with how many of each since the last time). */
+const DROP_NOTE_MS = 10_000;
+
+/**
+ * What the limits cut from the FIRST DS's data, as console warnings (so the page's warnings alarm
+ * says the data is incomplete): the first drop is said at once, later ones at most every 10 s.
+ */
+class DropNotes {
+  private readonly counts = new Map<string, number>();
+  private timer: NodeJS.Timeout | null = null;
+  private lastMs = Number.NEGATIVE_INFINITY;
+
+  add(hub: Hub, flag: string): void {
+    this.counts.set(flag, (this.counts.get(flag) ?? 0) + 1);
+    if (this.timer) return;
+    const wait = Math.max(0, this.lastMs + DROP_NOTE_MS - Date.now());
+    this.timer = setTimeout(() => this.say(hub), wait);
+  }
+
+  stop(): void {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+  }
+
+  private say(hub: Hub): void {
+    this.timer = null;
+    this.lastMs = Date.now();
+    const what = [...this.counts].map(([flag, n]) => `${n} over --${flag}`).join(', ');
+    this.counts.clear();
+    hub.publish({
+      kind: 'console',
+      source: FIRST_DS,
+      level: 'warning',
+      sequence: null,
+      timestamp: null,
+      message: `frc-dashboard cut the FIRST DS's data at its limits: ${what} (see /api/metrics)`,
+    });
   }
 }
 

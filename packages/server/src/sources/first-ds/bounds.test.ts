@@ -176,7 +176,7 @@ describe('FIRST DS .wpilog replay', () => {
             w.start(`/Dscomm/Status/Resources/CPU${k === 0 ? '' : `/x${k}`}`, 'double'),
           );
           // Only topic 0 maps to events; the others are read and merged all the same.
-          values.forEach(([k, t], i) => w.append(ids[k], i, t * 1000));
+          for (const [i, [k, t]] of values.entries()) w.append(ids[k], i, t * 1000);
           const steps = [...wpilogReplaySteps(readWpilog(w.take()), 0)].filter(
             (s): s is HubEvent => s !== REPLAY_PAUSE,
           );

@@ -189,7 +189,10 @@ export class FirstDsSource implements Source {
   private value(hub: Hub, topic: Nt4Topic, value: unknown): void {
     if (ProtoSchemas.isSchemaTopic(topic.name, topic.type)) {
       const refused = this.schemas.add(value as Uint8Array);
-      if (refused) return this.refused(hub, topic, refused);
+      if (refused) {
+        this.refused(hub, topic, refused);
+        return;
+      }
       if (this.waiting.size > 0)
         for (const w of this.waiting.take((type) => this.schemas.knows(type)))
           this.value(hub, w.topic, w.value);
@@ -200,7 +203,10 @@ export class FirstDsSource implements Source {
       const decoded = this.schemas.decode(topic.type, value as Uint8Array);
       if (decoded === undefined) {
         const refused = this.schemas.whyNot(topic.type);
-        if (refused) return this.refused(hub, topic, refused);
+        if (refused) {
+          this.refused(hub, topic, refused);
+          return;
+        }
         if (!this.waiting.set(topic, value as Uint8Array))
           this.dropped(
             hub,

@@ -59,8 +59,8 @@ export interface StoreState {
   /** Mode changes, for the bands behind the charts: [time ms, 'disabled' | 'autonomous' | 'teleop' | 'test']. */
   modeBands: [number, string][];
   consoleCount: number;
-  /** How many moments the timeline holds (store.timeline.moments). */
-  momentCount: number;
+  /** The timeline's revision: bumps when a moment is added or an episode is completed. */
+  momentRevision: number;
   /** Latched alarms until acknowledged (store/alarms.ts). */
   alarms: Alarm[];
   /** The time (Unix ms) every view marks: a click on a chart, an alarm, an event; null: none. */
@@ -147,7 +147,7 @@ export class Store {
       descriptors: null,
       modeBands: [],
       consoleCount: 0,
-      momentCount: 0,
+      momentRevision: 0,
       alarms: [],
       cursor: null,
       timeWindow: { seconds: 60, end: null },
@@ -203,7 +203,8 @@ export class Store {
     let changes: Partial<StoreState> = {};
     for (const e of events) {
       const moments = this.timeline.apply(e);
-      if (moments.length > 0) changes.momentCount = this.timeline.moments.length;
+      if (this.timeline.revision !== (changes.momentRevision ?? this.state.momentRevision))
+        changes.momentRevision = this.timeline.revision;
       if (this.latches.apply(e, moments)) changes.alarms = this.latches.list();
       switch (e.kind) {
         case 'sample': {
@@ -332,7 +333,7 @@ export class Store {
   drawKey(): string {
     const s = this.state;
     const groups = Object.values(s.markerGroups).map(Number).join('');
-    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentCount}|${groups}`;
+    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentRevision}|${groups}`;
     return s.timeWindow.end === null ? `${key}|${s.version}` : key;
   }
 

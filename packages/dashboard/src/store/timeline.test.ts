@@ -48,7 +48,7 @@ describe('timeline', () => {
       [16_000, 'disabled', 'disabled'],
       [17_000, 'mode', 'mode teleop'],
       [18_000, 'enabled', 'teleop enabled'],
-      [40_000, 'brownout', 'BROWNOUT'],
+      [40_000, 'brownout', 'BROWNOUT 0.2 s, lowest 12.50 V'],
       [50_000, 'error', 'CAN timeout on 3'],
       [153_000, 'disabled', 'disabled'],
       [153_000, 'match-end', 'match end'],
@@ -63,7 +63,7 @@ describe('timeline', () => {
     expect(tl.moments.some((m) => m.kind.startsWith('match'))).toBe(false);
   });
 
-  it('code lost after 250 ms, dated when it went; comms lost and back; e-stop once', () => {
+  it('code lost after 250 ms, dated when it went; comms lost and back (after 1 s back); e-stop once', () => {
     const tl = new Timeline();
     tl.apply(sample(0));
     tl.apply(sample(20, { robotCode: false })); // one empty entry: not a loss
@@ -73,13 +73,37 @@ describe('timeline', () => {
     tl.apply(sample(440));
     tl.apply(sample(460, { estop: true }));
     tl.apply(sample(480, { estop: true }));
-    expect(tl.moments.map((m) => [m.t, m.kind])).toEqual([
-      [0, 'code-start'],
-      [60, 'code-lost'],
-      [420, 'comms-lost'],
-      [440, 'comms-back'],
-      [440, 'code-start'],
-      [460, 'estop'],
+    for (let t = 500; t <= 1500; t += 20) tl.apply(sample(t));
+    expect(tl.moments.map((m) => [m.t, m.kind, m.label, m.endT])).toEqual([
+      [0, 'code-start', 'robot code started', undefined],
+      [60, 'code-lost', 'robot code lost 0.4 s', 440],
+      [420, 'comms-lost', 'comms lost 0.0 s', 440],
+      [440, 'comms-back', 'comms back', undefined],
+      [440, 'code-start', 'robot code started', undefined],
+      [460, 'estop', 'E-STOP', undefined],
+    ]);
+  });
+
+  it('a brownout that flickers for 30 s is one episode; one after 1 s clear is another', () => {
+    const tl = new Timeline();
+    const volts = (t: number) => 7 - (t % 1000) / 500; // sags to 5 V and back within each second
+    // 147 flickers (0-29.3 s): 100 ms flagged, 100 ms clear, never clear for a second.
+    for (let t = 0; t < 30_000; t += 20)
+      tl.apply(
+        sample(t, { brownout: Math.floor(t / 100) % 2 === 0 && t < 29_400, battery: volts(t) }),
+      );
+    for (let t = 30_000; t <= 31_000; t += 20) tl.apply(sample(t, { battery: 12 }));
+    const first = tl.moments.filter((m) => m.kind === 'brownout');
+    expect(first).toEqual([
+      { t: 0, kind: 'brownout', label: 'BROWNOUT 29.3 s, lowest 5.04 V', endT: 29_300 },
+    ]);
+    // Clear for 1 s, then another sag: a second episode, still open (no end yet).
+    tl.apply(sample(31_100, { brownout: true, battery: 6.2 }));
+    expect(
+      tl.moments.filter((m) => m.kind === 'brownout').map((m) => [m.t, m.label, m.endT]),
+    ).toEqual([
+      [0, 'BROWNOUT 29.3 s, lowest 5.04 V', 29_300],
+      [31_100, 'BROWNOUT', undefined],
     ]);
   });
 

@@ -353,6 +353,37 @@ describe('alarm strip', () => {
     expect(store.state.alarms).toEqual([]);
     expect(el.querySelector('[data-alarm]')).toBeNull();
   });
+
+  it('a flickering brownout is one episode; two episodes: a click goes to the first, then the next', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const base = sampleEvent({ enabled: true, battery: 12 });
+    const events = [];
+    let n = 0;
+    // Flickers from 10.0 s to 12.0 s, clear 2 s, flickers from 14.0 s.
+    for (let t = 10_000; t < 17_000; t += 20) {
+      const inSag = t < 12_000 || t >= 14_000;
+      events.push({ ...base, brownout: inSag && Math.floor(t / 60) % 2 === 0, n: ++n, t });
+    }
+    store.applyEvents(events);
+    const el = render(store, <Header />);
+    const badge = el.querySelector('[data-alarm=brownout]') as HTMLElement;
+    const first = events.find((e) => e.brownout)?.t as number;
+    const second = events.find((e) => e.brownout && e.t >= 14_000)?.t as number;
+    expect([badge.dataset.count, badge.dataset.first, badge.dataset.last]).toEqual([
+      '2',
+      String(first),
+      String(second),
+    ]);
+    const button = badge.querySelector('button') as HTMLButtonElement;
+    expect(button.title).toMatch(/^BROWNOUT: 2x, at \d\d:\d\d:\d\d, \d\d:\d\d:\d\d/);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(first);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(second);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(first); // round again
+  });
 });
 
 describe('saying what is missing', () => {
@@ -432,7 +463,7 @@ describe('one timeline for every view', () => {
     store.loadReplay(session());
     const el = render(store, <EventList />);
     const row = el.querySelector('[data-kind=brownout]') as HTMLButtonElement;
-    expect(row.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3} BROWNOUT$/);
+    expect(row.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3} BROWNOUT 0\.2 s, lowest 6\.50 V$/);
     act(() => row.click());
     expect(store.state.cursor).toBe(1_300_000);
     expect(store.state.timeWindow).toEqual({ seconds: 60, end: 1_330_000 });

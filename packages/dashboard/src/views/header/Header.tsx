@@ -1,5 +1,6 @@
 // Always visible: DS / comms / code / FMS lights, mode and enable, e-stop, brownout, the battery
 // large (red under 7 V), match and time left, and the WebSocket's state.
+import { useRef } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import type { Alarm } from '../../store/alarms.js';
 import { clockMs } from '../../store/format.js';
@@ -7,17 +8,32 @@ import { clockMs } from '../../store/format.js';
 /** The time as every view says it, to the second. */
 const clock = (t: number) => clockMs(t).slice(0, 8);
 
-/** One latched alarm: what, how often, when last; click to see it, the tick to acknowledge. */
+/**
+ * One latched alarm: what, how often, when last. A click shows its first occurrence, the next
+ * click the one after (round again at the end); the tooltip lists them; the tick acknowledges.
+ */
 function AlarmBadge({ alarm }: { alarm: Alarm }) {
   const store = useStoreObject();
+  const next = useRef(0);
+  const times = alarm.times;
+  const more = alarm.count > times.length ? ` and ${alarm.count - times.length} more` : '';
+  const title = `${alarm.label}: ${alarm.count}x, at ${times.map(clock).join(', ')}${more} (a click shows the next)`;
   return (
     <span
       className={`alarm-badge ${alarm.severity}`}
       data-alarm={alarm.kind}
-      data-first-t={alarm.firstT}
-      data-last-t={alarm.lastT}
+      data-count={alarm.count}
+      data-first={alarm.firstT}
+      data-last={alarm.lastT}
     >
-      <button type="button" title="show when it happened" onClick={() => store.jumpTo(alarm.lastT)}>
+      <button
+        type="button"
+        title={title}
+        onClick={() => {
+          store.jumpTo(times[next.current % times.length]);
+          next.current++;
+        }}
+      >
         {alarm.label}
         {alarm.count > 1 ? ` x${alarm.count}` : ''} {clock(alarm.lastT)}
       </button>

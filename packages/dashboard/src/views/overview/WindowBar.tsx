@@ -90,6 +90,7 @@ export function WindowBar() {
           className="cursor"
           data-testid="cursor"
           data-t={cursor}
+          data-cursor={cursor}
           onClick={() => store.setCursor(null)}
         >
           cursor {clockMs(cursor)} ✕

@@ -6,7 +6,7 @@ import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
 import { withUnit } from '../../store/format.js';
 import type { StoreState } from '../../store/store.js';
 import { EventList } from './EventList.js';
-import { chartMarkers, modeBands } from './marks.js';
+import { chartBands, chartMarkers } from './marks.js';
 import { WindowBar } from './WindowBar.js';
 
 const charts = [
@@ -98,7 +98,7 @@ export function Overview() {
                   const [from, to] = store.range();
                   return [from / 1000, to / 1000];
                 }}
-                bands={() => modeBands(store)}
+                bands={() => chartBands(store)}
                 markers={() => chartMarkers(store)}
                 cursor={() => (store.state.cursor === null ? null : store.state.cursor / 1000)}
                 onZoom={(from, to) => store.zoom(from, to)}

@@ -38,6 +38,13 @@ export interface StoreState {
   /** Bumps on every change: views compare it to skip work. */
   version: number;
   connection: 'connecting' | 'open' | 'closed' | 'replay';
+  /**
+   * Whether what the page shows is live (issue 22): 'down' without its server, 'stale' with it
+   * but no robot/DS data for STALE_MS, else 'live'. A replay is always 'live' (it is not now).
+   */
+  link: 'live' | 'stale' | 'down';
+  /** When (this laptop's clock, Unix ms) the last live sample came; null before any. */
+  lastDataAt: number | null;
   sample: Latest<'sample'>;
   pdp: Latest<'pdp'>;
   /** 16 (CTRE PDP) or 24 (REV PDH), from the data; 0 before any PDP data. */
@@ -96,6 +103,8 @@ const diagnosticFields = [
 ] as const;
 
 export const CONSOLE_LINES = 100_000;
+/** No robot/DS data for this long and the views are stale (issue 22: within 2 s). */
+export const STALE_MS = 1500;
 const HISTORY_SECONDS = 600;
 /** Columns of the link/robot series. */
 export const linkColumns = [
@@ -148,6 +157,8 @@ export class Store {
       modeBands: [],
       consoleCount: 0,
       momentRevision: 0,
+      link: 'down',
+      lastDataAt: null,
       alarms: [],
       cursor: null,
       timeWindow: { seconds: 60, end: null },
@@ -170,6 +181,27 @@ export class Store {
   setConnection(connection: StoreState['connection']): void {
     if (this.replaying) return;
     this.update({ connection });
+    this.checkLink();
+  }
+
+  /** A live sample arrived now (the connection calls this; `now` is this laptop's clock). */
+  noteLiveData(now = Date.now()): void {
+    this.state.lastDataAt = now;
+    this.checkLink(now);
+  }
+
+  /** Says whether the views are live, stale or without a server (called at least every 500 ms). */
+  checkLink(now = Date.now()): void {
+    const s = this.state;
+    const link: StoreState['link'] =
+      s.connection === 'replay'
+        ? 'live'
+        : s.connection !== 'open'
+          ? 'down'
+          : s.lastDataAt === null || now - s.lastDataAt > STALE_MS
+            ? 'stale'
+            : 'live';
+    if (link !== s.link) this.update({ link });
   }
 
   /** True once a log was opened: live messages no longer reach the views. */
@@ -433,7 +465,16 @@ export class Store {
     this.link.clear();
     this.currents.clear();
     this.console.length = 0;
-    this.state = { ...Store.empty(), connection, version: this.state.version + 1 };
+    // The link (live, stale, down) is the connection's, not the data's: it outlives a snapshot.
+    const { link, lastDataAt } = this.state;
+    this.state = {
+      ...Store.empty(),
+      connection,
+      link,
+      lastDataAt,
+      version: this.state.version + 1,
+    };
+    this.checkLink();
   }
 
   private trackMode(t: number, enabled: boolean, mode: string): void {

@@ -420,9 +420,51 @@ describe('saying what is missing', () => {
         t: 2,
       },
     ]);
+    // Live (a server and a sample just now): the lights say what the data says.
+    store.setConnection('open');
+    store.noteLiveData();
     const header = render(store, <Header />);
     expect(header.textContent).not.toContain('none 0');
     expect(header.querySelector('[title=FMS]')?.className).toContain('off');
+  });
+
+  it('never looks live when it is not: no server is down, no data for 1.5 s is stale; lights unknown, a banner', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    store.applyEvents([{ ...sampleEvent({ comms: true, robotCode: true }), n: 1, t: 1000 }]);
+    const header = render(store, <Header />);
+    const link = () => header.querySelector('[data-link]')?.getAttribute('data-link');
+    const lights = () =>
+      [...header.querySelectorAll('.light')].map((l) => l.className.replace('light ', ''));
+    const banner = () => header.querySelector('[data-testid=stale-banner]')?.textContent ?? null;
+    // Views redraw on the next frame (the frame clock): change, then let one pass.
+    const then = async (change: () => void) =>
+      act(async () => {
+        change();
+        await new Promise((r) => setTimeout(r, 100));
+      });
+    expect(link()).toBe('down');
+    await then(() => {
+      store.setConnection('open');
+      store.noteLiveData(10_000);
+    });
+    expect([link(), banner()]).toEqual(['live', null]);
+    expect(lights()).toEqual(['on', 'on', 'on', 'off']); // server, comms, code, FMS
+    await then(() => store.checkLink(11_500)); // 1.5 s: still live
+    expect(link()).toBe('live');
+    await then(() => store.checkLink(11_501));
+    expect(link()).toBe('stale');
+    expect(lights()).toEqual(['on', 'unknown', 'unknown', 'unknown']);
+    expect(banner()).toMatch(/^No data from the robot or Driver Station since \d\d:\d\d:\d\d: /);
+    expect(header.querySelector('[data-testid=battery]')?.className).toContain('stale');
+    await then(() => store.setConnection('closed'));
+    expect(link()).toBe('down');
+    expect(banner()).toMatch(/^No connection to frc-dashboard since \d\d:\d\d:\d\d/);
+    await then(() => {
+      store.setConnection('open');
+      store.noteLiveData(20_000);
+    });
+    expect([link(), banner()]).toEqual(['live', null]);
   });
 });
 

@@ -48,11 +48,29 @@ function AlarmBadge({ alarm }: { alarm: Alarm }) {
   );
 }
 
-const Light = ({ on, label }: { on: boolean; label: string }) => (
-  <span className={`light ${on ? 'on' : 'off'}`} title={label}>
-    ● {label}
+/** A status light; `on` null is unknown (the data is stale or the server gone): never a green lie. */
+const Light = ({ on, label }: { on: boolean | null; label: string }) => (
+  <span
+    className={`light ${on === null ? 'unknown' : on ? 'on' : 'off'}`}
+    title={on === null ? `${label}: unknown (no live data)` : label}
+  >
+    {on === null ? '○' : '●'} {label}
   </span>
 );
+
+/** Says what the page lost and since when, over the views (it never moves the layout). */
+function StaleBanner({ link, since }: { link: 'stale' | 'down'; since: number | null }) {
+  const when = since === null ? '' : ` since ${clock(since)}`;
+  return (
+    <div className="stale-banner" role="status" data-testid="stale-banner">
+      {link === 'down'
+        ? `No connection to frc-dashboard${when}: the values shown are from then (reconnecting)`
+        : since === null
+          ? 'No data from the robot or Driver Station yet'
+          : `No data from the robot or Driver Station${when}: the values shown are from then`}
+    </div>
+  );
+}
 
 export function Header() {
   const s = useStore((st) => ({
@@ -62,7 +80,12 @@ export function Header() {
     field: st.field,
     dsStatus: st.dsStatus,
     alarms: st.alarms,
+    link: st.link,
+    lastDataAt: st.lastDataAt,
   }));
+  // Not live (no server, or no data): lights go unknown and values dim, with a banner saying so.
+  const live = s.link === 'live';
+  const known = (on: boolean) => (live ? on : null);
   const sample = s.sample;
   // Which Driver Station this is: its status line says, else the source of its samples.
   const ds =
@@ -84,20 +107,22 @@ export function Header() {
           {s.dsStatus?.station ? ` ${s.dsStatus.station}` : ''}
         </span>
       )}
-      <Light on={Boolean(sample?.comms)} label="comms" />
-      <Light on={Boolean(sample?.robotCode)} label="robot code" />
+      <Light on={known(Boolean(sample?.comms))} label="comms" />
+      <Light on={known(Boolean(sample?.robotCode))} label="robot code" />
       {/* FMS: the DS says so, or this server's field has a DS on it (not the field alone). */}
       <Light
-        on={Boolean(s.dsStatus?.fmsConnected || s.field?.stations.some((st) => st.dsConnected))}
+        on={known(
+          Boolean(s.dsStatus?.fmsConnected || s.field?.stations.some((st) => st.dsConnected)),
+        )}
         label="FMS"
       />
-      <span className="mode" data-testid="mode">
+      <span className={`mode ${live ? '' : 'stale'}`} data-testid="mode">
         {sample ? `${sample.mode} ${sample.enabled ? 'enabled' : 'disabled'}` : 'no robot'}
       </span>
       {sample?.estop && <span className="alarm">E-STOP</span>}
       {sample?.brownout && <span className="alarm">BROWNOUT</span>}
       <span
-        className={`battery ${battery !== null && battery < 7 ? 'low' : ''}`}
+        className={`battery ${battery !== null && battery < 7 ? 'low' : ''} ${live ? '' : 'stale'}`}
         data-testid="battery"
       >
         {battery === null ? '--.-- V' : `${battery.toFixed(2)} V`}
@@ -115,7 +140,10 @@ export function Header() {
           ))}
         </span>
       )}
-      <span className={`connection ${s.connection}`}>{s.connection}</span>
+      <span className={`connection ${s.connection}`} data-link={s.link}>
+        {s.connection}
+      </span>
+      {s.link !== 'live' && <StaleBanner link={s.link} since={s.lastDataAt} />}
       {s.connection === 'replay' && (
         <button type="button" onClick={() => location.reload()}>
           back to live

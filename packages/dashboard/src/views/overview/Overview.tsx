@@ -59,8 +59,10 @@ const latest: Record<number, (s: StoreState) => number | null> = {
 /** A chart's live value, its own component: only it re-renders as values arrive. */
 function LiveValue({ column, unit, digits }: { column: number; unit: string; digits: number }) {
   const v = useStore(latest[column]);
+  // Not live (no server or no data): the number is dimmed, never shown as current.
+  const live = useStore((s) => s.link === 'live');
   return (
-    <span className="live-value" data-testid={`live-${column}`}>
+    <span className={`live-value ${live ? '' : 'stale'}`} data-testid={`live-${column}`}>
       {withUnit(v, unit, digits)}
     </span>
   );

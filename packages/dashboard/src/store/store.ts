@@ -226,7 +226,10 @@ export class Store {
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);
     this.applyEvents([...latest.filter((e) => e.kind !== 'sample'), ...s.console], false);
     const sample = s.latest.sample;
-    if (sample?.kind === 'sample') this.update({ sample });
+    if (sample?.kind === 'sample') {
+      this.timeline.prime(sample); // what was so before this page: no moment of its own
+      this.update({ sample });
+    }
     this.notify();
   }
 

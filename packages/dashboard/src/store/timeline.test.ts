@@ -161,3 +161,21 @@ describe('the row at the cursor', () => {
     expect(rowAt(rows, 99)).toBe(4);
   });
 });
+
+describe('a page that connects or reloads', () => {
+  it('takes the snapshot as what was so: no invented "robot code started" or "enabled"', async () => {
+    const { Store } = await import('./store.js');
+    const { Hub } = await import('../../../server/src/hub/hub.js');
+    const hub = new Hub();
+    for (let i = 0; i < 100; i++)
+      hub.publish(sampleEvent({ robotCode: true, enabled: true, mode: 'teleop' }), 1000 + i * 20);
+    const store = new Store();
+    store.applySnapshot(hub.snapshot());
+    store.applyEvents([sample(3100, { robotCode: true, enabled: true, mode: 'teleop' })]);
+    expect(store.timeline.moments).toEqual([]);
+    expect(store.link.length).toBe(101); // the whole history, and the live sample after it
+    // What changes after the reload is still a moment.
+    store.applyEvents([sample(3120, { robotCode: true, enabled: false, mode: 'teleop' })]);
+    expect(store.timeline.moments.map((m) => m.kind)).toEqual(['disabled']);
+  });
+});

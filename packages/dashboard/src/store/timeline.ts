@@ -125,6 +125,23 @@ export class Timeline {
     currents: new Float64Array(24).fill(Number.NaN),
   };
 
+  /**
+   * Takes a sample as what was already so (a snapshot's latest, when a page connects or reloads):
+   * it makes no moment, so a reload never invents a "robot code started" or "enabled".
+   */
+  prime(e: Extract<HubEvent, { kind: 'sample' }>): void {
+    const w = this.was;
+    w.seen = true;
+    w.comms = e.comms;
+    if (e.comms) {
+      w.code = e.robotCode;
+      if (e.robotCode) w.codeSeen = true;
+    }
+    w.enabled = e.enabled;
+    w.mode = e.mode;
+    w.estop = e.estop;
+  }
+
   /** The moments this event makes (often none), already added. */
   apply(e: HubEvent): Moment[] {
     const found: Moment[] = [];

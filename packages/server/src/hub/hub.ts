@@ -14,7 +14,10 @@ export interface HubOptions {
   consoleBytes?: number;
   /** A console line's text longer than this is cut (default 8 KiB per field). */
   consoleLineBytes?: number;
-  /** History a new client gets in its snapshot, seconds (default 60). */
+  /**
+   * History a new client gets in its snapshot, seconds (default: all of it, so a reload keeps the
+   * match just played; at most MAX_SNAPSHOT_SAMPLES, ~3 MB of JSON).
+   */
   snapshotSeconds?: number;
   /** Console lines a new client gets (default 2,000), and at most this many bytes of them. */
   snapshotConsoleLines?: number;
@@ -42,6 +45,8 @@ function consoleSize(e: HubEvent): number {
 }
 
 const modes = ['teleop', 'test', 'autonomous'] as const;
+/** Samples a snapshot carries at most: 20 minutes at 50 Hz (~45 bytes of JSON each). */
+export const MAX_SNAPSHOT_SAMPLES = 60_000;
 
 export class Hub {
   readonly metrics: Metrics;
@@ -84,7 +89,10 @@ export class Hub {
       dropped: 0,
       cut: 0,
     };
-    this.snapshotSamples = Math.round((options.snapshotSeconds ?? 60) * 50);
+    this.snapshotSamples = Math.min(
+      MAX_SNAPSHOT_SAMPLES,
+      Math.round((options.snapshotSeconds ?? options.historySeconds ?? 600) * 50),
+    );
     this.snapshotConsole = options.snapshotConsoleLines ?? 2000;
     this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 1 << 20;
   }

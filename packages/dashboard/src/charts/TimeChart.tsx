@@ -15,6 +15,7 @@ export interface TimeChartProps {
   onFrame: (draw: () => void) => () => void;
   /** Fixed height in px; without it the chart fills its box (a flex item). */
   height?: number;
+  /** The usual y range; widened to hold every value shown (never a value on the floor). */
   yRange?: [number, number];
   /** The x range (Unix s) the shared window shows; without it, the data's own. */
   xRange?: () => [number, number];
@@ -83,6 +84,13 @@ const valueAxis = themedAxis({ size: 50, space: 18 });
  * trip time) is NaN, and uPlot's own autoscale takes NaN into its min and max (a blank chart).
  */
 function finiteRange(u: uPlot): uPlot.Range.MinMax {
+  const [lo, hi] = finiteExtent(u);
+  if (lo > hi) return [0, 1];
+  return uPlot.rangeNum(lo, hi, 0.1, true);
+}
+
+/** The lowest and highest finite value shown (lo > hi when there is none). */
+function finiteExtent(u: uPlot): [number, number] {
   let lo = Number.POSITIVE_INFINITY;
   let hi = Number.NEGATIVE_INFINITY;
   for (let s = 1; s < u.data.length; s++) {
@@ -94,9 +102,19 @@ function finiteRange(u: uPlot): uPlot.Range.MinMax {
       if (v > hi) hi = v;
     }
   }
-  if (lo > hi) return [0, 1];
-  return uPlot.rangeNum(lo, hi, 0.1, true);
+  return [lo, hi];
 }
+
+/**
+ * A usual range that always holds what is shown (issue 22): a battery chart of 6-13 V still shows
+ * a sag to 4.7 V, down to the whole volt below it.
+ */
+export const atLeast =
+  ([min, max]: [number, number]) =>
+  (u: uPlot): uPlot.Range.MinMax => {
+    const [lo, hi] = finiteExtent(u);
+    return lo > hi ? [min, max] : [Math.min(min, Math.floor(lo)), Math.max(max, Math.ceil(hi))];
+  };
 
 export function TimeChart(props: TimeChartProps) {
   const host = useRef<HTMLDivElement>(null);
@@ -181,7 +199,7 @@ export function TimeChart(props: TimeChartProps) {
                 : [min, max];
             },
           },
-          y: { range: props.yRange ?? finiteRange },
+          y: { range: props.yRange ? atLeast(props.yRange) : finiteRange },
         },
         series: [
           {},

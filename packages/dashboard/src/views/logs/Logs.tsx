@@ -64,7 +64,8 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
   };
   // The range the shared window shows, as CSV.
   const exportCsv = () => {
-    downloadText(toCsv(store.link.between(...store.range()), linkColumns), 'dslog.csv', 'text/csv');
+    const rows = store.link.between(...store.range(), Number.POSITIVE_INFINITY, false);
+    downloadText(toCsv(rows, linkColumns), 'dslog.csv', 'text/csv');
   };
   return (
     <section className="logs">

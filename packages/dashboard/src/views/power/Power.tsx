@@ -43,9 +43,11 @@ export function Power() {
   };
   const totalData = () => {
     const [t, ...cols] = inWindow(1000);
-    const sum = new Float64Array(t.length);
+    // A row with no channel at all (a gap in the data) stays a gap, not a drop to 0 A.
+    const sum = new Float64Array(t.length).fill(Number.NaN);
     for (let c = 0; c < count; c++)
-      for (let i = 0; i < t.length; i++) sum[i] += Number.isNaN(cols[c][i]) ? 0 : cols[c][i];
+      for (let i = 0; i < t.length; i++)
+        if (!Number.isNaN(cols[c][i])) sum[i] = (Number.isNaN(sum[i]) ? 0 : sum[i]) + cols[c][i];
     return [t, sum] as [Float64Array, Float64Array];
   };
   return (

@@ -126,17 +126,21 @@ describe('timeline', () => {
     expect(nextMoment(m, 'estop', 0, 1)).toBeNull();
   });
 
-  it('a channel above 40 A falling to about zero is a breaker trip', () => {
+  it('a breaker trip: a channel over 40 A falls to ~0 while enabled and the others still draw', () => {
     const tl = new Timeline();
     const pdp = (t: number, currents: (number | null)[]) =>
       tl.apply({ kind: 'pdp', source: 's', currents, n: ++n, t } as HubEvent);
-    pdp(0, [10, 45, 20]);
-    pdp(20, [45, 0.1, null]); // channel 1 trips; a missing value is no trip
-    pdp(40, [0, 0.1, 0]); // channel 0 trips
-    pdp(60, [42, 0, 0]);
-    expect(tl.moments.map((m) => [m.t, m.kind, m.label])).toEqual([
-      [20, 'breaker-trip', 'breaker trip? channel 1: 45 A to 0'],
-      [40, 'breaker-trip', 'breaker trip? channel 0: 45 A to 0'],
+    pdp(0, [45, 45, 20, 20]); // disabled: nothing is a trip
+    pdp(20, [0, 45, 20, 20]);
+    tl.apply(sample(30, { enabled: true, mode: 'teleop' }));
+    pdp(40, [45, 45, 20, 20]);
+    pdp(60, [45, 0.1, 19, 21]); // channel 1 alone falls: a trip
+    pdp(80, [50, 0.1, 20, null]); // a missing value is no trip (nor a drawing channel)
+    pdp(100, [0, 0, 0.2, 0.1]); // the driver lets go: every channel at once, no trip
+    pdp(120, [48, 0, 0, 0]);
+    pdp(140, [0, 0, 0, 0]); // one channel over 40 A, none other drawing: no trip
+    expect(tl.moments.filter((m) => m.kind === 'breaker-trip').map((m) => [m.t, m.label])).toEqual([
+      [60, 'breaker trip? channel 1: 45 A to 0 while 3 others still drew'],
     ]);
   });
 

@@ -83,6 +83,8 @@ export const momentGroups = Object.keys(groupColors) as MomentGroup[];
 export const CODE_LOST_MS = 250;
 /** A channel above this falling to about zero is a breaker trip (a 40 A breaker, the common size). */
 export const BREAKER_AMPS = 40;
+/** A channel drawing more than this was working; it still is at half of it. */
+const OTHERS_DRAWING_AMPS = 4;
 /** The newest kept; a day of live errors must not grow the page without end. */
 export const MAX_MOMENTS = 50_000;
 /** An episode is over once its fault has been clear this long. */
@@ -234,12 +236,23 @@ export class Timeline {
       add(e.level, e.t, e.message.replace(/\s+/g, ' ').trim().slice(0, 120));
     } else if (e.kind === 'pdp') {
       const before = this.was.currents;
-      for (let ch = 0; ch < before.length; ch++) {
-        const amps = e.currents[ch] ?? Number.NaN;
-        if (before[ch] > BREAKER_AMPS && amps < 0.5)
-          add('breaker-trip', e.t, `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0`);
-        before[ch] = amps;
+      const now = (ch: number) => e.currents[ch] ?? Number.NaN;
+      // A trip (issue 22): a channel over its rating falls to ~0 while the robot stays enabled
+      // and the other channels that were drawing still draw. Letting go of the sticks after hard
+      // driving drops every drive channel at once: that is no trip.
+      for (let ch = 0; ch < before.length && this.was.enabled; ch++) {
+        if (!(before[ch] > BREAKER_AMPS && now(ch) < 0.5)) continue;
+        const others = [];
+        for (let o = 0; o < before.length; o++)
+          if (o !== ch && before[o] > OTHERS_DRAWING_AMPS) others.push(o);
+        if (others.length > 0 && others.every((o) => now(o) > OTHERS_DRAWING_AMPS / 2))
+          add(
+            'breaker-trip',
+            e.t,
+            `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0 while ${others.length} other${others.length === 1 ? '' : 's'} still drew`,
+          );
       }
+      for (let ch = 0; ch < before.length; ch++) before[ch] = now(ch);
     }
     for (const m of found) this.insert(m);
     if (found.length > 0) this.revision++;

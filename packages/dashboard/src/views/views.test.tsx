@@ -386,6 +386,58 @@ describe('alarm strip', () => {
   });
 });
 
+describe('FIRST DS-aware texts', () => {
+  it('say what the FIRST DS does not send; a joystick line counts what it lists', () => {
+    const store = new Store();
+    store.applyEvents([
+      {
+        kind: 'dsStatus',
+        source: 'first-ds',
+        robotIp: 0,
+        fmsConnected: false,
+        robotConnected: true,
+        robotCode: true,
+        driverStation: 'first',
+        n: 1,
+        t: 1,
+      },
+      {
+        kind: 'descriptors',
+        source: 'first-ds',
+        descriptors: [
+          {
+            index: 0,
+            isXbox: true,
+            joystickType: 1,
+            name: 'Xbox',
+            axisTypes: [],
+            buttonCount: 0,
+            povCount: 0,
+          },
+        ],
+        n: 2,
+        t: 2,
+      },
+      {
+        kind: 'joysticks',
+        source: 'first-ds',
+        sticks: [{ axes: [0, 64, 0, 0, 0, 0], buttons: [true, false, false], povs: [] }],
+        n: 3,
+        t: 3,
+      },
+    ] as HubEvent[]);
+    const power = render(store, <Power />);
+    expect(power.textContent).toContain('the FIRST DS sends no PDP or PDH currents');
+    const robot = render(store, <Robot />);
+    expect(robot.querySelector('[data-testid=usage-empty]')?.textContent).toContain(
+      'the FIRST DS publishes none of it',
+    );
+    const line = robot.querySelector('.joystick')?.textContent ?? '';
+    expect(line).toMatch(/^slot 0 Xbox, Xbox \| 6 axes 0\.00 0\.50 /);
+    expect(line).toContain('| 3 buttons, pressed 1 | 0 POV -');
+  });
+});
+
 describe('saying what is missing', () => {
   it('empty Versions and Usage say why; no match shows no match; a field with no DS is no FMS', async () => {
     const { Header } = await import('./header/Header.js');

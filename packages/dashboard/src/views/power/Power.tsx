@@ -17,7 +17,11 @@ const channelColor = (i: number, count: number) => `hsl(${(i * 360) / count}, 70
 
 export function Power() {
   const store = useStoreObject();
-  const { pdp, channels } = useStore((s) => ({ pdp: s.pdp, channels: s.channels }));
+  const { pdp, channels, firstDs } = useStore((s) => ({
+    pdp: s.pdp,
+    channels: s.channels,
+    firstDs: s.dsStatus?.driverStation === 'first',
+  }));
   const [names, setNames] = useState(loadChannelNames);
   const currents = pdp?.currents ?? [];
   const count = channels || 16;
@@ -59,7 +63,9 @@ export function Power() {
         {pdp === null && (
           <span className="empty">
             {' '}
-            (no PDP or PDH data yet: the robot reports it once it runs)
+            {firstDs
+              ? '(the FIRST DS sends no PDP or PDH currents: they are in none of its topics or logs; frc-dashboard --robot ADDRESS reads them from the robot)'
+              : '(no PDP or PDH data yet: the robot reports it once it runs)'}
           </span>
         )}
       </h2>

@@ -13,6 +13,7 @@ import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import { scenarios } from '@frc-sim/rio-sim';
 import { afterAll, expect, it } from 'vitest';
+import { localDateTime } from '../packages/dashboard/src/store/format.js';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
 import { eventDay, eventDayDslog } from '../packages/proto/src/test-support/synthetic-log.js';
@@ -253,7 +254,10 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
       const log = readDslog(new Uint8Array(readFileSync(files[0])));
       // The summary: which log, how many entries, from when; on every view.
       const summary = (await text(cdp, '[data-testid=replay-summary]')) ?? '';
-      expect(summary).toContain(`${name}: ${log.count} entries from ${log.startIso}`);
+      // (The laptop's local time, as the charts say it: this process and the browser share it.)
+      expect(summary).toContain(
+        `${name}: ${log.count} entries from ${localDateTime(log.startUnixMs)}`,
+      );
       for (const view of views) {
         await clickView(cdp, view);
         await sleep(400);

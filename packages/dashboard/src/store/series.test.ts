@@ -46,3 +46,25 @@ describe('Series', () => {
     expect([...g.between(2_000_000, 2_009_980)[1]].some(Number.isNaN)).toBe(false);
   });
 });
+
+describe('times and lengths as the page says them', () => {
+  it('local date and time in any zone (never UTC ISO beside local axes); m:ss lengths', async () => {
+    const { duration, localDateTime } = await import('./format.js');
+    const t = Date.UTC(2026, 2, 14, 23, 30, 5); // 2026-03-14 23:30:05 UTC
+    const zone = process.env.TZ;
+    try {
+      process.env.TZ = 'America/Chicago';
+      expect(localDateTime(t)).toBe('2026-03-14 18:30:05');
+      process.env.TZ = 'Europe/Berlin';
+      expect(localDateTime(t)).toBe('2026-03-15 00:30:05'); // another day, the same moment
+    } finally {
+      process.env.TZ = zone;
+    }
+    expect([duration(150.4), duration(9), duration(3723), duration(null)]).toEqual([
+      '2:30',
+      '0:09',
+      '1:02:03',
+      '--',
+    ]);
+  });
+});

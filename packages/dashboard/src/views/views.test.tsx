@@ -10,6 +10,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { sampleEvent } from '../../../server/src/test-support/events.js';
 import { StoreContext } from '../react/use-store.js';
 import { highlight, matchesFilter, parseFilter } from '../store/console-filter.js';
+import { localDateTime } from '../store/format.js';
 import { Store } from '../store/store.js';
 import { Console } from './console/Console.js';
 import { Field } from './field/Field.js';
@@ -383,6 +384,65 @@ describe('alarm strip', () => {
     expect(store.state.cursor).toBe(second);
     act(() => button.click());
     expect(store.state.cursor).toBe(first); // round again
+  });
+});
+
+describe('the log list', () => {
+  it('headers, newest first, local times, m:ss lengths, match names; a log it could not read in words', async () => {
+    const { Logs } = await import('./logs/Logs.js');
+    const realFetch = globalThis.fetch;
+    globalThis.fetch = (async () =>
+      new Response(
+        JSON.stringify({
+          folder: 'Logs',
+          logs: [
+            {
+              name: 'old',
+              start: '2026-03-13T15:00:00.000Z',
+              seconds: 95,
+              robot: true,
+              match: null,
+            },
+            { name: 'bad', error: 'not a log this reader can read (at byte 0)' },
+            {
+              name: 'new',
+              start: '2026-03-14T18:30:05.000Z',
+              seconds: 150.4,
+              robot: true,
+              match: { matchType: 'qualification', matchNumber: 12 },
+            },
+          ],
+        }),
+      )) as typeof fetch;
+    try {
+      const store = new Store();
+      const el = render(store, <Logs onOpened={() => {}} />);
+      await act(async () => {
+        await new Promise((r) => setTimeout(r, 50));
+      });
+      const table = el.querySelector('[data-testid=log-list]') as HTMLTableElement;
+      expect([...table.querySelectorAll('th')].map((h) => h.textContent)).toEqual([
+        'start (local time)',
+        'length',
+        'match',
+        'robot',
+        'Driver Station',
+        '',
+      ]);
+      const rows = [...table.querySelectorAll('tbody tr')].map((r) =>
+        [...r.querySelectorAll('td')].map((c) => c.textContent),
+      );
+      expect(rows.map((r) => r.slice(1, 3))).toEqual([
+        ['2:30', 'Qualification 12'],
+        ['1:35', '-'],
+        [], // the unreadable one: one cell, its words (below)
+      ]);
+      expect(rows[0][0]).toBe(localDateTime(Date.parse('2026-03-14T18:30:05.000Z')));
+      const bad = table.querySelector('tr.log-error');
+      expect(bad?.textContent).toBe('bad: not a log this reader can read (at byte 0)');
+    } finally {
+      globalThis.fetch = realFetch;
+    }
   });
 });
 

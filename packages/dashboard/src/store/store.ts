@@ -16,6 +16,7 @@ import {
   type MomentGroup,
   type MomentKind,
   momentGroups,
+  momentKinds,
   nextMomentRound,
   Timeline,
 } from './timeline.js';
@@ -334,6 +335,32 @@ export class Store {
     const m = nextMomentRound(this.timeline.moments, kind, t, direction);
     if (m) this.jumpTo(m.t);
     return m !== null;
+  }
+
+  /**
+   * Moves the cursor by `ms` (arrow keys: a sample, with shift a second), from the window's end
+   * when there is none; kept inside the data, and in view.
+   */
+  moveCursor(ms: number): void {
+    const [from, to] = this.range();
+    const [first, last] = this.held();
+    const t = Math.min(last, Math.max(first, (this.state.cursor ?? to) + ms));
+    if (!Number.isFinite(t)) return;
+    if (t < from || t > to) this.jumpTo(t);
+    else this.setCursor(t);
+  }
+
+  /** The cursor to the next (1) or previous (-1) moment of any kind shown; false at the end. */
+  cursorToMoment(direction: 1 | -1): boolean {
+    const [, to] = this.range();
+    const t = this.state.cursor ?? to;
+    const moments = this.timeline.moments;
+    const shown = (i: number) => this.state.markerGroups[momentKinds[moments[i].kind].group];
+    let i = direction === 1 ? firstAfter(moments, t) : firstAfter(moments, t, true) - 1;
+    while (i >= 0 && i < moments.length && !shown(i)) i += direction;
+    if (i < 0 || i >= moments.length) return false;
+    this.jumpTo(moments[i].t);
+    return true;
   }
 
   /** Another span (12 s, 1 min, ..., Infinity for all) about the same centre. */

@@ -387,6 +387,60 @@ describe('alarm strip', () => {
   });
 });
 
+describe('the alarm strip in one line', () => {
+  it('shows three badges, "+N more" for the rest, and acknowledges all at once', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const t = 5000;
+    store.applyEvents([
+      { ...sampleEvent({ battery: 12 }), n: 1, t },
+      { ...sampleEvent({ battery: 12, brownout: true, estop: true }), n: 2, t: t + 20 },
+      {
+        ...sampleEvent({ battery: 6.5, brownout: true, estop: true, lostPercent: 50 }),
+        n: 3,
+        t: t + 40,
+      },
+      {
+        kind: 'console',
+        source: 's',
+        level: 'error',
+        message: 'e',
+        sequence: null,
+        timestamp: null,
+        n: 4,
+        t: t + 60,
+      },
+      {
+        kind: 'console',
+        source: 's',
+        level: 'warning',
+        message: 'w',
+        sequence: null,
+        timestamp: null,
+        n: 5,
+        t: t + 80,
+      },
+    ] as HubEvent[]);
+    expect(store.state.alarms.length).toBeGreaterThan(4);
+    const el = render(store, <Header />);
+    const strip = el.querySelector('[data-testid=alarms]') as HTMLElement;
+    const shown = () => [...strip.children].filter((c) => c.matches('[data-alarm]')).length;
+    expect(shown()).toBe(3);
+    const more = strip.querySelector('.more-alarms') as HTMLButtonElement;
+    expect(more.textContent).toBe(`+${store.state.alarms.length - 3} more`);
+    act(() => more.click());
+    expect(el.querySelectorAll('[data-testid=alarm-overflow] [data-alarm]')).toHaveLength(
+      store.state.alarms.length - 3,
+    );
+    await act(async () => {
+      (strip.querySelector('.ack-all') as HTMLButtonElement).click();
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect(store.state.alarms).toEqual([]);
+    expect(el.querySelector('[data-alarm]')).toBeNull();
+  });
+});
+
 describe('the log list', () => {
   it('headers, newest first, local times, m:ss lengths, match names; a log it could not read in words', async () => {
     const { Logs } = await import('./logs/Logs.js');

@@ -1,6 +1,6 @@
 // Always visible: DS / comms / code / FMS lights, mode and enable, e-stop, brownout, the battery
 // large (red under 7 V), match and time left, and the WebSocket's state.
-import { useRef } from 'react';
+import { useRef, useState } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import type { Alarm } from '../../store/alarms.js';
 import { clockMs } from '../../store/format.js';
@@ -44,6 +44,51 @@ function AlarmBadge({ alarm }: { alarm: Alarm }) {
       >
         ✓
       </button>
+    </span>
+  );
+}
+
+/** Badges shown in the header's one line; the rest behind "+N more" (the header never grows). */
+const SHOWN_ALARMS = 3;
+
+/** The latched alarms in one line: the first few (red first), "+N more" for the rest, and a
+ * button that acknowledges them all. */
+function AlarmStrip({ alarms }: { alarms: Alarm[] }) {
+  const store = useStoreObject();
+  const [open, setOpen] = useState(false);
+  const hidden = alarms.slice(SHOWN_ALARMS);
+  return (
+    <span className="alarms" data-testid="alarms">
+      {alarms.slice(0, SHOWN_ALARMS).map((a) => (
+        <AlarmBadge key={a.kind} alarm={a} />
+      ))}
+      {hidden.length > 0 && (
+        <button
+          type="button"
+          className="more-alarms"
+          aria-expanded={open}
+          onClick={() => setOpen(!open)}
+        >
+          +{hidden.length} more
+        </button>
+      )}
+      <button
+        type="button"
+        className="ack-all"
+        onClick={() => {
+          for (const a of alarms) store.acknowledgeAlarm(a.kind);
+          setOpen(false);
+        }}
+      >
+        acknowledge all
+      </button>
+      {open && hidden.length > 0 && (
+        <span className="alarm-overflow" data-testid="alarm-overflow">
+          {hidden.map((a) => (
+            <AlarmBadge key={a.kind} alarm={a} />
+          ))}
+        </span>
+      )}
     </span>
   );
 }
@@ -133,13 +178,7 @@ export function Header() {
         </span>
       )}
       {remaining !== undefined && <span className="remaining">{remaining} s</span>}
-      {s.alarms.length > 0 && (
-        <span className="alarms" data-testid="alarms">
-          {s.alarms.map((a) => (
-            <AlarmBadge key={a.kind} alarm={a} />
-          ))}
-        </span>
-      )}
+      {s.alarms.length > 0 && <AlarmStrip alarms={s.alarms} />}
       <span className={`connection ${s.connection}`} data-link={s.link}>
         {s.connection}
       </span>

@@ -73,7 +73,7 @@ export function WindowBar() {
             >
               ◀
             </button>
-            {name}
+            <span className="jump-name">{name}</span>
             <button
               type="button"
               aria-label={`next ${name}`}

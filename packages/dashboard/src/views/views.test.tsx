@@ -261,7 +261,7 @@ describe('field view', () => {
     store.applyEvents([fieldEvent]);
     const el = render(store, <Field />);
     expect(el.querySelector('[data-testid=field-phase]')?.textContent).toBe(
-      'Match 3: auto, 12 s left',
+      'Match 3: auto, 0:12 left',
     );
     const cells = (s: string) =>
       [...(el.querySelector(`[data-station=${s}]`)?.querySelectorAll('td') ?? [])].map(
@@ -311,11 +311,31 @@ describe('field view', () => {
         ) as HTMLButtonElement;
       await act(async () => button('red1', 'A-stop').click());
       await act(async () => button('blue2', 'bypass').click());
+      // E-stop: danger, never on an empty station, and only once confirmed.
+      expect(button('red1', 'E-stop').className).toBe('danger');
+      expect(button('blue2', 'E-stop').disabled).toBe(true);
+      const realConfirm = window.confirm;
+      const asked: string[] = [];
+      let answer = false;
+      window.confirm = (text?: string) => {
+        asked.push(text ?? '');
+        return answer;
+      };
+      await act(async () => button('red1', 'E-stop').click()); // declined: nothing sent
+      answer = true;
+      await act(async () => button('red1', 'E-stop').click());
+      window.confirm = realConfirm;
+      expect(asked).toEqual([
+        'E-stop red1 (team 254) for the rest of the match?',
+        'E-stop red1 (team 254) for the rest of the match?',
+      ]);
+      expect(el.querySelector('[data-station=red1]')?.className).toBe('alliance-red');
       type(el.querySelector('input[aria-label="team at blue2"]') as HTMLInputElement, '254');
       await act(async () => button('blue2', 'assign').click());
       expect(calls.map((c) => [c.url, c.init.body])).toEqual([
         ['/api/field/astop/red1', '{}'],
         ['/api/field/bypass/blue2', '{"bypass":true}'],
+        ['/api/field/estop/red1', '{}'],
         ['/api/field/roster', '{"team":254,"station":"blue2"}'],
       ]);
       expect(

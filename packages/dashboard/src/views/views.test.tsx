@@ -92,6 +92,49 @@ describe('console filters', () => {
   });
 });
 
+describe('console search', () => {
+  it('counts the hits; Enter and the arrows step through them (round at the ends) and move the cursor', () => {
+    const store = new Store(10);
+    const events = [
+      line('stdout', 'tick'),
+      line('warning', 'CAN frame lost'),
+      line('stdout', 'tock'),
+      line('error', 'can timeout'),
+      line('stdout', 'Scan done'),
+    ];
+    store.applyEvents(events);
+    const el = render(store, <Console />);
+    const input = el.querySelector('input[aria-label=search]') as HTMLInputElement;
+    type(input, 'can');
+    const hits = () => el.querySelector('[data-testid=search-hits]')?.textContent ?? '';
+    expect(hits()).toMatch(/^- of 3/);
+    const enter = (shiftKey = false) =>
+      act(() => {
+        input.dispatchEvent(
+          new KeyboardEvent('keydown', { key: 'Enter', shiftKey, bubbles: true }),
+        );
+      });
+    enter();
+    expect(hits()).toMatch(/^1 of 3/);
+    expect(store.state.cursor).toBe(events[1].t);
+    enter();
+    enter();
+    expect(hits()).toMatch(/^3 of 3/);
+    expect(store.state.cursor).toBe(events[4].t); // "Scan" holds "can" too
+    enter();
+    expect(hits()).toMatch(/^1 of 3/); // round again
+    enter(true);
+    expect(hits()).toMatch(/^3 of 3/);
+    act(() =>
+      (el.querySelector('[aria-label="previous search hit"]') as HTMLButtonElement).click(),
+    );
+    expect(hits()).toMatch(/^2 of 3/);
+    expect(el.querySelector('.line.search-current')?.textContent).toContain('can timeout');
+    type(input, 'nothing like it');
+    expect(hits()).toMatch(/^no match/);
+  });
+});
+
 describe('usage report table', () => {
   it("turns the spec's entries into resource, instance, context and meaning", () => {
     const rows = usageRows([

@@ -2,6 +2,7 @@
 // frc-dashboard --demo: live, the link says "live" and the lights are lit; the server killed
 // (SIGKILL) under the open page: within 2 s the link is "down", every light unknown, the battery
 // dimmed and a banner says since when; the server back on the same port: live again, no reload.
+// Before that, a reload keeps the moments the page had (the server's whole history).
 import { join } from 'node:path';
 import { afterAll, expect, it } from 'vitest';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
@@ -60,6 +61,29 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
     const live = await state();
     expect(live.banner).toBeNull();
     expect(live.lights.filter((c) => c.includes(' on'))).toHaveLength(3); // server, comms, code
+    // A reload keeps the story: the same first moments (no invented "robot code started" at
+    // the reload), from the server's whole history.
+    const moments = () =>
+      cdp.evaluate<string[]>(
+        `[...document.querySelectorAll('[data-testid=events] [data-kind]')].map((b) => b.textContent)`,
+      );
+    await waitForAsync('a moment', async () => (await moments()).length > 0, 10_000);
+    const before = await moments();
+    await cdp.send('Page.reload');
+    await waitForAsync(
+      'live after the reload',
+      async () => (await state()).link === 'live',
+      15_000,
+    );
+    await waitForAsync(
+      'the moments again',
+      async () => (await moments()).length >= before.length,
+      10_000,
+    );
+    const after = await moments();
+    expect(after.slice(0, before.length)).toEqual(before);
+    const started = (list: string[]) => list.filter((m) => m.includes('robot code started'));
+    expect(started(after)).toEqual(started(before)); // none invented at the reload
     // Killed: no close handshake, as when a laptop's server dies.
     server.child.kill('SIGKILL');
     await server.exited;

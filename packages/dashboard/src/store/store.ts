@@ -1,6 +1,6 @@
 // The dashboard's data, outside React: a snapshot plus the event stream (live) or a log's events
 // (replay) -> current state, typed-array series and a bounded console. Views read it once a frame.
-import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
+import { type HubEvent, orNaN, type Snapshot, sampleFlagBits } from '@frc-sim/server/wire';
 import { type Alarm, type AlarmKind, Alarms } from './alarms.js';
 import { Series } from './series.js';
 import {
@@ -210,10 +210,15 @@ export class Store {
     return this.state.connection === 'replay';
   }
 
-  /** Starts over from a snapshot (a new connection, or a client that fell behind). */
+  /**
+   * Starts over from a snapshot (a new connection, a reload, a client that fell behind): the
+   * server's whole history, its samples run through the same timeline and alarms as live ones, so
+   * every page shows the same moments and alarms with the same first and last times.
+   */
   applySnapshot(s: Snapshot): void {
     this.reset(this.state.connection);
     const h = s.history;
+    const source = s.latest.sample?.source ?? 'history';
     for (let i = 0; i < h.time.length; i++) {
       this.link.push(h.time[i], [
         orNaN(h.battery[i]),
@@ -223,6 +228,28 @@ export class Store {
         Number.NaN,
       ]);
       this.trackMode(h.time[i], h.enabled[i], h.mode[i]);
+      const flag = (f: keyof typeof sampleFlagBits) => (h.flags[i] & sampleFlagBits[f]) !== 0;
+      const sample = {
+        kind: 'sample' as const,
+        source,
+        sequence: i & 0xffff,
+        comms: flag('comms'),
+        robotCode: flag('robotCode'),
+        enabled: h.enabled[i],
+        mode: h.mode[i],
+        estop: flag('estop'),
+        brownout: flag('brownout'),
+        codeInitializing: flag('codeInitializing'),
+        battery: h.battery[i],
+        tripMs: h.tripMs[i],
+        lostPercent: h.lostPercent[i],
+        n: 0,
+        t: h.time[i],
+      };
+      // The oldest row is what was already so (the ring may have rolled over): no moment of its
+      // own, never an invented "robot code started" at the start of the history.
+      if (i === 0) this.timeline.prime(sample);
+      else this.latches.apply(sample, this.timeline.apply(sample));
     }
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);
     this.applyEvents([...latest.filter((e) => e.kind !== 'sample'), ...s.console], false);

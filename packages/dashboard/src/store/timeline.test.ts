@@ -183,3 +183,54 @@ describe('a page that connects or reloads', () => {
     expect(store.timeline.moments.map((m) => m.kind)).toEqual(['disabled']);
   });
 });
+
+describe('every page, the same story', () => {
+  it('a page that connects later (or reloads) has the moments and alarms of the one that watched', async () => {
+    const { Store } = await import('./store.js');
+    const { Hub } = await import('../../../server/src/hub/hub.js');
+    const hub = new Hub();
+    const watching = new Store();
+    hub.subscribe((e) => watching.applyEvents([e]));
+    // A minute of a match: code up, enabled, three sags (one flickering), comms lost once, an error.
+    for (let i = 0; i < 3000; i++) {
+      const t = 1_000_000 + i * 20;
+      const sag =
+        (i > 500 && i < 560 && i % 4 < 2) || (i > 1500 && i < 1510) || (i > 2200 && i < 2230);
+      hub.publish(
+        sampleEvent({
+          robotCode: i > 10,
+          enabled: i > 100,
+          mode: 'teleop',
+          brownout: sag,
+          battery: sag ? 6.1 : 12.2,
+          comms: !(i > 1800 && i < 1900),
+        }),
+        t,
+      );
+      if (i === 2500)
+        hub.publish(
+          {
+            kind: 'console',
+            source: 's',
+            level: 'error',
+            message: 'CAN timeout',
+            sequence: null,
+            timestamp: null,
+          },
+          t,
+        );
+    }
+    const later = new Store();
+    later.applySnapshot(hub.snapshot());
+    const story = (s: InstanceType<typeof Store>) => ({
+      moments: s.timeline.moments.map((m) => [m.t, m.kind, m.label]),
+      alarms: s.state.alarms.map((a) => [a.kind, a.count, a.firstT, a.lastT]),
+    });
+    // The watching page saw the very first sample (no code yet), so its story starts with "robot
+    // code started"; the history's oldest row is that same sample, taken as what was so.
+    const watched = story(watching);
+    expect(watched.moments[0][1]).toBe('code-start');
+    expect(story(later)).toEqual({ moments: watched.moments, alarms: watched.alarms });
+    expect(watched.alarms.find((a) => a[0] === 'brownout')?.[1]).toBe(3);
+  });
+});

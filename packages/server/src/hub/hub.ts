@@ -1,7 +1,14 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
 import { ownedPrefix } from '@frc-sim/proto';
-import { type EventBody, type HubEvent, orNaN, type Snapshot } from '../wire/schema.js';
+import {
+  type EventBody,
+  type HubEvent,
+  orNaN,
+  type SampleFlag,
+  type Snapshot,
+  sampleFlagBits,
+} from '../wire/schema.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 
@@ -61,6 +68,7 @@ export class Hub {
     lostPercent: NumberRing;
     enabled: NumberRing;
     mode: NumberRing;
+    flags: NumberRing;
   };
   private readonly snapshotSamples: number;
   private readonly snapshotConsole: number;
@@ -78,6 +86,7 @@ export class Hub {
       lostPercent: ring(),
       enabled: ring(),
       mode: ring(),
+      flags: ring(),
     };
     this.consoleRing = new ObjectRing(options.consoleLines ?? 100_000);
     this.console = {
@@ -146,6 +155,10 @@ export class Hub {
       h.lostPercent.push(orNaN(event.lostPercent));
       h.enabled.push(event.enabled ? 1 : 0);
       h.mode.push(modes.indexOf(event.mode));
+      let flags = 0;
+      for (const [flag, bit] of Object.entries(sampleFlagBits))
+        if (event[flag as SampleFlag]) flags |= bit;
+      h.flags.push(flags);
     }
     for (const fn of this.subscribers) fn(event);
     return event;
@@ -175,6 +188,7 @@ export class Hub {
         lostPercent: h.lostPercent.tail(k),
         enabled: h.enabled.tail(k).map((v) => v === 1),
         mode: h.mode.tail(k).map((v) => modes[v] ?? 'teleop'),
+        flags: h.flags.tail(k),
       },
       console: this.consoleTail(),
     };

@@ -450,6 +450,30 @@ describe('alarm strip', () => {
   });
 });
 
+describe('a readout at the cursor, live too', () => {
+  it("the values beside the charts are the cursor's when one is set, else the latest", async () => {
+    const { Overview } = await import('./overview/Overview.js');
+    const store = new Store();
+    store.applyEvents([
+      { ...sampleEvent({ battery: 12.25 }), n: 1, t: 1000 },
+      { ...sampleEvent({ battery: 11.5 }), n: 2, t: 1020 },
+    ]);
+    const el = render(store, <Overview />);
+    const battery = () => el.querySelector('[data-testid=live-1]') as HTMLElement;
+    expect(battery().textContent).toBe('11.50 V');
+    await act(async () => {
+      store.setCursor(1000);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['12.25 V', 'at the cursor']);
+    await act(async () => {
+      store.setCursor(null);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['11.50 V', 'the latest']);
+  });
+});
+
 describe('the alarm strip in one line', () => {
   it('shows three badges, "+N more" for the rest, and acknowledges all at once', async () => {
     const { Header } = await import('./header/Header.js');

@@ -53,6 +53,7 @@ export function EventList() {
               type="button"
               className={`event ${i === at ? 'at-cursor' : ''}`}
               data-kind={m.kind}
+              title={`${clockMs(m.t)} ${m.label}`}
               onClick={() => store.jumpTo(m.t)}
             >
               <span

@@ -15,6 +15,8 @@ export interface TimeChartProps {
   onFrame: (draw: () => void) => () => void;
   /** Fixed height in px; without it the chart fills its box (a flex item). */
   height?: number;
+  /** false: no time labels under this chart (one under a stack of charts is enough). */
+  timeLabels?: boolean;
   /** The usual y range; widened to hold every value shown (never a value on the floor). */
   yRange?: [number, number];
   /** The x range (Unix s) the shared window shows; without it, the data's own. */
@@ -70,11 +72,23 @@ const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   font: '11px system-ui, sans-serif',
   ...extra,
 });
-/** One line of local time under each chart (uPlot's default is two, date and time). */
-const timeAxis = themedAxis({
-  size: 22,
+/**
+ * Local time at the ticks, to the second, or finer when the ticks are closer than a second (a
+ * 6 s log must not show one second twice).
+ */
+export const timeLabels = (splits: number[]): string[] => {
+  const step = splits.length > 1 ? splits[1] - splits[0] : 1;
+  const chars = step >= 1 ? 8 : step >= 0.1 ? 10 : step >= 0.01 ? 11 : 12;
+  return splits.map((s) => clockMs(s * 1000).slice(0, chars));
+};
+/** One line of local time under a chart (uPlot's default is two, date and time). */
+const timeAxis = themedAxis({ size: 22, space: 70, values: (_u, splits) => timeLabels(splits) });
+/** A chart above others in a stack: the time grid, the labels once under the stack (issue 22). */
+const timeGrid = themedAxis({
+  size: 4,
   space: 70,
-  values: (_u, splits) => splits.map((s) => clockMs(s * 1000).slice(0, 8)),
+  ticks: { show: false },
+  values: (_u, splits) => splits.map(() => ''),
 });
 /** Values on the left in a fixed width, so the charts' x axes line up. */
 const valueAxis = themedAxis({ size: 50, space: 18 });
@@ -210,7 +224,7 @@ export function TimeChart(props: TimeChartProps) {
             spanGaps: false,
           })),
         ],
-        axes: [timeAxis, valueAxis],
+        axes: [props.timeLabels === false ? timeGrid : timeAxis, valueAxis],
         plugins: [overlay],
         legend: { show: props.legend ?? false, live: true },
       },

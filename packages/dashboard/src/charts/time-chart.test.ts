@@ -16,3 +16,14 @@ describe('y ranges', () => {
     expect(battery(shown([Number.NaN]))).toEqual([6, 13]); // nothing shown: the usual range
   });
 });
+
+describe('time labels', () => {
+  it('to the second, or finer when ticks are closer (a 6 s log never shows a second twice)', async () => {
+    const { timeLabels } = await import('./TimeChart.js');
+    const t = new Date(2026, 0, 1, 12, 0, 5).getTime() / 1000;
+    expect(timeLabels([t, t + 5, t + 10])).toEqual(['12:00:05', '12:00:10', '12:00:15']);
+    expect(timeLabels([t, t + 0.5, t + 1])).toEqual(['12:00:05.0', '12:00:05.5', '12:00:06.0']);
+    const fine = timeLabels([t, t + 0.02, t + 0.04]);
+    expect(new Set(fine).size).toBe(3);
+  });
+});

@@ -109,6 +109,7 @@ export function Overview() {
                 data={data(c.column)}
                 onFrame={onFrame}
                 yRange={c.yRange}
+                timeLabels={c === charts[charts.length - 1]}
                 levels={'levels' in c ? c.levels : undefined}
                 xRange={() => {
                   const [from, to] = store.range();

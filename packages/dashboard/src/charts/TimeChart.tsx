@@ -24,7 +24,9 @@ export interface TimeChartProps {
   /** Mode bands drawn behind the lines (Unix s). */
   bands?: () => { from: number; to: number; color: string }[];
   /** Moments as coloured lines (Unix s). */
-  markers?: () => { t: number; color: string }[];
+  /** Moments: a thin line through the plot, or (`strip`, a kind that comes in hundreds) a tick in
+   * a strip along its top, so many of them read as density, never as a wall. */
+  markers?: () => { t: number; color: string; strip?: boolean }[];
   /** The shared cursor (Unix s), a dashed line; null: none. */
   cursor?: () => number | null;
   /** Horizontal reference lines (e.g. 7 V on the battery chart). */
@@ -64,6 +66,9 @@ const token = (name: string, fallback: string) => () => {
   }
   return v;
 };
+/** The height of the strip along a plot's top where dense moments (warnings) are ticked. */
+const STRIP_PX = 6;
+
 /** Axis text, ticks and grid in the theme's colours (black on black in the dark theme before). */
 const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   stroke: token('--axis', '#4a4f57'),
@@ -159,7 +164,9 @@ export function TimeChart(props: TimeChartProps) {
           }
           for (const m of latest.current.markers?.() ?? []) {
             ctx.fillStyle = m.color;
-            ctx.fillRect(Math.round(u.valToPos(m.t, 'x', true)), top, 2, height);
+            const x = Math.round(u.valToPos(m.t, 'x', true));
+            if (m.strip) ctx.fillRect(x, top, 1, STRIP_PX);
+            else ctx.fillRect(x, top, 1, height);
           }
           for (const l of latest.current.levels ?? []) {
             ctx.fillStyle = l.color;

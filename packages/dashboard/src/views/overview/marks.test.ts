@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../../../../server/src/test-support/events.js';
 import { Store } from '../../store/store.js';
-import { chartBands } from './marks.js';
+import { chartBands, chartMarkers } from './marks.js';
 
 describe('chart bands', () => {
   it('a sag is one translucent band from its start to its end; an open one runs to the newest data', () => {
@@ -28,5 +28,29 @@ describe('chart bands', () => {
     ]);
     store.toggleMarkers('brownout');
     expect(chartBands(store).filter((b) => b.color.startsWith('rgba(214, 51, 132'))).toEqual([]);
+  });
+
+  it('warnings (hundreds in a log) are ticks in a strip along the top; errors are lines', () => {
+    const store = new Store();
+    const line = (level: 'warning' | 'error', t: number, n: number) => ({
+      kind: 'console' as const,
+      source: 's',
+      level,
+      message: level,
+      sequence: null,
+      timestamp: null,
+      n,
+      t,
+    });
+    store.applyEvents([
+      { ...sampleEvent({ battery: 12 }), n: 1, t: 1000 },
+      ...Array.from({ length: 343 }, (_, i) => line('warning', 1000 + i, i + 2)),
+      line('error', 1500, 400),
+      { ...sampleEvent({ battery: 12 }), n: 401, t: 2000 },
+    ]);
+    const marks = chartMarkers(store);
+    expect(marks.filter((m) => m.strip)).toHaveLength(343);
+    // The error is a line (so is the first sample's "robot code started", at 1 s).
+    expect(marks.filter((m) => !m.strip).map((m) => m.t)).toEqual([1, 1.5]);
   });
 });

@@ -46,19 +46,26 @@ export function chartBands(store: Store): { from: number; to: number; color: str
   return out;
 }
 
+/** Groups that come in hundreds (a log's first minutes can hold 343 warnings): a density strip. */
+const denseGroups = new Set<MomentGroup>(['warning']);
+
 /** The moments that are the start of a fault that lasts. */
 const episodeKinds = new Set(['brownout', 'comms-lost', 'code-lost']);
 
 /** Moments in the window, in their group's colour (Unix s): the groups switched on, or these. */
-export function chartMarkers(store: Store, only?: MomentGroup[]): { t: number; color: string }[] {
+export function chartMarkers(
+  store: Store,
+  only?: MomentGroup[],
+): { t: number; color: string; strip?: boolean }[] {
   const [from, to] = store.range();
   const moments = store.timeline.moments;
   const on = store.state.markerGroups;
   const groups = only ? Object.fromEntries(only.map((g) => [g, on[g]])) : on;
-  const out: { t: number; color: string }[] = [];
+  const out: { t: number; color: string; strip?: boolean }[] = [];
   for (let i = firstAfter(moments, from - 1); i < moments.length && moments[i].t <= to; i++) {
     const group = momentKinds[moments[i].kind].group;
-    if (groups[group]) out.push({ t: moments[i].t / 1000, color: groupColors[group] });
+    if (!groups[group]) continue;
+    out.push({ t: moments[i].t / 1000, color: groupColors[group], strip: denseGroups.has(group) });
   }
   return out;
 }

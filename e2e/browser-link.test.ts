@@ -57,10 +57,11 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
           battery: document.querySelector('[data-testid=battery]')?.className ?? '',
         })`,
       );
+    // Live, and the demo robot's code up: server, comms and code lit.
+    const lit = async () => (await state()).lights.filter((c) => c.includes(' on')).length;
     await waitForAsync('live', async () => (await state()).link === 'live', 15_000);
-    const live = await state();
-    expect(live.banner).toBeNull();
-    expect(live.lights.filter((c) => c.includes(' on'))).toHaveLength(3); // server, comms, code
+    await waitForAsync('three lights on', async () => (await lit()) === 3, 15_000);
+    expect((await state()).banner).toBeNull();
     // A reload keeps the story: the same first moments (no invented "robot code started" at
     // the reload), from the server's whole history.
     const moments = () =>

@@ -1,7 +1,7 @@
 // The practice field's roster (--stations 254=blue2): a listed team gets its station, a team not
 // on it waits (no squatting an empty station), and a team's second DS takes over its station once
 // the first has gone quiet for 2 s (on the field's injected clock), never a second one; while
-// the first is live, the second is told "waiting" and closed. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
+// the first is live, a claim from another address is told "waiting" and closed. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
 // `00 03 19 04 00` (blue 2, good) and `00 03 19 00 02` (waiting).
 import { connect, type Socket } from 'node:net';
 import { encodeDsToFmsFrame, toHex } from '@frc-sim/proto';
@@ -54,9 +54,10 @@ describe('the field roster', () => {
     const stranger = await join(port, 999);
     await waitFor('waiting', () => stranger.heard().startsWith('0003190002'));
     expect(fms.state().stations.find((s) => s.teamNumber === 999)).toBeUndefined();
-    // While the first is live (it spoke 1.9 s ago), a second claim is refused and closed.
+    // While the first is live (it spoke 1.9 s ago), a claim from another address is refused and
+    // closed (from the holder's own address it would be its DS redialing, taken at once).
     now += 1900;
-    const early = await join(port, 254);
+    const early = await join(port, 254, '127.0.0.3');
     await waitFor('refused: waiting, closed', () => early.closed());
     expect(early.heard()).toBe('0003190002');
     expect(first.closed()).toBe(false);

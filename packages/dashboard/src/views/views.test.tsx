@@ -515,10 +515,13 @@ describe('the alarm strip in one line', () => {
     expect(shown()).toBe(3);
     const more = strip.querySelector('.more-alarms') as HTMLButtonElement;
     expect(more.textContent).toBe(`+${store.state.alarms.length - 3} more`);
+    // Every alarm keeps its element (hidden past the first three until "+N more").
+    const overflow = el.querySelector('[data-testid=alarm-overflow]') as HTMLElement;
+    expect(overflow.hidden).toBe(true);
+    expect(el.querySelectorAll('[data-alarm]')).toHaveLength(store.state.alarms.length);
     act(() => more.click());
-    expect(el.querySelectorAll('[data-testid=alarm-overflow] [data-alarm]')).toHaveLength(
-      store.state.alarms.length - 3,
-    );
+    expect(overflow.hidden).toBe(false);
+    expect(overflow.querySelectorAll('[data-alarm]')).toHaveLength(store.state.alarms.length - 3);
     await act(async () => {
       (strip.querySelector('.ack-all') as HTMLButtonElement).click();
       await new Promise((r) => setTimeout(r, 100));

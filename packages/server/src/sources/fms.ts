@@ -55,8 +55,12 @@ export interface FmsOptions {
 export const stationNames = ['red1', 'red2', 'red3', 'blue1', 'blue2', 'blue3'] as const;
 /** TCP 1750 connections at once, in all: memory's bound. */
 const MAX_CONNECTIONS = 64;
-/** ...and from one address: a DS needs one (two while it redials), so one host cannot squat. */
-const MAX_CONNECTIONS_PER_ADDRESS = 3;
+/**
+ * Connections from one address that have not named a team yet: a DS names its team at once, so
+ * one host that opens idle sockets in a loop keeps out only itself (several DSes on one laptop,
+ * a practice scrimmage, still dial at once).
+ */
+const MAX_UNNAMED_PER_ADDRESS = 4;
 /** A DS sends its team number first (WIRE-NOTES); one that does not within this is dropped. */
 const TEAM_WAIT_MS = 2000;
 /** A station's DS that has sent nothing (TCP or UDP status) for this long may be replaced. */
@@ -104,8 +108,8 @@ export class FmsSource implements Source {
   private readonly options: Required<FmsOptions>;
   private readonly stations = new Map<string, StationState>();
   private readonly connections = new Set<Socket>();
-  /** Open connections per address (MAX_CONNECTIONS_PER_ADDRESS). */
-  private readonly perAddress = new Map<string, number>();
+  /** Connections per address that have not named a team yet (MAX_UNNAMED_PER_ADDRESS). */
+  private readonly unnamed = new Map<string, number>();
   private server: Server | null = null;
   private udp: UdpSocket | null = null;
   /** Control packets to every station on fixed deadlines, whatever the timer grain. */
@@ -394,30 +398,35 @@ export class FmsSource implements Source {
   private accept(socket: Socket): void {
     const metrics = this.hub!.metrics;
     const address = plainAddress(socket.remoteAddress) ?? '?';
-    const fromHere = this.perAddress.get(address) ?? 0;
-    // Bounded in all and per address (a DS needs one, two while it redials): one host that opens
-    // sockets in a loop keeps out only itself. One that names no team within TEAM_WAIT_MS is
-    // dropped, so idle sockets cannot pile up.
-    if (this.connections.size >= MAX_CONNECTIONS || fromHere >= MAX_CONNECTIONS_PER_ADDRESS) {
+    const waiting = this.unnamed.get(address) ?? 0;
+    // Bounded in all, and in connections per address that name no team (a DS names its team at
+    // once): one host that opens idle sockets in a loop keeps out only itself. One that names no
+    // team within TEAM_WAIT_MS is dropped, so idle sockets cannot pile up.
+    if (this.connections.size >= MAX_CONNECTIONS || waiting >= MAX_UNNAMED_PER_ADDRESS) {
       socket.on('error', () => {});
       socket.destroy();
       metrics.failure(
         NAME,
         'client-dropped',
-        fromHere >= MAX_CONNECTIONS_PER_ADDRESS
-          ? `a DS connection from ${address} was refused: ${fromHere} are open from there`
+        waiting >= MAX_UNNAMED_PER_ADDRESS
+          ? `a DS connection from ${address} was refused: ${waiting} from there name no team`
           : `a DS connection was refused: ${MAX_CONNECTIONS} are open`,
       );
       return;
     }
     this.connections.add(socket);
-    this.perAddress.set(address, fromHere + 1);
+    this.unnamed.set(address, waiting + 1);
+    const named = () => {
+      const left = (this.unnamed.get(address) ?? 1) - 1;
+      if (left > 0) this.unnamed.set(address, left);
+      else this.unnamed.delete(address);
+    };
     const splitter = new FrameSplitter('ds-to-fms-tcp');
     let station: StationState | null = null;
     /** Named a team (a waiting DS may name it again on the same connection). */
-    let named = false;
+    let isNamed = false;
     const silent = setTimeout(() => {
-      if (named) return;
+      if (isNamed) return;
       metrics.failure(
         NAME,
         'client-dropped',
@@ -440,7 +449,8 @@ export class FmsSource implements Source {
           }
           // The first frame names the team: 0x18 (classic) or the DS hello 0x1e (new).
           if ((frame.type === 'teamNumber' || frame.type === 'dsHello') && !station) {
-            named = true;
+            if (!isNamed) named();
+            isNamed = true;
             if (!socket.writableEnded) station = this.claim(socket, frame);
           }
         });
@@ -453,9 +463,7 @@ export class FmsSource implements Source {
     socket.on('close', () => {
       clearTimeout(silent);
       this.connections.delete(socket);
-      const left = (this.perAddress.get(address) ?? 1) - 1;
-      if (left > 0) this.perAddress.set(address, left);
-      else this.perAddress.delete(address);
+      if (!isNamed) named();
       const s = station as StationState | null;
       if (s && s.socket === socket) Object.assign(s, this.emptyStation(s.station));
     });
@@ -502,9 +510,9 @@ export class FmsSource implements Source {
   /**
    * The station a team's claim gets: its roster station (or, with no roster, its own or the first
    * free one); null when there is none for it; a refusal in words when another live connection
-   * holds it (a station changes hands only once its holder has gone quiet for QUIET_MS, or to
-   * the roster's bound address). The new holder's port, handshake and address replace the old
-   * holder's whole.
+   * holds it (a station changes hands only once its holder has gone quiet for QUIET_MS, or to a
+   * claim from the holder's own address or the roster's bound one). The new holder's port,
+   * handshake and address replace the old holder's whole.
    */
   private assign(
     teamNumber: number,
@@ -529,7 +537,14 @@ export class FmsSource implements Source {
           : stations.find((s) => !s.socket));
     if (!free || (free.socket && free.teamNumber !== teamNumber)) return null;
     const now = this.options.now();
-    if (free.socket && bound === undefined && now - free.lastHeardMs < QUIET_MS)
+    // A live holder keeps its station against a claim from elsewhere; from its own address the
+    // claim is its DS redialing (its new hello can come before the old connection's close).
+    if (
+      free.socket &&
+      bound === undefined &&
+      address !== free.address &&
+      now - free.lastHeardMs < QUIET_MS
+    )
       return `team ${teamNumber} claimed ${free.station} from ${address}, but its DS at ${free.address} is live`;
     const old = free.socket;
     Object.assign(free, this.emptyStation(free.station), {

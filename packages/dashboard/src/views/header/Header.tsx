@@ -82,8 +82,9 @@ function AlarmStrip({ alarms }: { alarms: Alarm[] }) {
       >
         acknowledge all
       </button>
-      {open && hidden.length > 0 && (
-        <span className="alarm-overflow" data-testid="alarm-overflow">
+      {/* Always in the page (every alarm keeps its data-alarm element), shown on "+N more". */}
+      {hidden.length > 0 && (
+        <span className="alarm-overflow" data-testid="alarm-overflow" hidden={!open}>
           {hidden.map((a) => (
             <AlarmBadge key={a.kind} alarm={a} />
           ))}

@@ -4,6 +4,13 @@ import { defineConfig } from 'vitest/config';
 const file = (path: string): string =>
   fileURLToPath(new URL(`./packages/${path}`, import.meta.url));
 const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim', 'server'];
+const everything = [
+  'packages/*/src/**/*.test.ts',
+  'packages/*/src/**/*.test.tsx',
+  'e2e/**/*.test.ts',
+];
+/** Files whose assertions are about time on this machine (see `projects` below). */
+const timed = ['e2e/attack-*.test.ts', 'e2e/event-day.test.ts', 'e2e/browser*.test.ts'];
 
 export default defineConfig({
   resolve: {
@@ -19,7 +26,24 @@ export default defineConfig({
     ],
   },
   test: {
-    include: ['packages/*/src/**/*.test.ts', 'packages/*/src/**/*.test.tsx', 'e2e/**/*.test.ts'],
+    // Tests that measure time against the machine (health under attack, alarms shown at once in
+    // Chromium) run after the rest, one file at a time, so the suite's own parallel load is not
+    // what they measure; everything else runs in parallel first.
+    projects: [
+      {
+        extends: true,
+        test: { name: 'suite', include: everything, exclude: timed },
+      },
+      {
+        extends: true,
+        test: {
+          name: 'timed',
+          include: timed,
+          fileParallelism: false,
+          sequence: { groupOrder: 1 },
+        },
+      },
+    ],
     reporters: ['default', 'json'],
     outputFile: { json: '.test-results/vitest.json' },
     // One line per missing capture, spec text or peer, before the run (never a silent skip).

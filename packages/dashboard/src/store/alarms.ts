@@ -25,16 +25,11 @@ export interface Alarm {
   kind: AlarmKind;
   label: string;
   severity: 'red' | 'yellow';
-  /** Times it fired since it was last acknowledged (a brownout, comms or code lost: episodes). */
+  /** Times it fired since it was last acknowledged. */
   count: number;
   firstT: number;
   lastT: number;
-  /** When it fired, oldest first: the first MAX_ALARM_TIMES (a click steps through them). */
-  times: number[];
 }
-
-/** Occurrences an alarm keeps the time of (the count goes on past them). */
-export const MAX_ALARM_TIMES = 100;
 
 export interface AlarmThresholds {
   /** Battery below this (volts, with comms) is yellow... */
@@ -113,14 +108,7 @@ export class Alarms {
       const a = this.latched.get(kind);
       // A new object, never changed in place: what the page shows (and a click on it jumps to)
       // is the alarm as it was rendered.
-      if (a)
-        this.latched.set(kind, {
-          ...a,
-          count: a.count + 1,
-          lastT: t,
-          label: said ?? a.label,
-          times: a.times.length < MAX_ALARM_TIMES ? [...a.times, t] : a.times,
-        });
+      if (a) this.latched.set(kind, { ...a, count: a.count + 1, lastT: t, label: said ?? a.label });
       else {
         const [label, severity] = labels[kind];
         this.latched.set(kind, {
@@ -130,7 +118,6 @@ export class Alarms {
           count: 1,
           firstT: t,
           lastT: t,
-          times: [t],
         });
       }
       changed = true;

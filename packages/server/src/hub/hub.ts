@@ -1,14 +1,7 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
 import { ownedPrefix } from '@frc-sim/proto';
-import {
-  type EventBody,
-  type HubEvent,
-  orNaN,
-  type SampleFlag,
-  type Snapshot,
-  sampleFlagBits,
-} from '../wire/schema.js';
+import { type EventBody, type HubEvent, orNaN, type Snapshot } from '../wire/schema.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 
@@ -21,10 +14,7 @@ export interface HubOptions {
   consoleBytes?: number;
   /** A console line's text longer than this is cut (default 8 KiB per field). */
   consoleLineBytes?: number;
-  /**
-   * History a new client gets in its snapshot, seconds (default: all of it, so a reload keeps the
-   * match just played; at most MAX_SNAPSHOT_SAMPLES, ~3 MB of JSON).
-   */
+  /** History a new client gets in its snapshot, seconds (default 60). */
   snapshotSeconds?: number;
   /** Console lines a new client gets (default 2,000), and at most this many bytes of them. */
   snapshotConsoleLines?: number;
@@ -52,8 +42,6 @@ function consoleSize(e: HubEvent): number {
 }
 
 const modes = ['teleop', 'test', 'autonomous'] as const;
-/** Samples a snapshot carries at most: 20 minutes at 50 Hz (~45 bytes of JSON each). */
-export const MAX_SNAPSHOT_SAMPLES = 60_000;
 
 export class Hub {
   readonly metrics: Metrics;
@@ -68,7 +56,6 @@ export class Hub {
     lostPercent: NumberRing;
     enabled: NumberRing;
     mode: NumberRing;
-    flags: NumberRing;
   };
   private readonly snapshotSamples: number;
   private readonly snapshotConsole: number;
@@ -86,7 +73,6 @@ export class Hub {
       lostPercent: ring(),
       enabled: ring(),
       mode: ring(),
-      flags: ring(),
     };
     this.consoleRing = new ObjectRing(options.consoleLines ?? 100_000);
     this.console = {
@@ -98,10 +84,7 @@ export class Hub {
       dropped: 0,
       cut: 0,
     };
-    this.snapshotSamples = Math.min(
-      MAX_SNAPSHOT_SAMPLES,
-      Math.round((options.snapshotSeconds ?? options.historySeconds ?? 600) * 50),
-    );
+    this.snapshotSamples = Math.round((options.snapshotSeconds ?? 60) * 50);
     this.snapshotConsole = options.snapshotConsoleLines ?? 2000;
     this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 1 << 20;
   }
@@ -155,10 +138,6 @@ export class Hub {
       h.lostPercent.push(orNaN(event.lostPercent));
       h.enabled.push(event.enabled ? 1 : 0);
       h.mode.push(modes.indexOf(event.mode));
-      let flags = 0;
-      for (const [flag, bit] of Object.entries(sampleFlagBits))
-        if (event[flag as SampleFlag]) flags |= bit;
-      h.flags.push(flags);
     }
     for (const fn of this.subscribers) fn(event);
     return event;
@@ -188,7 +167,6 @@ export class Hub {
         lostPercent: h.lostPercent.tail(k),
         enabled: h.enabled.tail(k).map((v) => v === 1),
         mode: h.mode.tail(k).map((v) => modes[v] ?? 'teleop'),
-        flags: h.flags.tail(k),
       },
       console: this.consoleTail(),
     };

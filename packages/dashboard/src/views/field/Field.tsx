@@ -3,7 +3,6 @@
 // A-stop/E-stop per station.
 import { useState } from 'react';
 import { useStore } from '../../react/use-store.js';
-import { duration } from '../../store/format.js';
 import { controlToken, fieldAction } from './field-control.js';
 
 const yesNo = (v: boolean) => (v ? 'yes' : 'no');
@@ -23,7 +22,7 @@ export function Field() {
       <h2 data-testid="field-phase">
         Match {field.matchNumber}: {field.phase}
         {field.phase === 'auto' || field.phase === 'teleop'
-          ? `, ${duration(field.remainingSeconds)} left`
+          ? `, ${field.remainingSeconds} s left`
           : ''}
       </h2>
       {control ? (
@@ -80,12 +79,8 @@ export function Field() {
                       ? ''
                       : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
               return (
-                <tr
-                  key={s.station}
-                  data-station={s.station}
-                  className={s.station.startsWith('red') ? 'alliance-red' : 'alliance-blue'}
-                >
-                  <td className="station-name">{s.station}</td>
+                <tr key={s.station} data-station={s.station}>
+                  <td>{s.station}</td>
                   <td>
                     {control ? (
                       <>
@@ -122,21 +117,7 @@ export function Field() {
                       <button type="button" onClick={() => act(`astop/${s.station}`)}>
                         A-stop
                       </button>{' '}
-                      {/* E-stop ends this robot's match: styled as danger, asked twice, and
-                          only for a station with a DS on it. */}
-                      <button
-                        type="button"
-                        className="danger"
-                        disabled={empty}
-                        onClick={() => {
-                          if (
-                            window.confirm(
-                              `E-stop ${s.station} (team ${s.teamNumber ?? '?'}) for the rest of the match?`,
-                            )
-                          )
-                            void act(`estop/${s.station}`);
-                        }}
-                      >
+                      <button type="button" onClick={() => act(`estop/${s.station}`)}>
                         E-stop
                       </button>{' '}
                       <button

@@ -73,7 +73,7 @@ export function WindowBar() {
             >
               ◀
             </button>
-            <span className="jump-name">{name}</span>
+            {name}
             <button
               type="button"
               aria-label={`next ${name}`}
@@ -90,7 +90,6 @@ export function WindowBar() {
           className="cursor"
           data-testid="cursor"
           data-t={cursor}
-          data-cursor={cursor}
           onClick={() => store.setCursor(null)}
         >
           cursor {clockMs(cursor)} ✕

@@ -10,7 +10,12 @@ const everything = [
   'e2e/**/*.test.ts',
 ];
 /** Files whose assertions are about time on this machine (see `projects` below). */
-const timed = ['e2e/attack-*.test.ts', 'e2e/event-day.test.ts', 'e2e/browser*.test.ts'];
+const timed = [
+  'e2e/attack-*.test.ts',
+  'e2e/event-day.test.ts',
+  'e2e/browser*.test.ts',
+  'e2e/recorder.test.ts',
+];
 
 export default defineConfig({
   resolve: {

@@ -15,8 +15,6 @@
 // - JSON and MessagePack nested 1.9M deep;
 // - a handshake dripped a byte a second (the source is said to be stuck within its deadline).
 import { createServer, type Socket } from 'node:net';
-import { create, toBinary } from '@bufbuild/protobuf';
-import { FileDescriptorProtoSchema } from '@bufbuild/protobuf/wkt';
 import type { HubEvent } from '@frc-sim/server';
 import { encode } from '@msgpack/msgpack';
 import { afterEach, describe, expect, it } from 'vitest';
@@ -25,6 +23,7 @@ import {
   healthBudget,
   quantile,
   type ServerProcess,
+  schema,
   serverMetrics,
   startServerProcess,
   underAttack,
@@ -92,29 +91,6 @@ function repeated(one: Uint8Array, count: number): Uint8Array {
   const frame = new Uint8Array(count * one.length);
   for (let i = 0; i < count; i++) frame.set(one, i * one.length);
   return frame;
-}
-
-/** A schema file of one message with `fields` doubles, as bytes. */
-function schema(file: string, message: string, fields: number): Uint8Array {
-  return toBinary(
-    FileDescriptorProtoSchema,
-    create(FileDescriptorProtoSchema, {
-      name: file,
-      package: 'x',
-      messageType: [
-        {
-          name: message,
-          field: Array.from({ length: fields }, (_, i) => ({
-            name: `f${i}`,
-            number: i + 1,
-            type: 1, // TYPE_DOUBLE
-            label: 1, // LABEL_OPTIONAL
-            jsonName: `f${i}`,
-          })),
-        },
-      ],
-    }),
-  );
 }
 
 /** The dashboard against the hostile server, and a browser's view of its events. */

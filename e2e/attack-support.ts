@@ -4,6 +4,8 @@ import type { ChildProcess } from 'node:child_process';
 import { connect, type Socket } from 'node:net';
 import { join } from 'node:path';
 import { Worker } from 'node:worker_threads';
+import { create, toBinary } from '@bufbuild/protobuf';
+import { FileDescriptorProtoSchema } from '@bufbuild/protobuf/wkt';
 import { repoRoot } from '../packages/proto/src/test-support/fixtures.js';
 import { spawnKept } from '../packages/proto/src/test-support/processes.js';
 import { sleep, waitFor } from './support.js';
@@ -176,4 +178,27 @@ export async function connectionFlood(port: number, count: number): Promise<() =
   return () => {
     for (const s of sockets) s.destroy();
   };
+}
+
+/** A hostile peer's protobuf schema file: one message of `fields` doubles, as bytes. */
+export function schema(file: string, message: string, fields: number): Uint8Array {
+  return toBinary(
+    FileDescriptorProtoSchema,
+    create(FileDescriptorProtoSchema, {
+      name: file,
+      package: 'x',
+      messageType: [
+        {
+          name: message,
+          field: Array.from({ length: fields }, (_, i) => ({
+            name: `f${i}`,
+            number: i + 1,
+            type: 1, // TYPE_DOUBLE
+            label: 1, // LABEL_OPTIONAL
+            jsonName: `f${i}`,
+          })),
+        },
+      ],
+    }),
+  );
 }

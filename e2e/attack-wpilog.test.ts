@@ -31,6 +31,7 @@ import {
   healthBudget,
   quantile,
   type ServerProcess,
+  schema,
   startServerProcess,
   underAttack,
 } from './attack-support.js';
@@ -39,28 +40,6 @@ const dir = mkdtempSync(join(tmpdir(), 'frc-hostile-wpilog-'));
 let server: ServerProcess;
 
 const CPU = '/Dscomm/Status/Resources/CPU';
-
-/** A schema file of one message of `fields` doubles (a hostile peer's). */
-function schema(file: string, message: string, fields: number): Uint8Array {
-  return toBinary(
-    FileDescriptorProtoSchema,
-    create(FileDescriptorProtoSchema, {
-      name: file,
-      package: 'x',
-      messageType: [
-        {
-          name: message,
-          field: Array.from({ length: fields }, (_, i) => ({
-            name: `f${i}`,
-            number: i + 1,
-            type: 1,
-            label: 1,
-          })),
-        },
-      ],
-    }),
-  );
-}
 
 /** Each log ends with one genuine CPU value, so a replay that got through says so. */
 function genuineEnd(w: WpilogWriter, t: number): void {

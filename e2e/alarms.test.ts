@@ -29,15 +29,34 @@ async function run(
     pair.ds.enable('teleop');
   }
   const latched = () => store.state.alarms.map((a) => a.kind);
-  return { latched };
+  // Rising edges of the brownout flag as the samples carry them (what the old count was).
+  let flickers = 0;
+  let was = false;
+  server.hub.subscribe((e) => {
+    if (e.kind !== 'sample') return;
+    if (e.brownout && !was) flickers++;
+    was = e.brownout;
+  });
+  return { latched, store, flickers: () => flickers };
 }
 
 describe('alarms in scenario runs', () => {
-  it('brownout: hard driving on a tired battery latches BROWNOUT and the battery alarm', async () => {
-    const { latched } = await run('brownout', true);
+  it('brownout: hard driving on a tired battery latches BROWNOUT (once per sag) and the battery alarm', async () => {
+    const { latched, store, flickers } = await run('brownout', true);
     await waitFor('brownout latched', () => latched().includes('brownout'), 10_000);
     expect(latched()).toContain('battery-critical');
-  }, 20_000);
+    // A few seconds of flicker: many rising edges of the flag, far fewer sags; the alarm counts
+    // sags, each a moment with its length and lowest voltage once it is over.
+    await waitFor('the flag flickering', () => flickers() >= 10, 15_000);
+    const sags = store.timeline.moments.filter((m) => m.kind === 'brownout');
+    const alarm = store.state.alarms.find((a) => a.kind === 'brownout');
+    console.log(`brownout scenario: ${flickers()} rising edges of the flag, ${sags.length} sag(s)`);
+    expect(alarm?.count).toBe(sags.length);
+    expect(sags.length).toBeLessThan(flickers());
+    expect(alarm?.firstT).toBe(sags[0].t);
+    for (const m of sags.filter((x) => x.endT !== undefined))
+      expect(m.label).toMatch(/^BROWNOUT \d+\.\d s, lowest \d+\.\d\d V$/);
+  }, 30_000);
 
   it('code-crash: the error and robot code lost latch', async () => {
     const { latched } = await run(

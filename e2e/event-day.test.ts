@@ -13,6 +13,7 @@ import { join } from 'node:path';
 import { readDsevents, readDslog } from '@frc-sim/proto';
 import { scenarios } from '@frc-sim/rio-sim';
 import { afterAll, expect, it } from 'vitest';
+import { localDateTime } from '../packages/dashboard/src/store/format.js';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
 import { eventDay, eventDayDslog } from '../packages/proto/src/test-support/synthetic-log.js';
@@ -181,7 +182,7 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
     for (const { tab, run } of tabs) {
       const seen = await tab.evaluate<Record<string, number>>('window.__seen');
       const times = await tab.evaluate<Record<string, number>>(
-        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.firstT)]))`,
+        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.first)]))`,
       );
       for (const a of run.alarms) {
         const lag = seen[a] - times[a];
@@ -193,7 +194,7 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
     // unchanged: never dropped and raised again), counting the repeats.
     const firstTimes = async (tab: Cdp) =>
       tab.evaluate<Record<string, number>>(
-        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.firstT)]))`,
+        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.first)]))`,
       );
     const before = await Promise.all(tabs.map(({ tab }) => firstTimes(tab)));
     await sleep(Math.max(0, 60_000 - (Date.now() - firstLatch)));
@@ -202,14 +203,14 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
       for (const a of run.alarms) expect(now[a], a).toBe(before[i][a]);
     }
     await screenshot(tabs[0].tab, 'alarms-brownout');
-    // A click on an alarm puts the cursor at its time and stops following live.
+    // A click on an alarm puts the cursor at its first occurrence (issue 22: the next click, the
+    // next one) and stops following live. The brownout's count is its sags, not its flickers.
     for (const { tab, run } of tabs) {
       const kind = run.alarms[0];
-      // Read and click in one go: a fault still going updates its last time between two calls.
-      const last = await tab.evaluate<number>(`(() => {
+      const first = await tab.evaluate<number>(`(() => {
         const badge = document.querySelector('[data-alarm=${kind}]');
         badge.querySelector('button').click();
-        return Number(badge.dataset.lastT);
+        return Number(badge.dataset.first);
       })()`);
       await until('the cursor', async () => (await text(tab, '[data-testid=cursor]')) !== null);
       expect(
@@ -219,7 +220,7 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         await tab.evaluate<number>(
           'Number(document.querySelector("[data-testid=cursor]").dataset.t)',
         ),
-      ).toBe(last);
+      ).toBe(first);
       // The tick acknowledges: that latch is gone from the strip. A fault still going (the tired
       // battery browns out every few seconds) raises a new one, with a later first time.
       const firstT = (await firstTimes(tab))[kind];
@@ -253,7 +254,10 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
       const log = readDslog(new Uint8Array(readFileSync(files[0])));
       // The summary: which log, how many entries, from when; on every view.
       const summary = (await text(cdp, '[data-testid=replay-summary]')) ?? '';
-      expect(summary).toContain(`${name}: ${log.count} entries from ${log.startIso}`);
+      // (The laptop's local time, as the charts say it: this process and the browser share it.)
+      expect(summary).toContain(
+        `${name}: ${log.count} entries from ${localDateTime(log.startUnixMs)}`,
+      );
       for (const view of views) {
         await clickView(cdp, view);
         await sleep(400);

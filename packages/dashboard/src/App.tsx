@@ -1,5 +1,5 @@
 // Picks the view; nothing else. Hidden views are not mounted, so they cost nothing.
-import { useEffect, useState } from 'react';
+import { useEffect, useRef, useState } from 'react';
 import { useStore, useStoreObject } from './react/use-store.js';
 import { Console } from './views/console/Console.js';
 import { Field } from './views/field/Field.js';
@@ -34,28 +34,97 @@ function useDockedOverlap(): number {
   return overlap;
 }
 
+/** What the page remembers across a reload (issue 22): the theme and the view. */
+const remembered = {
+  get: (key: 'theme' | 'view') => {
+    try {
+      return localStorage.getItem(`frc-dashboard.${key}`);
+    } catch {
+      return null; // storage off (a private window): nothing remembered
+    }
+  },
+  set: (key: 'theme' | 'view', value: string) => {
+    try {
+      localStorage.setItem(`frc-dashboard.${key}`, value);
+    } catch {
+      // storage off or full: the page works, it just forgets
+    }
+  },
+};
+
+/** Inputs that are not text boxes: keys still reach the page from them. */
+const notText = new Set(['checkbox', 'radio', 'button', 'submit', 'reset', 'range', 'file']);
+
+/** Every key and gesture, as `?` lists them. */
+const keys: [string, string][] = [
+  [`1-${views.length}`, `views (${views.join(', ')})`],
+  ['m / b / e', 'the next match, brownout, error (with shift the previous)'],
+  ['← / →', 'move the cursor a sample (with shift a second, with alt to the next event)'],
+  ['drag a chart', 'zoom every view to the range'],
+  ['click a chart', 'set the cursor there (every view shows it)'],
+  ['Esc', 'close this help, leave a text box, else clear the cursor'],
+  ['t', 'light or dark theme (remembered)'],
+  ['?', 'this help'],
+];
+
 export function App() {
   const store = useStoreObject();
   const overlap = useDockedOverlap();
-  const [view, setView] = useState<View>('overview');
-  const [dark, setDark] = useState(
-    () => window.matchMedia?.('(prefers-color-scheme: dark)').matches ?? false,
-  );
+  const [view, setView] = useState<View>(() => {
+    const v = remembered.get('view');
+    return (views as readonly string[]).includes(v ?? '') ? (v as View) : 'overview';
+  });
+  const [dark, setDark] = useState(() => {
+    const theme = remembered.get('theme');
+    return theme
+      ? theme === 'dark'
+      : (window.matchMedia?.('(prefers-color-scheme: dark)').matches ?? false);
+  });
   const [help, setHelp] = useState(false);
+  const helpOpen = useRef(false);
+  helpOpen.current = help;
+  // A key's answer when it had nowhere to go ("no brownout yet"), for a few seconds.
+  const [said, setSaid] = useState<string | null>(null);
   useEffect(() => {
     document.body.className = dark ? 'dark' : 'light';
+    remembered.set('theme', dark ? 'dark' : 'light');
   }, [dark]);
+  useEffect(() => remembered.set('view', view), [view]);
+  useEffect(() => {
+    if (said === null) return;
+    const timer = setTimeout(() => setSaid(null), 3000);
+    return () => clearTimeout(timer);
+  }, [said]);
   useEffect(() => {
     const onKey = (e: KeyboardEvent) => {
-      if (e.target instanceof HTMLInputElement) return;
+      // A text box takes its keys (a checkbox or a button does not).
+      const typing =
+        (e.target instanceof HTMLInputElement && !notText.has(e.target.type)) ||
+        e.target instanceof HTMLTextAreaElement ||
+        e.target instanceof HTMLSelectElement;
+      if (e.key === 'Escape') {
+        // Esc closes the help, else leaves a text box, else clears the cursor.
+        if (typing) (e.target as HTMLElement).blur();
+        else if (helpOpen.current) setHelp(false);
+        else store.setCursor(null);
+        return;
+      }
+      if (typing) return;
       const n = Number(e.key);
       if (n >= 1 && n <= views.length) setView(views[n - 1]);
       else if (e.key === 't') setDark((d) => !d);
       else if (e.key === '?') setHelp((h) => !h);
-      else if (e.key === 'Escape') store.setCursor(null);
-      else {
+      else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+        const direction = e.key === 'ArrowRight' ? 1 : -1;
+        e.preventDefault();
+        if (e.altKey) {
+          if (!store.cursorToMoment(direction))
+            setSaid(direction === 1 ? 'no later event' : 'no earlier event');
+        } else store.moveCursor(direction * (e.shiftKey ? 1000 : 20));
+      } else {
         const jump = jumps.find(([, , key]) => key === e.key.toLowerCase());
-        if (jump) store.jumpToNext(jump[0], e.shiftKey ? -1 : 1);
+        if (jump && !store.jumpToNext(jump[0], e.shiftKey ? -1 : 1))
+          setSaid(`no ${jump[1]} ${store.replaying ? 'in this log' : 'yet'}`);
       }
     };
     window.addEventListener('keydown', onKey);
@@ -90,9 +159,20 @@ export function App() {
         </button>
       </nav>
       {help && (
-        <div className="help" role="dialog">
-          Keys: 1-{views.length} views ({views.join(', ')}), m / b / e the next match, brownout,
-          error (with shift the previous), Esc clears the cursor, t theme, ? this help.
+        <div className="help" role="dialog" data-testid="help">
+          <dl>
+            {keys.map(([key, what]) => (
+              <div key={key}>
+                <dt>{key}</dt>
+                <dd>{what}</dd>
+              </div>
+            ))}
+          </dl>
+        </div>
+      )}
+      {said && (
+        <div className="key-status" role="status" data-testid="key-status">
+          {said}
         </div>
       )}
       <main>

@@ -15,13 +15,18 @@ export interface TimeChartProps {
   onFrame: (draw: () => void) => () => void;
   /** Fixed height in px; without it the chart fills its box (a flex item). */
   height?: number;
+  /** false: no time labels under this chart (one under a stack of charts is enough). */
+  timeLabels?: boolean;
+  /** The usual y range; widened to hold every value shown (never a value on the floor). */
   yRange?: [number, number];
   /** The x range (Unix s) the shared window shows; without it, the data's own. */
   xRange?: () => [number, number];
   /** Mode bands drawn behind the lines (Unix s). */
   bands?: () => { from: number; to: number; color: string }[];
   /** Moments as coloured lines (Unix s). */
-  markers?: () => { t: number; color: string }[];
+  /** Moments: a thin line through the plot, or (`strip`, a kind that comes in hundreds) a tick in
+   * a strip along its top, so many of them read as density, never as a wall. */
+  markers?: () => { t: number; color: string; strip?: boolean }[];
   /** The shared cursor (Unix s), a dashed line; null: none. */
   cursor?: () => number | null;
   /** Horizontal reference lines (e.g. 7 V on the battery chart). */
@@ -61,6 +66,9 @@ const token = (name: string, fallback: string) => () => {
   }
   return v;
 };
+/** The height of the strip along a plot's top where dense moments (warnings) are ticked. */
+const STRIP_PX = 6;
+
 /** Axis text, ticks and grid in the theme's colours (black on black in the dark theme before). */
 const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   stroke: token('--axis', '#4a4f57'),
@@ -69,11 +77,23 @@ const themedAxis = (extra: uPlot.Axis = {}): uPlot.Axis => ({
   font: '11px system-ui, sans-serif',
   ...extra,
 });
-/** One line of local time under each chart (uPlot's default is two, date and time). */
-const timeAxis = themedAxis({
-  size: 22,
+/**
+ * Local time at the ticks, to the second, or finer when the ticks are closer than a second (a
+ * 6 s log must not show one second twice).
+ */
+export const timeLabels = (splits: number[]): string[] => {
+  const step = splits.length > 1 ? splits[1] - splits[0] : 1;
+  const chars = step >= 1 ? 8 : step >= 0.1 ? 10 : step >= 0.01 ? 11 : 12;
+  return splits.map((s) => clockMs(s * 1000).slice(0, chars));
+};
+/** One line of local time under a chart (uPlot's default is two, date and time). */
+const timeAxis = themedAxis({ size: 22, space: 70, values: (_u, splits) => timeLabels(splits) });
+/** A chart above others in a stack: the time grid, the labels once under the stack (issue 22). */
+const timeGrid = themedAxis({
+  size: 4,
   space: 70,
-  values: (_u, splits) => splits.map((s) => clockMs(s * 1000).slice(0, 8)),
+  ticks: { show: false },
+  values: (_u, splits) => splits.map(() => ''),
 });
 /** Values on the left in a fixed width, so the charts' x axes line up. */
 const valueAxis = themedAxis({ size: 50, space: 18 });
@@ -83,6 +103,13 @@ const valueAxis = themedAxis({ size: 50, space: 18 });
  * trip time) is NaN, and uPlot's own autoscale takes NaN into its min and max (a blank chart).
  */
 function finiteRange(u: uPlot): uPlot.Range.MinMax {
+  const [lo, hi] = finiteExtent(u);
+  if (lo > hi) return [0, 1];
+  return uPlot.rangeNum(lo, hi, 0.1, true);
+}
+
+/** The lowest and highest finite value shown (lo > hi when there is none). */
+function finiteExtent(u: uPlot): [number, number] {
   let lo = Number.POSITIVE_INFINITY;
   let hi = Number.NEGATIVE_INFINITY;
   for (let s = 1; s < u.data.length; s++) {
@@ -94,9 +121,19 @@ function finiteRange(u: uPlot): uPlot.Range.MinMax {
       if (v > hi) hi = v;
     }
   }
-  if (lo > hi) return [0, 1];
-  return uPlot.rangeNum(lo, hi, 0.1, true);
+  return [lo, hi];
 }
+
+/**
+ * A usual range that always holds what is shown (issue 22): a battery chart of 6-13 V still shows
+ * a sag to 4.7 V, down to the whole volt below it.
+ */
+export const atLeast =
+  ([min, max]: [number, number]) =>
+  (u: uPlot): uPlot.Range.MinMax => {
+    const [lo, hi] = finiteExtent(u);
+    return lo > hi ? [min, max] : [Math.min(min, Math.floor(lo)), Math.max(max, Math.ceil(hi))];
+  };
 
 export function TimeChart(props: TimeChartProps) {
   const host = useRef<HTMLDivElement>(null);
@@ -127,7 +164,9 @@ export function TimeChart(props: TimeChartProps) {
           }
           for (const m of latest.current.markers?.() ?? []) {
             ctx.fillStyle = m.color;
-            ctx.fillRect(Math.round(u.valToPos(m.t, 'x', true)), top, 2, height);
+            const x = Math.round(u.valToPos(m.t, 'x', true));
+            if (m.strip) ctx.fillRect(x, top, 1, STRIP_PX);
+            else ctx.fillRect(x, top, 1, height);
           }
           for (const l of latest.current.levels ?? []) {
             ctx.fillStyle = l.color;
@@ -181,7 +220,7 @@ export function TimeChart(props: TimeChartProps) {
                 : [min, max];
             },
           },
-          y: { range: props.yRange ?? finiteRange },
+          y: { range: props.yRange ? atLeast(props.yRange) : finiteRange },
         },
         series: [
           {},
@@ -192,7 +231,7 @@ export function TimeChart(props: TimeChartProps) {
             spanGaps: false,
           })),
         ],
-        axes: [timeAxis, valueAxis],
+        axes: [props.timeLabels === false ? timeGrid : timeAxis, valueAxis],
         plugins: [overlay],
         legend: { show: props.legend ?? false, live: true },
       },

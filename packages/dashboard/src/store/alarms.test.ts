@@ -30,10 +30,18 @@ describe('alarms', () => {
     a.apply(sample(220, { brownout: false }));
     for (let t = 240; t < 60_000; t += 20) a.apply(sample(t)); // a minute later
     expect(a.list()).toEqual([
-      { kind: 'brownout', label: 'BROWNOUT', severity: 'red', count: 1, firstT: 20, lastT: 20 },
+      {
+        kind: 'brownout',
+        label: 'BROWNOUT',
+        severity: 'red',
+        count: 1,
+        firstT: 20,
+        lastT: 20,
+        times: [20],
+      },
     ]);
     a.apply(sample(60_000, { brownout: true }));
-    expect(a.list()[0]).toMatchObject({ count: 2, lastT: 60_000 });
+    expect(a.list()[0]).toMatchObject({ count: 2, lastT: 60_000, times: [20, 60_000] });
     a.acknowledge('brownout');
     expect(a.list()).toEqual([]);
   });
@@ -118,6 +126,7 @@ describe('alarms', () => {
         count: 2,
         firstT: 100,
         lastT: 900,
+        times: [100, 900],
       },
     ]);
   });

@@ -25,11 +25,16 @@ export interface Alarm {
   kind: AlarmKind;
   label: string;
   severity: 'red' | 'yellow';
-  /** Times it fired since it was last acknowledged. */
+  /** Times it fired since it was last acknowledged (a brownout, comms or code lost: episodes). */
   count: number;
   firstT: number;
   lastT: number;
+  /** When it fired, oldest first: the first MAX_ALARM_TIMES (a click steps through them). */
+  times: number[];
 }
+
+/** Occurrences an alarm keeps the time of (the count goes on past them). */
+export const MAX_ALARM_TIMES = 100;
 
 export interface AlarmThresholds {
   /** Battery below this (volts, with comms) is yellow... */
@@ -108,7 +113,14 @@ export class Alarms {
       const a = this.latched.get(kind);
       // A new object, never changed in place: what the page shows (and a click on it jumps to)
       // is the alarm as it was rendered.
-      if (a) this.latched.set(kind, { ...a, count: a.count + 1, lastT: t, label: said ?? a.label });
+      if (a)
+        this.latched.set(kind, {
+          ...a,
+          count: a.count + 1,
+          lastT: t,
+          label: said ?? a.label,
+          times: a.times.length < MAX_ALARM_TIMES ? [...a.times, t] : a.times,
+        });
       else {
         const [label, severity] = labels[kind];
         this.latched.set(kind, {
@@ -118,6 +130,7 @@ export class Alarms {
           count: 1,
           firstT: t,
           lastT: t,
+          times: [t],
         });
       }
       changed = true;

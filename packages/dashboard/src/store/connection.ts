@@ -21,6 +21,13 @@ export function goodEvents(message: unknown): HubEvent[] | null {
 }
 
 export function connect(store: Store, url = defaultUrl()): () => void {
+  // Live events; a sample among them says the robot/DS data is current (a snapshot does not).
+  const live = (events: HubEvent[]) => {
+    store.applyEvents(events);
+    if (events.some((e) => e.kind === 'sample')) store.noteLiveData();
+  };
+  // Staleness is a matter of time passing with nothing new: checked four times a second.
+  const ticker = setInterval(() => store.checkLink(), 250);
   let socket: WebSocket | null = null;
   let backoff = 500;
   let stopped = false;
@@ -44,11 +51,11 @@ export function connect(store: Store, url = defaultUrl()): () => void {
             'frc-dashboard: an event that does not match the wire schema',
             parsed.error.issues[0],
           );
-        if (good) store.applyEvents(good);
+        if (good) live(good);
         return;
       }
       if (parsed.data.type === 'snapshot') store.applySnapshot(parsed.data);
-      else store.applyEvents(parsed.data.events);
+      else live(parsed.data.events);
     };
     socket.onclose = () => {
       if (stopped) return;
@@ -60,6 +67,7 @@ export function connect(store: Store, url = defaultUrl()): () => void {
   open();
   return () => {
     stopped = true;
+    clearInterval(ticker);
     if (timer) clearTimeout(timer);
     socket?.close();
   };

@@ -1,6 +1,9 @@
 // Columnar time series in fixed-size typed arrays (uPlot's [time, ...series] data format),
 // filled outside React and read once per frame.
 
+/** Rows further apart than this are a gap in the data (50 Hz rows are 0.02 s apart). */
+export const GAP_SECONDS = 0.25;
+
 export class Series {
   readonly names: readonly string[];
   private readonly time: Float64Array;
@@ -48,46 +51,70 @@ export class Series {
   }
 
   /**
-   * Rows from `fromMs` to `toMs` (Unix ms, both included), as uPlot data. With `maxPoints`, long
-   * ranges are decimated to min/max pairs per bucket, so a spike survives.
+   * Rows from `fromMs` to `toMs` (Unix ms, both included), as uPlot data. A gap in time (no rows
+   * for more than GAP_SECONDS: an outage, a server that was down) is a NaN row, so no line is
+   * drawn across it (issue 22). With `maxPoints`, long ranges are decimated to min/max pairs per
+   * bucket of time, so a spike survives and a bucket with no rows is a gap too. `gaps` false:
+   * the rows alone (an export).
    */
   between(
     fromMs: number,
     toMs: number,
     maxPoints = Number.POSITIVE_INFINITY,
+    gaps = true,
   ): [Float64Array, ...Float64Array[]] {
     const first = this.firstAfter(fromMs / 1000, true);
     const count = Math.max(0, this.firstAfter(toMs / 1000, false) - first);
     const at = (i: number) => (this.start + first + i) % this.capacity;
     if (count <= maxPoints) {
-      const time = new Float64Array(count);
-      const cols = this.columns.map(() => new Float64Array(count));
-      for (let i = 0; i < count; i++) {
+      const isGap = (i: number) =>
+        gaps && i > 0 && this.time[at(i)] - this.time[at(i - 1)] > GAP_SECONDS;
+      let holes = 0;
+      for (let i = 1; i < count; i++) if (isGap(i)) holes++;
+      const time = new Float64Array(count + holes);
+      const cols = this.columns.map(() => new Float64Array(count + holes));
+      for (let i = 0, o = 0; i < count; i++, o++) {
         const k = at(i);
-        time[i] = this.time[k];
-        for (let c = 0; c < cols.length; c++) cols[c][i] = this.columns[c][k];
+        if (isGap(i)) {
+          time[o] = (this.time[k] + this.time[at(i - 1)]) / 2;
+          for (const c of cols) c[o] = Number.NaN;
+          o++;
+        }
+        time[o] = this.time[k];
+        for (let c = 0; c < cols.length; c++) cols[c][o] = this.columns[c][k];
       }
       return [time, ...cols];
     }
-    // Min/max decimation: two points per bucket, each column keeps its own extremes.
+    // Min/max decimation by time: two points per bucket, each column keeps its own extremes.
     const buckets = Math.max(1, Math.floor(maxPoints / 2));
+    const t0 = this.time[at(0)];
+    const width = Math.max((this.time[at(count - 1)] - t0) / buckets, Number.MIN_VALUE);
     const time = new Float64Array(buckets * 2);
-    const cols = this.columns.map(() => new Float64Array(buckets * 2));
-    for (let b = 0; b < buckets; b++) {
-      const from = Math.floor((b * count) / buckets);
-      const to = Math.max(from + 1, Math.floor(((b + 1) * count) / buckets));
-      time[2 * b] = this.time[at(from)];
-      time[2 * b + 1] = this.time[at(to - 1)];
+    const cols = this.columns.map(() => new Float64Array(buckets * 2).fill(Number.NaN));
+    const mins = this.columns.map(() => new Float64Array(buckets).fill(Number.POSITIVE_INFINITY));
+    const maxs = this.columns.map(() => new Float64Array(buckets).fill(Number.NEGATIVE_INFINITY));
+    const firstT = new Float64Array(buckets).fill(Number.NaN);
+    const lastT = new Float64Array(buckets).fill(Number.NaN);
+    for (let i = 0; i < count; i++) {
+      const k = at(i);
+      const b = Math.min(buckets - 1, Math.floor((this.time[k] - t0) / width));
+      if (Number.isNaN(firstT[b])) firstT[b] = this.time[k];
+      lastT[b] = this.time[k];
       for (let c = 0; c < cols.length; c++) {
-        let min = Number.POSITIVE_INFINITY;
-        let max = Number.NEGATIVE_INFINITY;
-        for (let i = from; i < to; i++) {
-          const v = this.columns[c][at(i)];
-          if (v < min) min = v;
-          if (v > max) max = v;
-        }
-        cols[c][2 * b] = Number.isFinite(min) ? min : Number.NaN;
-        cols[c][2 * b + 1] = Number.isFinite(max) ? max : Number.NaN;
+        const v = this.columns[c][k];
+        if (v < mins[c][b]) mins[c][b] = v;
+        if (v > maxs[c][b]) maxs[c][b] = v;
+      }
+    }
+    for (let b = 0; b < buckets; b++) {
+      // A bucket with no rows: its two points are NaN at its span, a gap in the line.
+      const empty = Number.isNaN(firstT[b]);
+      time[2 * b] = empty ? t0 + b * width : firstT[b];
+      time[2 * b + 1] = empty ? t0 + (b + 0.5) * width : lastT[b];
+      if (empty) continue;
+      for (let c = 0; c < cols.length; c++) {
+        cols[c][2 * b] = Number.isFinite(mins[c][b]) ? mins[c][b] : Number.NaN;
+        cols[c][2 * b + 1] = Number.isFinite(maxs[c][b]) ? maxs[c][b] : Number.NaN;
       }
     }
     return [time, ...cols];

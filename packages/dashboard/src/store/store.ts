@@ -1,6 +1,6 @@
 // The dashboard's data, outside React: a snapshot plus the event stream (live) or a log's events
 // (replay) -> current state, typed-array series and a bounded console. Views read it once a frame.
-import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
+import { type HubEvent, orNaN, type Snapshot, sampleFlagBits } from '@frc-sim/server/wire';
 import { type Alarm, type AlarmKind, Alarms } from './alarms.js';
 import { Series } from './series.js';
 import {
@@ -16,6 +16,7 @@ import {
   type MomentGroup,
   type MomentKind,
   momentGroups,
+  momentKinds,
   nextMomentRound,
   Timeline,
 } from './timeline.js';
@@ -38,6 +39,13 @@ export interface StoreState {
   /** Bumps on every change: views compare it to skip work. */
   version: number;
   connection: 'connecting' | 'open' | 'closed' | 'replay';
+  /**
+   * Whether what the page shows is live (issue 22): 'down' without its server, 'stale' with it
+   * but no robot/DS data for STALE_MS, else 'live'. A replay is always 'live' (it is not now).
+   */
+  link: 'live' | 'stale' | 'down';
+  /** When (this laptop's clock, Unix ms) the last live sample came; null before any. */
+  lastDataAt: number | null;
   sample: Latest<'sample'>;
   pdp: Latest<'pdp'>;
   /** 16 (CTRE PDP) or 24 (REV PDH), from the data; 0 before any PDP data. */
@@ -59,8 +67,8 @@ export interface StoreState {
   /** Mode changes, for the bands behind the charts: [time ms, 'disabled' | 'autonomous' | 'teleop' | 'test']. */
   modeBands: [number, string][];
   consoleCount: number;
-  /** How many moments the timeline holds (store.timeline.moments). */
-  momentCount: number;
+  /** The timeline's revision: bumps when a moment is added or an episode is completed. */
+  momentRevision: number;
   /** Latched alarms until acknowledged (store/alarms.ts). */
   alarms: Alarm[];
   /** The time (Unix ms) every view marks: a click on a chart, an alarm, an event; null: none. */
@@ -96,6 +104,8 @@ const diagnosticFields = [
 ] as const;
 
 export const CONSOLE_LINES = 100_000;
+/** No robot/DS data for this long and the views are stale (issue 22: within 2 s). */
+export const STALE_MS = 1500;
 const HISTORY_SECONDS = 600;
 /** Columns of the link/robot series. */
 export const linkColumns = [
@@ -147,7 +157,9 @@ export class Store {
       descriptors: null,
       modeBands: [],
       consoleCount: 0,
-      momentCount: 0,
+      momentRevision: 0,
+      link: 'down',
+      lastDataAt: null,
       alarms: [],
       cursor: null,
       timeWindow: { seconds: 60, end: null },
@@ -170,6 +182,27 @@ export class Store {
   setConnection(connection: StoreState['connection']): void {
     if (this.replaying) return;
     this.update({ connection });
+    this.checkLink();
+  }
+
+  /** A live sample arrived now (the connection calls this; `now` is this laptop's clock). */
+  noteLiveData(now = Date.now()): void {
+    this.state.lastDataAt = now;
+    this.checkLink(now);
+  }
+
+  /** Says whether the views are live, stale or without a server (called at least every 500 ms). */
+  checkLink(now = Date.now()): void {
+    const s = this.state;
+    const link: StoreState['link'] =
+      s.connection === 'replay'
+        ? 'live'
+        : s.connection !== 'open'
+          ? 'down'
+          : s.lastDataAt === null || now - s.lastDataAt > STALE_MS
+            ? 'stale'
+            : 'live';
+    if (link !== s.link) this.update({ link });
   }
 
   /** True once a log was opened: live messages no longer reach the views. */
@@ -177,10 +210,15 @@ export class Store {
     return this.state.connection === 'replay';
   }
 
-  /** Starts over from a snapshot (a new connection, or a client that fell behind). */
+  /**
+   * Starts over from a snapshot (a new connection, a reload, a client that fell behind): the
+   * server's whole history, its samples run through the same timeline and alarms as live ones, so
+   * every page shows the same moments and alarms with the same first and last times.
+   */
   applySnapshot(s: Snapshot): void {
     this.reset(this.state.connection);
     const h = s.history;
+    const source = s.latest.sample?.source ?? 'history';
     for (let i = 0; i < h.time.length; i++) {
       this.link.push(h.time[i], [
         orNaN(h.battery[i]),
@@ -190,11 +228,36 @@ export class Store {
         Number.NaN,
       ]);
       this.trackMode(h.time[i], h.enabled[i], h.mode[i]);
+      const flag = (f: keyof typeof sampleFlagBits) => (h.flags[i] & sampleFlagBits[f]) !== 0;
+      const sample = {
+        kind: 'sample' as const,
+        source,
+        sequence: i & 0xffff,
+        comms: flag('comms'),
+        robotCode: flag('robotCode'),
+        enabled: h.enabled[i],
+        mode: h.mode[i],
+        estop: flag('estop'),
+        brownout: flag('brownout'),
+        codeInitializing: flag('codeInitializing'),
+        battery: h.battery[i],
+        tripMs: h.tripMs[i],
+        lostPercent: h.lostPercent[i],
+        n: 0,
+        t: h.time[i],
+      };
+      // The oldest row is what was already so (the ring may have rolled over): no moment of its
+      // own, never an invented "robot code started" at the start of the history.
+      if (i === 0) this.timeline.prime(sample);
+      else this.latches.apply(sample, this.timeline.apply(sample));
     }
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);
     this.applyEvents([...latest.filter((e) => e.kind !== 'sample'), ...s.console], false);
     const sample = s.latest.sample;
-    if (sample?.kind === 'sample') this.update({ sample });
+    if (sample?.kind === 'sample') {
+      this.timeline.prime(sample); // what was so before this page: no moment of its own
+      this.update({ sample });
+    }
     this.notify();
   }
 
@@ -203,7 +266,8 @@ export class Store {
     let changes: Partial<StoreState> = {};
     for (const e of events) {
       const moments = this.timeline.apply(e);
-      if (moments.length > 0) changes.momentCount = this.timeline.moments.length;
+      if (this.timeline.revision !== (changes.momentRevision ?? this.state.momentRevision))
+        changes.momentRevision = this.timeline.revision;
       if (this.latches.apply(e, moments)) changes.alarms = this.latches.list();
       switch (e.kind) {
         case 'sample': {
@@ -300,6 +364,32 @@ export class Store {
     return m !== null;
   }
 
+  /**
+   * Moves the cursor by `ms` (arrow keys: a sample, with shift a second), from the window's end
+   * when there is none; kept inside the data, and in view.
+   */
+  moveCursor(ms: number): void {
+    const [from, to] = this.range();
+    const [first, last] = this.held();
+    const t = Math.min(last, Math.max(first, (this.state.cursor ?? to) + ms));
+    if (!Number.isFinite(t)) return;
+    if (t < from || t > to) this.jumpTo(t);
+    else this.setCursor(t);
+  }
+
+  /** The cursor to the next (1) or previous (-1) moment of any kind shown; false at the end. */
+  cursorToMoment(direction: 1 | -1): boolean {
+    const [, to] = this.range();
+    const t = this.state.cursor ?? to;
+    const moments = this.timeline.moments;
+    const shown = (i: number) => this.state.markerGroups[momentKinds[moments[i].kind].group];
+    let i = direction === 1 ? firstAfter(moments, t) : firstAfter(moments, t, true) - 1;
+    while (i >= 0 && i < moments.length && !shown(i)) i += direction;
+    if (i < 0 || i >= moments.length) return false;
+    this.jumpTo(moments[i].t);
+    return true;
+  }
+
   /** Another span (12 s, 1 min, ..., Infinity for all) about the same centre. */
   setSpan(seconds: number): void {
     this.setWindow(respanned(this.state.timeWindow, seconds, ...this.held()));
@@ -332,7 +422,7 @@ export class Store {
   drawKey(): string {
     const s = this.state;
     const groups = Object.values(s.markerGroups).map(Number).join('');
-    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentCount}|${groups}`;
+    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentRevision}|${groups}`;
     return s.timeWindow.end === null ? `${key}|${s.version}` : key;
   }
 
@@ -432,7 +522,16 @@ export class Store {
     this.link.clear();
     this.currents.clear();
     this.console.length = 0;
-    this.state = { ...Store.empty(), connection, version: this.state.version + 1 };
+    // The link (live, stale, down) is the connection's, not the data's: it outlives a snapshot.
+    const { link, lastDataAt } = this.state;
+    this.state = {
+      ...Store.empty(),
+      connection,
+      link,
+      lastDataAt,
+      version: this.state.version + 1,
+    };
+    this.checkLink();
   }
 
   private trackMode(t: number, enabled: boolean, mode: string): void {

@@ -48,7 +48,7 @@ describe('timeline', () => {
       [16_000, 'disabled', 'disabled'],
       [17_000, 'mode', 'mode teleop'],
       [18_000, 'enabled', 'teleop enabled'],
-      [40_000, 'brownout', 'BROWNOUT'],
+      [40_000, 'brownout', 'BROWNOUT 0.2 s, lowest 12.50 V'],
       [50_000, 'error', 'CAN timeout on 3'],
       [153_000, 'disabled', 'disabled'],
       [153_000, 'match-end', 'match end'],
@@ -63,7 +63,7 @@ describe('timeline', () => {
     expect(tl.moments.some((m) => m.kind.startsWith('match'))).toBe(false);
   });
 
-  it('code lost after 250 ms, dated when it went; comms lost and back; e-stop once', () => {
+  it('code lost after 250 ms, dated when it went; comms lost and back (after 1 s back); e-stop once', () => {
     const tl = new Timeline();
     tl.apply(sample(0));
     tl.apply(sample(20, { robotCode: false })); // one empty entry: not a loss
@@ -73,13 +73,37 @@ describe('timeline', () => {
     tl.apply(sample(440));
     tl.apply(sample(460, { estop: true }));
     tl.apply(sample(480, { estop: true }));
-    expect(tl.moments.map((m) => [m.t, m.kind])).toEqual([
-      [0, 'code-start'],
-      [60, 'code-lost'],
-      [420, 'comms-lost'],
-      [440, 'comms-back'],
-      [440, 'code-start'],
-      [460, 'estop'],
+    for (let t = 500; t <= 1500; t += 20) tl.apply(sample(t));
+    expect(tl.moments.map((m) => [m.t, m.kind, m.label, m.endT])).toEqual([
+      [0, 'code-start', 'robot code started', undefined],
+      [60, 'code-lost', 'robot code lost 0.4 s', 440],
+      [420, 'comms-lost', 'comms lost 0.0 s', 440],
+      [440, 'comms-back', 'comms back', undefined],
+      [440, 'code-start', 'robot code started', undefined],
+      [460, 'estop', 'E-STOP', undefined],
+    ]);
+  });
+
+  it('a brownout that flickers for 30 s is one episode; one after 1 s clear is another', () => {
+    const tl = new Timeline();
+    const volts = (t: number) => 7 - (t % 1000) / 500; // sags to 5 V and back within each second
+    // 147 flickers (0-29.3 s): 100 ms flagged, 100 ms clear, never clear for a second.
+    for (let t = 0; t < 30_000; t += 20)
+      tl.apply(
+        sample(t, { brownout: Math.floor(t / 100) % 2 === 0 && t < 29_400, battery: volts(t) }),
+      );
+    for (let t = 30_000; t <= 31_000; t += 20) tl.apply(sample(t, { battery: 12 }));
+    const first = tl.moments.filter((m) => m.kind === 'brownout');
+    expect(first).toEqual([
+      { t: 0, kind: 'brownout', label: 'BROWNOUT 29.3 s, lowest 5.04 V', endT: 29_300 },
+    ]);
+    // Clear for 1 s, then another sag: a second episode, still open (no end yet).
+    tl.apply(sample(31_100, { brownout: true, battery: 6.2 }));
+    expect(
+      tl.moments.filter((m) => m.kind === 'brownout').map((m) => [m.t, m.label, m.endT]),
+    ).toEqual([
+      [0, 'BROWNOUT 29.3 s, lowest 5.04 V', 29_300],
+      [31_100, 'BROWNOUT', undefined],
     ]);
   });
 
@@ -102,17 +126,21 @@ describe('timeline', () => {
     expect(nextMoment(m, 'estop', 0, 1)).toBeNull();
   });
 
-  it('a channel above 40 A falling to about zero is a breaker trip', () => {
+  it('a breaker trip: a channel over 40 A falls to ~0 while enabled and the others still draw', () => {
     const tl = new Timeline();
     const pdp = (t: number, currents: (number | null)[]) =>
       tl.apply({ kind: 'pdp', source: 's', currents, n: ++n, t } as HubEvent);
-    pdp(0, [10, 45, 20]);
-    pdp(20, [45, 0.1, null]); // channel 1 trips; a missing value is no trip
-    pdp(40, [0, 0.1, 0]); // channel 0 trips
-    pdp(60, [42, 0, 0]);
-    expect(tl.moments.map((m) => [m.t, m.kind, m.label])).toEqual([
-      [20, 'breaker-trip', 'breaker trip? channel 1: 45 A to 0'],
-      [40, 'breaker-trip', 'breaker trip? channel 0: 45 A to 0'],
+    pdp(0, [45, 45, 20, 20]); // disabled: nothing is a trip
+    pdp(20, [0, 45, 20, 20]);
+    tl.apply(sample(30, { enabled: true, mode: 'teleop' }));
+    pdp(40, [45, 45, 20, 20]);
+    pdp(60, [45, 0.1, 19, 21]); // channel 1 alone falls: a trip
+    pdp(80, [50, 0.1, 20, null]); // a missing value is no trip (nor a drawing channel)
+    pdp(100, [0, 0, 0.2, 0.1]); // the driver lets go: every channel at once, no trip
+    pdp(120, [48, 0, 0, 0]);
+    pdp(140, [0, 0, 0, 0]); // one channel over 40 A, none other drawing: no trip
+    expect(tl.moments.filter((m) => m.kind === 'breaker-trip').map((m) => [m.t, m.label])).toEqual([
+      [60, 'breaker trip? channel 1: 45 A to 0 while 3 others still drew'],
     ]);
   });
 
@@ -135,5 +163,74 @@ describe('the row at the cursor', () => {
     expect(rowAt(rows, 25)).toBe(3);
     expect(rowAt(rows, 5)).toBe(-1);
     expect(rowAt(rows, 99)).toBe(4);
+  });
+});
+
+describe('a page that connects or reloads', () => {
+  it('takes the snapshot as what was so: no invented "robot code started" or "enabled"', async () => {
+    const { Store } = await import('./store.js');
+    const { Hub } = await import('../../../server/src/hub/hub.js');
+    const hub = new Hub();
+    for (let i = 0; i < 100; i++)
+      hub.publish(sampleEvent({ robotCode: true, enabled: true, mode: 'teleop' }), 1000 + i * 20);
+    const store = new Store();
+    store.applySnapshot(hub.snapshot());
+    store.applyEvents([sample(3100, { robotCode: true, enabled: true, mode: 'teleop' })]);
+    expect(store.timeline.moments).toEqual([]);
+    expect(store.link.length).toBe(101); // the whole history, and the live sample after it
+    // What changes after the reload is still a moment.
+    store.applyEvents([sample(3120, { robotCode: true, enabled: false, mode: 'teleop' })]);
+    expect(store.timeline.moments.map((m) => m.kind)).toEqual(['disabled']);
+  });
+});
+
+describe('every page, the same story', () => {
+  it('a page that connects later (or reloads) has the moments and alarms of the one that watched', async () => {
+    const { Store } = await import('./store.js');
+    const { Hub } = await import('../../../server/src/hub/hub.js');
+    const hub = new Hub();
+    const watching = new Store();
+    hub.subscribe((e) => watching.applyEvents([e]));
+    // A minute of a match: code up, enabled, three sags (one flickering), comms lost once, an error.
+    for (let i = 0; i < 3000; i++) {
+      const t = 1_000_000 + i * 20;
+      const sag =
+        (i > 500 && i < 560 && i % 4 < 2) || (i > 1500 && i < 1510) || (i > 2200 && i < 2230);
+      hub.publish(
+        sampleEvent({
+          robotCode: i > 10,
+          enabled: i > 100,
+          mode: 'teleop',
+          brownout: sag,
+          battery: sag ? 6.1 : 12.2,
+          comms: !(i > 1800 && i < 1900),
+        }),
+        t,
+      );
+      if (i === 2500)
+        hub.publish(
+          {
+            kind: 'console',
+            source: 's',
+            level: 'error',
+            message: 'CAN timeout',
+            sequence: null,
+            timestamp: null,
+          },
+          t,
+        );
+    }
+    const later = new Store();
+    later.applySnapshot(hub.snapshot());
+    const story = (s: InstanceType<typeof Store>) => ({
+      moments: s.timeline.moments.map((m) => [m.t, m.kind, m.label]),
+      alarms: s.state.alarms.map((a) => [a.kind, a.count, a.firstT, a.lastT]),
+    });
+    // The watching page saw the very first sample (no code yet), so its story starts with "robot
+    // code started"; the history's oldest row is that same sample, taken as what was so.
+    const watched = story(watching);
+    expect(watched.moments[0][1]).toBe('code-start');
+    expect(story(later)).toEqual({ moments: watched.moments, alarms: watched.alarms });
+    expect(watched.alarms.find((a) => a[0] === 'brownout')?.[1]).toBe(3);
   });
 });

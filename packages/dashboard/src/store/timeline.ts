@@ -2,6 +2,9 @@
 // replay) and kept in time order: mode changes, enable/disable, match start and end, brownouts,
 // robot code starting and lost, comms lost and back, e-stop, DS errors and warnings. The event
 // list, the chart markers, "next match / next brownout" and the latching alarms all read them.
+// A fault that flickers is one episode (issue 22): a brownout from its first flagged sample until
+// the flag has been clear for 1 s (the season index's definition), comms and code lost until they
+// have been back for 1 s; one moment each, its label completed with its length when it is over.
 import type { HubEvent } from '@frc-sim/server/wire';
 
 export type MomentKind =
@@ -36,6 +39,8 @@ export interface Moment {
   t: number;
   kind: MomentKind;
   label: string;
+  /** An episode's end (brownout, comms or code lost), once it is over. */
+  endT?: number;
 }
 
 /** The one table: each kind's group and its words in the event list. */
@@ -78,12 +83,33 @@ export const momentGroups = Object.keys(groupColors) as MomentGroup[];
 export const CODE_LOST_MS = 250;
 /** A channel above this falling to about zero is a breaker trip (a 40 A breaker, the common size). */
 export const BREAKER_AMPS = 40;
+/** A channel drawing more than this was working; it still is at half of it. */
+const OTHERS_DRAWING_AMPS = 4;
 /** The newest kept; a day of live errors must not grow the page without end. */
 export const MAX_MOMENTS = 50_000;
+/** An episode is over once its fault has been clear this long. */
+export const EPISODE_CLEAR_MS = 1000;
+
+/** A fault in progress: its moment, since when it has been clear (null: not clear), its depth. */
+interface Episode {
+  moment: Moment;
+  clearSince: number | null;
+  /** The lowest battery seen in it (with comms), volts. */
+  minVolts: number;
+}
+
+const seconds = (ms: number) => `${(ms / 1000).toFixed(1)} s`;
 
 /** Turns the event stream into moments; fed every event in order. */
 export class Timeline {
   readonly moments: Moment[] = [];
+  /** Bumps when a moment is added or an episode's moment is completed. */
+  revision = 0;
+  private readonly episodes: Record<'brownout' | 'comms' | 'code', Episode | null> = {
+    brownout: null,
+    comms: null,
+    code: null,
+  };
   private was = {
     seen: false,
     comms: false,
@@ -93,7 +119,6 @@ export class Timeline {
     codeGoneAt: null as number | null,
     enabled: false,
     mode: '',
-    brownout: false,
     estop: false,
     /** Inside a match: autonomous was enabled after a disabled stretch. */
     inMatch: false,
@@ -102,25 +127,69 @@ export class Timeline {
     currents: new Float64Array(24).fill(Number.NaN),
   };
 
+  /**
+   * Takes a sample as what was already so (a snapshot's latest, when a page connects or reloads):
+   * it makes no moment, so a reload never invents a "robot code started" or "enabled".
+   */
+  prime(e: Extract<HubEvent, { kind: 'sample' }>): void {
+    const w = this.was;
+    w.seen = true;
+    w.comms = e.comms;
+    if (e.comms) {
+      w.code = e.robotCode;
+      if (e.robotCode) w.codeSeen = true;
+    }
+    w.enabled = e.enabled;
+    w.mode = e.mode;
+    w.estop = e.estop;
+  }
+
   /** The moments this event makes (often none), already added. */
   apply(e: HubEvent): Moment[] {
     const found: Moment[] = [];
-    const add = (kind: MomentKind, t = e.t, label = momentKinds[kind].label) =>
-      found.push({ t, kind, label });
+    const add = (kind: MomentKind, t = e.t, label = momentKinds[kind].label): Moment => {
+      const m = { t, kind, label };
+      found.push(m);
+      return m;
+    };
+    const ep = this.episodes;
     if (e.kind === 'sample') {
       const w = this.was;
-      if (w.seen && e.comms !== w.comms) add(e.comms ? 'comms-back' : 'comms-lost');
+      const volts =
+        e.comms && e.battery !== null && e.battery > 0 ? e.battery : Number.POSITIVE_INFINITY;
+      // Comms lost: one episode until comms have been back for EPISODE_CLEAR_MS.
+      if (!e.comms && w.seen && w.comms && !ep.comms)
+        ep.comms = { moment: add('comms-lost'), clearSince: null, minVolts: volts };
+      else if (ep.comms && !e.comms) ep.comms.clearSince = null;
+      else if (ep.comms && this.cleared(ep.comms, e.t)) {
+        const back = ep.comms.clearSince as number;
+        this.complete(ep.comms, back, `comms lost ${seconds(back - ep.comms.moment.t)}`);
+        ep.comms = null;
+        add('comms-back', back);
+      }
       if (e.comms) {
         if (e.robotCode && !w.code) {
-          if (w.codeGoneAt === null) add('code-start');
+          if (w.codeGoneAt === null && !ep.code) add('code-start');
           w.codeGoneAt = null;
         }
         if (!e.robotCode && w.codeSeen) {
           if (w.code) w.codeGoneAt = e.t;
-          if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
-            add('code-lost', w.codeGoneAt);
+          if (ep.code) ep.code.clearSince = null;
+          else if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
+            ep.code = {
+              moment: add('code-lost', w.codeGoneAt),
+              clearSince: null,
+              minVolts: volts,
+            };
             w.codeGoneAt = null;
           }
+        }
+        // Code lost: one episode until code has been back for EPISODE_CLEAR_MS.
+        if (e.robotCode && ep.code && this.cleared(ep.code, e.t)) {
+          const back = ep.code.clearSince as number;
+          this.complete(ep.code, back, `robot code lost ${seconds(back - ep.code.moment.t)}`);
+          ep.code = null;
+          add('code-start', back);
         }
         w.code = e.robotCode;
         if (e.robotCode) w.codeSeen = true;
@@ -142,27 +211,65 @@ export class Timeline {
           w.teleopInMatch = false;
         }
       }
-      if (e.brownout && !w.brownout) add('brownout');
+      // Brownout: one episode from the first flagged sample until the flag has been clear for
+      // EPISODE_CLEAR_MS, with its length and the lowest battery in it.
+      const b = ep.brownout;
+      if (e.brownout && !b)
+        ep.brownout = { moment: add('brownout'), clearSince: null, minVolts: volts };
+      else if (b) {
+        b.minVolts = Math.min(b.minVolts, volts);
+        if (e.brownout) b.clearSince = null;
+        else if (this.cleared(b, e.t)) {
+          const end = b.clearSince as number;
+          const lowest = Number.isFinite(b.minVolts) ? `, lowest ${b.minVolts.toFixed(2)} V` : '';
+          this.complete(b, end, `BROWNOUT ${seconds(end - b.moment.t)}${lowest}`);
+          ep.brownout = null;
+        }
+      }
       if (e.estop && !w.estop) add('estop');
       w.seen = true;
       w.comms = e.comms;
       w.enabled = e.enabled;
       w.mode = e.mode;
-      w.brownout = e.brownout;
       w.estop = e.estop;
     } else if (e.kind === 'console' && (e.level === 'error' || e.level === 'warning')) {
       add(e.level, e.t, e.message.replace(/\s+/g, ' ').trim().slice(0, 120));
     } else if (e.kind === 'pdp') {
       const before = this.was.currents;
-      for (let ch = 0; ch < before.length; ch++) {
-        const amps = e.currents[ch] ?? Number.NaN;
-        if (before[ch] > BREAKER_AMPS && amps < 0.5)
-          add('breaker-trip', e.t, `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0`);
-        before[ch] = amps;
+      const now = (ch: number) => e.currents[ch] ?? Number.NaN;
+      // A trip (issue 22): a channel over its rating falls to ~0 while the robot stays enabled
+      // and the other channels that were drawing still draw. Letting go of the sticks after hard
+      // driving drops every drive channel at once: that is no trip.
+      for (let ch = 0; ch < before.length && this.was.enabled; ch++) {
+        if (!(before[ch] > BREAKER_AMPS && now(ch) < 0.5)) continue;
+        const others = [];
+        for (let o = 0; o < before.length; o++)
+          if (o !== ch && before[o] > OTHERS_DRAWING_AMPS) others.push(o);
+        if (others.length > 0 && others.every((o) => now(o) > OTHERS_DRAWING_AMPS / 2))
+          add(
+            'breaker-trip',
+            e.t,
+            `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0 while ${others.length} other${others.length === 1 ? '' : 's'} still drew`,
+          );
       }
+      for (let ch = 0; ch < before.length; ch++) before[ch] = now(ch);
     }
     for (const m of found) this.insert(m);
+    if (found.length > 0) this.revision++;
     return found;
+  }
+
+  /** Whether an episode's fault has now been clear for EPISODE_CLEAR_MS (marking when it cleared). */
+  private cleared(episode: Episode, t: number): boolean {
+    episode.clearSince ??= t;
+    return t - episode.clearSince >= EPISODE_CLEAR_MS;
+  }
+
+  /** An episode is over: its moment, a new object (never changed in place), gets its end. */
+  private complete(episode: Episode, endT: number, label: string): void {
+    const at = this.moments.lastIndexOf(episode.moment);
+    if (at >= 0) this.moments[at] = { ...episode.moment, endT, label };
+    this.revision++;
   }
 
   /** In time order: appended when in order (live), else placed (a log's console beside samples). */

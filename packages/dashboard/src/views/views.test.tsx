@@ -10,6 +10,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { sampleEvent } from '../../../server/src/test-support/events.js';
 import { StoreContext } from '../react/use-store.js';
 import { highlight, matchesFilter, parseFilter } from '../store/console-filter.js';
+import { localDateTime } from '../store/format.js';
 import { Store } from '../store/store.js';
 import { Console } from './console/Console.js';
 import { Field } from './field/Field.js';
@@ -88,6 +89,49 @@ describe('console filters', () => {
     expect([...el.querySelectorAll('.line')].every((r) => r.classList.contains('warning'))).toBe(
       true,
     );
+  });
+});
+
+describe('console search', () => {
+  it('counts the hits; Enter and the arrows step through them (round at the ends) and move the cursor', () => {
+    const store = new Store(10);
+    const events = [
+      line('stdout', 'tick'),
+      line('warning', 'CAN frame lost'),
+      line('stdout', 'tock'),
+      line('error', 'can timeout'),
+      line('stdout', 'Scan done'),
+    ];
+    store.applyEvents(events);
+    const el = render(store, <Console />);
+    const input = el.querySelector('input[aria-label=search]') as HTMLInputElement;
+    type(input, 'can');
+    const hits = () => el.querySelector('[data-testid=search-hits]')?.textContent ?? '';
+    expect(hits()).toMatch(/^- of 3/);
+    const enter = (shiftKey = false) =>
+      act(() => {
+        input.dispatchEvent(
+          new KeyboardEvent('keydown', { key: 'Enter', shiftKey, bubbles: true }),
+        );
+      });
+    enter();
+    expect(hits()).toMatch(/^1 of 3/);
+    expect(store.state.cursor).toBe(events[1].t);
+    enter();
+    enter();
+    expect(hits()).toMatch(/^3 of 3/);
+    expect(store.state.cursor).toBe(events[4].t); // "Scan" holds "can" too
+    enter();
+    expect(hits()).toMatch(/^1 of 3/); // round again
+    enter(true);
+    expect(hits()).toMatch(/^3 of 3/);
+    act(() =>
+      (el.querySelector('[aria-label="previous search hit"]') as HTMLButtonElement).click(),
+    );
+    expect(hits()).toMatch(/^2 of 3/);
+    expect(el.querySelector('.line.search-current')?.textContent).toContain('can timeout');
+    type(input, 'nothing like it');
+    expect(hits()).toMatch(/^no match/);
   });
 });
 
@@ -260,7 +304,7 @@ describe('field view', () => {
     store.applyEvents([fieldEvent]);
     const el = render(store, <Field />);
     expect(el.querySelector('[data-testid=field-phase]')?.textContent).toBe(
-      'Match 3: auto, 12 s left',
+      'Match 3: auto, 0:12 left',
     );
     const cells = (s: string) =>
       [...(el.querySelector(`[data-station=${s}]`)?.querySelectorAll('td') ?? [])].map(
@@ -310,11 +354,31 @@ describe('field view', () => {
         ) as HTMLButtonElement;
       await act(async () => button('red1', 'A-stop').click());
       await act(async () => button('blue2', 'bypass').click());
+      // E-stop: danger, never on an empty station, and only once confirmed.
+      expect(button('red1', 'E-stop').className).toBe('danger');
+      expect(button('blue2', 'E-stop').disabled).toBe(true);
+      const realConfirm = window.confirm;
+      const asked: string[] = [];
+      let answer = false;
+      window.confirm = (text?: string) => {
+        asked.push(text ?? '');
+        return answer;
+      };
+      await act(async () => button('red1', 'E-stop').click()); // declined: nothing sent
+      answer = true;
+      await act(async () => button('red1', 'E-stop').click());
+      window.confirm = realConfirm;
+      expect(asked).toEqual([
+        'E-stop red1 (team 254) for the rest of the match?',
+        'E-stop red1 (team 254) for the rest of the match?',
+      ]);
+      expect(el.querySelector('[data-station=red1]')?.className).toBe('alliance-red');
       type(el.querySelector('input[aria-label="team at blue2"]') as HTMLInputElement, '254');
       await act(async () => button('blue2', 'assign').click());
       expect(calls.map((c) => [c.url, c.init.body])).toEqual([
         ['/api/field/astop/red1', '{}'],
         ['/api/field/bypass/blue2', '{"bypass":true}'],
+        ['/api/field/estop/red1', '{}'],
         ['/api/field/roster', '{"team":254,"station":"blue2"}'],
       ]);
       expect(
@@ -353,6 +417,229 @@ describe('alarm strip', () => {
     expect(store.state.alarms).toEqual([]);
     expect(el.querySelector('[data-alarm]')).toBeNull();
   });
+
+  it('a flickering brownout is one episode; two episodes: a click goes to the first, then the next', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const base = sampleEvent({ enabled: true, battery: 12 });
+    const events = [];
+    let n = 0;
+    // Flickers from 10.0 s to 12.0 s, clear 2 s, flickers from 14.0 s.
+    for (let t = 10_000; t < 17_000; t += 20) {
+      const inSag = t < 12_000 || t >= 14_000;
+      events.push({ ...base, brownout: inSag && Math.floor(t / 60) % 2 === 0, n: ++n, t });
+    }
+    store.applyEvents(events);
+    const el = render(store, <Header />);
+    const badge = el.querySelector('[data-alarm=brownout]') as HTMLElement;
+    const first = events.find((e) => e.brownout)?.t as number;
+    const second = events.find((e) => e.brownout && e.t >= 14_000)?.t as number;
+    expect([badge.dataset.count, badge.dataset.first, badge.dataset.last]).toEqual([
+      '2',
+      String(first),
+      String(second),
+    ]);
+    const button = badge.querySelector('button') as HTMLButtonElement;
+    expect(button.title).toMatch(/^BROWNOUT: 2x, at \d\d:\d\d:\d\d, \d\d:\d\d:\d\d/);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(first);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(second);
+    act(() => button.click());
+    expect(store.state.cursor).toBe(first); // round again
+  });
+});
+
+describe('a readout at the cursor, live too', () => {
+  it("the values beside the charts are the cursor's when one is set, else the latest", async () => {
+    const { Overview } = await import('./overview/Overview.js');
+    const store = new Store();
+    store.applyEvents([
+      { ...sampleEvent({ battery: 12.25 }), n: 1, t: 1000 },
+      { ...sampleEvent({ battery: 11.5 }), n: 2, t: 1020 },
+    ]);
+    const el = render(store, <Overview />);
+    const battery = () => el.querySelector('[data-testid=live-1]') as HTMLElement;
+    expect(battery().textContent).toBe('11.50 V');
+    await act(async () => {
+      store.setCursor(1000);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['12.25 V', 'at the cursor']);
+    await act(async () => {
+      store.setCursor(null);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['11.50 V', 'the latest']);
+  });
+});
+
+describe('the alarm strip in one line', () => {
+  it('shows three badges, "+N more" for the rest, and acknowledges all at once', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    const t = 5000;
+    store.applyEvents([
+      { ...sampleEvent({ battery: 12 }), n: 1, t },
+      { ...sampleEvent({ battery: 12, brownout: true, estop: true }), n: 2, t: t + 20 },
+      {
+        ...sampleEvent({ battery: 6.5, brownout: true, estop: true, lostPercent: 50 }),
+        n: 3,
+        t: t + 40,
+      },
+      {
+        kind: 'console',
+        source: 's',
+        level: 'error',
+        message: 'e',
+        sequence: null,
+        timestamp: null,
+        n: 4,
+        t: t + 60,
+      },
+      {
+        kind: 'console',
+        source: 's',
+        level: 'warning',
+        message: 'w',
+        sequence: null,
+        timestamp: null,
+        n: 5,
+        t: t + 80,
+      },
+    ] as HubEvent[]);
+    expect(store.state.alarms.length).toBeGreaterThan(4);
+    const el = render(store, <Header />);
+    const strip = el.querySelector('[data-testid=alarms]') as HTMLElement;
+    const shown = () => [...strip.children].filter((c) => c.matches('[data-alarm]')).length;
+    expect(shown()).toBe(3);
+    const more = strip.querySelector('.more-alarms') as HTMLButtonElement;
+    expect(more.textContent).toBe(`+${store.state.alarms.length - 3} more`);
+    // Every alarm keeps its element (hidden past the first three until "+N more").
+    const overflow = el.querySelector('[data-testid=alarm-overflow]') as HTMLElement;
+    expect(overflow.hidden).toBe(true);
+    expect(el.querySelectorAll('[data-alarm]')).toHaveLength(store.state.alarms.length);
+    act(() => more.click());
+    expect(overflow.hidden).toBe(false);
+    expect(overflow.querySelectorAll('[data-alarm]')).toHaveLength(store.state.alarms.length - 3);
+    await act(async () => {
+      (strip.querySelector('.ack-all') as HTMLButtonElement).click();
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect(store.state.alarms).toEqual([]);
+    expect(el.querySelector('[data-alarm]')).toBeNull();
+  });
+});
+
+describe('the log list', () => {
+  it('headers, newest first, local times, m:ss lengths, match names; a log it could not read in words', async () => {
+    const { Logs } = await import('./logs/Logs.js');
+    const realFetch = globalThis.fetch;
+    globalThis.fetch = (async () =>
+      new Response(
+        JSON.stringify({
+          folder: 'Logs',
+          logs: [
+            {
+              name: 'old',
+              start: '2026-03-13T15:00:00.000Z',
+              seconds: 95,
+              robot: true,
+              match: null,
+            },
+            { name: 'bad', error: 'not a log this reader can read (at byte 0)' },
+            {
+              name: 'new',
+              start: '2026-03-14T18:30:05.000Z',
+              seconds: 150.4,
+              robot: true,
+              match: { matchType: 'qualification', matchNumber: 12 },
+            },
+          ],
+        }),
+      )) as typeof fetch;
+    try {
+      const store = new Store();
+      const el = render(store, <Logs onOpened={() => {}} />);
+      await act(async () => {
+        await new Promise((r) => setTimeout(r, 50));
+      });
+      const table = el.querySelector('[data-testid=log-list]') as HTMLTableElement;
+      expect([...table.querySelectorAll('th')].map((h) => h.textContent)).toEqual([
+        'start (local time)',
+        'length',
+        'match',
+        'robot',
+        'Driver Station',
+        '',
+      ]);
+      const rows = [...table.querySelectorAll('tbody tr')].map((r) =>
+        [...r.querySelectorAll('td')].map((c) => c.textContent),
+      );
+      expect(rows.map((r) => r.slice(1, 3))).toEqual([
+        ['2:30', 'Qualification 12'],
+        ['1:35', '-'],
+        [], // the unreadable one: one cell, its words (below)
+      ]);
+      expect(rows[0][0]).toBe(localDateTime(Date.parse('2026-03-14T18:30:05.000Z')));
+      const bad = table.querySelector('tr.log-error');
+      expect(bad?.textContent).toBe('bad: not a log this reader can read (at byte 0)');
+    } finally {
+      globalThis.fetch = realFetch;
+    }
+  });
+});
+
+describe('FIRST DS-aware texts', () => {
+  it('say what the FIRST DS does not send; a joystick line counts what it lists', () => {
+    const store = new Store();
+    store.applyEvents([
+      {
+        kind: 'dsStatus',
+        source: 'first-ds',
+        robotIp: 0,
+        fmsConnected: false,
+        robotConnected: true,
+        robotCode: true,
+        driverStation: 'first',
+        n: 1,
+        t: 1,
+      },
+      {
+        kind: 'descriptors',
+        source: 'first-ds',
+        descriptors: [
+          {
+            index: 0,
+            isXbox: true,
+            joystickType: 1,
+            name: 'Xbox',
+            axisTypes: [],
+            buttonCount: 0,
+            povCount: 0,
+          },
+        ],
+        n: 2,
+        t: 2,
+      },
+      {
+        kind: 'joysticks',
+        source: 'first-ds',
+        sticks: [{ axes: [0, 64, 0, 0, 0, 0], buttons: [true, false, false], povs: [] }],
+        n: 3,
+        t: 3,
+      },
+    ] as HubEvent[]);
+    const power = render(store, <Power />);
+    expect(power.textContent).toContain('the FIRST DS sends no PDP or PDH currents');
+    const robot = render(store, <Robot />);
+    expect(robot.querySelector('[data-testid=usage-empty]')?.textContent).toContain(
+      'the FIRST DS publishes none of it',
+    );
+    const line = robot.querySelector('.joystick')?.textContent ?? '';
+    expect(line).toMatch(/^slot 0 Xbox, Xbox \| 6 axes 0\.00 0\.50 /);
+    expect(line).toContain('| 3 buttons, pressed 1 | 0 POV -');
+  });
 });
 
 describe('saying what is missing', () => {
@@ -389,9 +676,51 @@ describe('saying what is missing', () => {
         t: 2,
       },
     ]);
+    // Live (a server and a sample just now): the lights say what the data says.
+    store.setConnection('open');
+    store.noteLiveData();
     const header = render(store, <Header />);
     expect(header.textContent).not.toContain('none 0');
     expect(header.querySelector('[title=FMS]')?.className).toContain('off');
+  });
+
+  it('never looks live when it is not: no server is down, no data for 1.5 s is stale; lights unknown, a banner', async () => {
+    const { Header } = await import('./header/Header.js');
+    const store = new Store();
+    store.applyEvents([{ ...sampleEvent({ comms: true, robotCode: true }), n: 1, t: 1000 }]);
+    const header = render(store, <Header />);
+    const link = () => header.querySelector('[data-link]')?.getAttribute('data-link');
+    const lights = () =>
+      [...header.querySelectorAll('.light')].map((l) => l.className.replace('light ', ''));
+    const banner = () => header.querySelector('[data-testid=stale-banner]')?.textContent ?? null;
+    // Views redraw on the next frame (the frame clock): change, then let one pass.
+    const then = async (change: () => void) =>
+      act(async () => {
+        change();
+        await new Promise((r) => setTimeout(r, 100));
+      });
+    expect(link()).toBe('down');
+    await then(() => {
+      store.setConnection('open');
+      store.noteLiveData(10_000);
+    });
+    expect([link(), banner()]).toEqual(['live', null]);
+    expect(lights()).toEqual(['on', 'on', 'on', 'off']); // server, comms, code, FMS
+    await then(() => store.checkLink(11_500)); // 1.5 s: still live
+    expect(link()).toBe('live');
+    await then(() => store.checkLink(11_501));
+    expect(link()).toBe('stale');
+    expect(lights()).toEqual(['on', 'unknown', 'unknown', 'unknown']);
+    expect(banner()).toMatch(/^No data from the robot or Driver Station since \d\d:\d\d:\d\d: /);
+    expect(header.querySelector('[data-testid=battery]')?.className).toContain('stale');
+    await then(() => store.setConnection('closed'));
+    expect(link()).toBe('down');
+    expect(banner()).toMatch(/^No connection to frc-dashboard since \d\d:\d\d:\d\d/);
+    await then(() => {
+      store.setConnection('open');
+      store.noteLiveData(20_000);
+    });
+    expect([link(), banner()]).toEqual(['live', null]);
   });
 });
 
@@ -432,7 +761,7 @@ describe('one timeline for every view', () => {
     store.loadReplay(session());
     const el = render(store, <EventList />);
     const row = el.querySelector('[data-kind=brownout]') as HTMLButtonElement;
-    expect(row.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3} BROWNOUT$/);
+    expect(row.textContent).toMatch(/^\d\d:\d\d:\d\d\.\d{3} BROWNOUT 0\.2 s, lowest 6\.50 V$/);
     act(() => row.click());
     expect(store.state.cursor).toBe(1_300_000);
     expect(store.state.timeWindow).toEqual({ seconds: 60, end: 1_330_000 });

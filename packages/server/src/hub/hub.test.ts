@@ -15,6 +15,12 @@ describe('hub', () => {
     expect(seen).toEqual([1, 2, 3, 4, 5]);
   });
 
+  it('a new client gets the whole history by default (a reload keeps the match just played)', () => {
+    const hub = new Hub({ historySeconds: 300 });
+    for (let i = 0; i < 20_000; i++) hub.publish(sampleEvent({ battery: 12 }), 1000 + i * 20);
+    expect(hub.snapshot().history.time).toHaveLength(15_000); // 5 minutes at 50 Hz: all of it
+  });
+
   it('keeps a fixed history: the oldest samples fall out, memory does not grow', () => {
     const hub = new Hub({ historySeconds: 1, snapshotSeconds: 10, consoleLines: 3 });
     for (let i = 0; i < 120; i++)

@@ -1,7 +1,14 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
 import { ownedPrefix } from '@frc-sim/proto';
-import { type EventBody, type HubEvent, orNaN, type Snapshot } from '../wire/schema.js';
+import {
+  type EventBody,
+  type HubEvent,
+  orNaN,
+  type SampleFlag,
+  type Snapshot,
+  sampleFlagBits,
+} from '../wire/schema.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 
@@ -14,7 +21,10 @@ export interface HubOptions {
   consoleBytes?: number;
   /** A console line's text longer than this is cut (default 8 KiB per field). */
   consoleLineBytes?: number;
-  /** History a new client gets in its snapshot, seconds (default 60). */
+  /**
+   * History a new client gets in its snapshot, seconds (default: all of it, so a reload keeps the
+   * match just played; at most MAX_SNAPSHOT_SAMPLES, ~3 MB of JSON).
+   */
   snapshotSeconds?: number;
   /** Console lines a new client gets (default 2,000), and at most this many bytes of them. */
   snapshotConsoleLines?: number;
@@ -42,6 +52,8 @@ function consoleSize(e: HubEvent): number {
 }
 
 const modes = ['teleop', 'test', 'autonomous'] as const;
+/** Samples a snapshot carries at most: 20 minutes at 50 Hz (~45 bytes of JSON each). */
+export const MAX_SNAPSHOT_SAMPLES = 60_000;
 
 export class Hub {
   readonly metrics: Metrics;
@@ -56,6 +68,7 @@ export class Hub {
     lostPercent: NumberRing;
     enabled: NumberRing;
     mode: NumberRing;
+    flags: NumberRing;
   };
   private readonly snapshotSamples: number;
   private readonly snapshotConsole: number;
@@ -73,6 +86,7 @@ export class Hub {
       lostPercent: ring(),
       enabled: ring(),
       mode: ring(),
+      flags: ring(),
     };
     this.consoleRing = new ObjectRing(options.consoleLines ?? 100_000);
     this.console = {
@@ -84,7 +98,10 @@ export class Hub {
       dropped: 0,
       cut: 0,
     };
-    this.snapshotSamples = Math.round((options.snapshotSeconds ?? 60) * 50);
+    this.snapshotSamples = Math.min(
+      MAX_SNAPSHOT_SAMPLES,
+      Math.round((options.snapshotSeconds ?? options.historySeconds ?? 600) * 50),
+    );
     this.snapshotConsole = options.snapshotConsoleLines ?? 2000;
     this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 1 << 20;
   }
@@ -138,6 +155,10 @@ export class Hub {
       h.lostPercent.push(orNaN(event.lostPercent));
       h.enabled.push(event.enabled ? 1 : 0);
       h.mode.push(modes.indexOf(event.mode));
+      let flags = 0;
+      for (const [flag, bit] of Object.entries(sampleFlagBits))
+        if (event[flag as SampleFlag]) flags |= bit;
+      h.flags.push(flags);
     }
     for (const fn of this.subscribers) fn(event);
     return event;
@@ -167,6 +188,7 @@ export class Hub {
         lostPercent: h.lostPercent.tail(k),
         enabled: h.enabled.tail(k).map((v) => v === 1),
         mode: h.mode.tail(k).map((v) => modes[v] ?? 'teleop'),
+        flags: h.flags.tail(k),
       },
       console: this.consoleTail(),
     };

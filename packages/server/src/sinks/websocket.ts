@@ -48,10 +48,13 @@ export async function websocketSink(
     let pending: HubEvent[] = [];
     let coalesced = 0;
     let behindSince = 0;
+    /** The last snapshot's size: a client draining it is not behind (it may be ~3 MB). */
+    let snapshotBytes = 0;
     const send = (message: ServerMessage) => {
       const text = JSON.stringify(message);
       counters.packets++;
       counters.bytes += text.length;
+      if (message.type === 'snapshot') snapshotBytes = text.length;
       socket.send(text);
     };
     send(hub.snapshot());
@@ -70,7 +73,7 @@ export async function websocketSink(
         socket.terminate();
         return;
       }
-      if (buffered > soft) {
+      if (buffered > soft + snapshotBytes) {
         // Behind: stop queueing events; the client gets the latest state when it catches up.
         if (coalesced === 0) coalesced = pending.length + 1;
         pending = [];
@@ -100,7 +103,7 @@ export async function websocketSink(
       }
     });
     const check = setInterval(() => {
-      if (coalesced > 0 || socket.bufferedAmount > soft) flush();
+      if (coalesced > 0 || socket.bufferedAmount > soft + snapshotBytes) flush();
     }, checkMs);
     const close = () => {
       clearInterval(check);

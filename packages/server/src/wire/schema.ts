@@ -203,6 +203,16 @@ export const eventBodySchema = z.discriminatedUnion('kind', [
 export const eventSchema = eventBodySchema.and(z.object({ n: z.number().int(), t: z.number() }));
 
 /** Columns of recent samples, oldest first (time in Unix ms). */
+/** A sample's other booleans in one history column: bit per flag (sampleFlagBits). */
+export const sampleFlagBits = {
+  comms: 1,
+  robotCode: 2,
+  estop: 4,
+  brownout: 8,
+  codeInitializing: 16,
+} as const;
+export type SampleFlag = keyof typeof sampleFlagBits;
+
 export const historySchema = z.object({
   time: z.array(z.number()),
   battery: z.array(measured),
@@ -210,6 +220,9 @@ export const historySchema = z.object({
   lostPercent: z.array(measured),
   enabled: z.array(z.boolean()),
   mode: z.array(modeSchema),
+  /** comms, robot code, e-stop, brownout, code starting (sampleFlagBits): a page that connects
+   * rebuilds the same moments and alarms from them as a page that watched. */
+  flags: z.array(z.number().int()),
 });
 
 export const snapshotSchema = z.object({

@@ -29,6 +29,10 @@ function formatLine(e: ConsoleEntry): string {
   return `${clockMs(e.t)}${robot} ${e.level.toUpperCase().padEnd(7)} ${code}${e.message.replace(/\n$/, '')}${e.location ? ` (${e.location})` : ''}`;
 }
 
+/** A line as its row shows it: its code, then its message's first line. */
+const shownText = (e: ConsoleEntry) =>
+  `${e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : ''}${firstLine(e.message)}`;
+
 export function Console() {
   const store = useStoreObject();
   const { count, cursor, timeWindow } = useStore((s) => ({
@@ -67,6 +71,30 @@ export function Console() {
           0,
           rowAt(lines, cursor, (e) => severity[e.level]),
         );
+  // Search: the lines whose shown text holds the term (as highlighted), and which one is current.
+  const needle = search.toLowerCase();
+  const hits = useMemo(
+    () =>
+      needle === ''
+        ? []
+        : lines.flatMap((e, i) => (shownText(e).toLowerCase().includes(needle) ? [i] : [])),
+    [lines, needle],
+  );
+  const [hit, setHit] = useState<number | null>(null);
+  const current = hit !== null && hit < hits.length ? hit : null;
+  /** The next (1) or previous (-1) hit, round at the ends; every view's cursor goes to it. */
+  const step = (direction: 1 | -1) => {
+    if (hits.length === 0) return;
+    const next =
+      current === null
+        ? direction === 1
+          ? 0
+          : hits.length - 1
+        : (current + direction + hits.length) % hits.length;
+    setHit(next);
+    setStick(false);
+    store.setCursor(lines[hits[next]].t);
+  };
   const exportText = () =>
     downloadText(lines.map(formatLine).join('\n'), 'robot-console.txt', 'text/plain');
   const shownRows = () => {
@@ -86,10 +114,29 @@ export function Console() {
         />
         <input
           aria-label="search"
-          placeholder="search"
+          placeholder="search (Enter: next)"
           value={search}
-          onChange={(e) => setSearch(e.target.value)}
+          onChange={(e) => {
+            setSearch(e.target.value);
+            setHit(null);
+          }}
+          onKeyDown={(e) => {
+            if (e.key === 'Enter') step(e.shiftKey ? -1 : 1);
+          }}
         />
+        {search !== '' && (
+          <span className="search-hits" data-testid="search-hits">
+            {hits.length === 0
+              ? 'no match'
+              : `${current === null ? '-' : current + 1} of ${hits.length}`}{' '}
+            <button type="button" aria-label="previous search hit" onClick={() => step(-1)}>
+              ▲
+            </button>
+            <button type="button" aria-label="next search hit" onClick={() => step(1)}>
+              ▼
+            </button>
+          </span>
+        )}
         {(Object.keys(levels) as (keyof typeof levels)[]).map((l) => (
           <label key={l} className={`level ${l}`}>
             <input
@@ -149,12 +196,12 @@ export function Console() {
             className="lines"
             items={lines}
             stick={stick && cursor === null}
-            reveal={at}
+            reveal={current !== null ? hits[current] : at}
             onScrolled={(atEnd) => setStick(atEnd)}
             row={(e, i) => (
               <button
                 type="button"
-                className={`line ${e.level} ${i === at ? 'at-cursor' : ''}`}
+                className={`line ${e.level} ${i === at ? 'at-cursor' : ''} ${current !== null && hits[current] === i ? 'search-current' : ''}`}
                 onClick={() => {
                   setOpen(e);
                   store.setCursor(e.t);
@@ -163,10 +210,7 @@ export function Console() {
                 <time>{clockMs(e.t)}</time>
                 <span className="level-name">{e.level.toUpperCase()}</span>
                 <span className="message">
-                  <Highlighted
-                    text={`${e.code !== undefined && e.level !== 'stdout' ? `[${e.code}] ` : ''}${firstLine(e.message)}`}
-                    term={search}
-                  />
+                  <Highlighted text={shownText(e)} term={search} />
                 </span>
               </button>
             )}

@@ -3,6 +3,7 @@
 // A-stop/E-stop per station.
 import { useState } from 'react';
 import { useStore } from '../../react/use-store.js';
+import { duration } from '../../store/format.js';
 import { controlToken, fieldAction } from './field-control.js';
 
 const yesNo = (v: boolean) => (v ? 'yes' : 'no');
@@ -22,7 +23,7 @@ export function Field() {
       <h2 data-testid="field-phase">
         Match {field.matchNumber}: {field.phase}
         {field.phase === 'auto' || field.phase === 'teleop'
-          ? `, ${field.remainingSeconds} s left`
+          ? `, ${duration(field.remainingSeconds)} left`
           : ''}
       </h2>
       {control ? (
@@ -79,8 +80,12 @@ export function Field() {
                       ? ''
                       : `${s.mode} ${s.enabled ? 'enabled' : 'disabled'}`;
               return (
-                <tr key={s.station} data-station={s.station}>
-                  <td>{s.station}</td>
+                <tr
+                  key={s.station}
+                  data-station={s.station}
+                  className={s.station.startsWith('red') ? 'alliance-red' : 'alliance-blue'}
+                >
+                  <td className="station-name">{s.station}</td>
                   <td>
                     {control ? (
                       <>
@@ -117,7 +122,21 @@ export function Field() {
                       <button type="button" onClick={() => act(`astop/${s.station}`)}>
                         A-stop
                       </button>{' '}
-                      <button type="button" onClick={() => act(`estop/${s.station}`)}>
+                      {/* E-stop ends this robot's match: styled as danger, asked twice, and
+                          only for a station with a DS on it. */}
+                      <button
+                        type="button"
+                        className="danger"
+                        disabled={empty}
+                        onClick={() => {
+                          if (
+                            window.confirm(
+                              `E-stop ${s.station} (team ${s.teamNumber ?? '?'}) for the rest of the match?`,
+                            )
+                          )
+                            void act(`estop/${s.station}`);
+                        }}
+                      >
                         E-stop
                       </button>{' '}
                       <button

@@ -10,25 +10,22 @@ export function Joysticks() {
       {joysticks.sticks.map((j, slot) => (
         // biome-ignore lint/suspicious/noArrayIndexKey: the index is the joystick slot, its identity
         <div key={`slot${slot}`} className="joystick">
-          <strong>slot {slot}</strong> {descriptorText(descriptors[slot])} axes{' '}
-          {j.axes.map((a) => (a / 128).toFixed(2)).join(' ')} | buttons{' '}
+          {/* Counts are of what is listed (a descriptor may say 0 axes of a stick that sends 6). */}
+          <strong>slot {slot}</strong> {descriptorText(descriptors[slot])} {j.axes.length} axes{' '}
+          {j.axes.map((a) => (a / 128).toFixed(2)).join(' ')} | {j.buttons.length} buttons, pressed{' '}
           {j.buttons
             .map((b, i) => (b ? i + 1 : null))
             .filter(Boolean)
             .join(' ') || 'none'}{' '}
-          | POV {j.povs.join(' ') || '-'}
+          | {j.povs.length} POV {j.povs.join(' ') || '-'}
         </div>
       ))}
     </div>
   );
 }
 
-/** 'Controller (Xbox One For Windows), Xbox, 6 axes / 16 buttons / 1 POV', when the DS sent one. */
-function descriptorText(
-  d:
-    | { name: string; isXbox: boolean; axisTypes: number[]; buttonCount: number; povCount: number }
-    | undefined,
-): string {
+/** 'Controller (Xbox One For Windows), Xbox |', when the DS sent a descriptor with a name. */
+function descriptorText(d: { name: string; isXbox: boolean } | undefined): string {
   if (!d || d.name === '') return '';
-  return `${d.name}${d.isXbox ? ', Xbox' : ''}, ${d.axisTypes.length} axes / ${d.buttonCount} buttons / ${d.povCount} POV |`;
+  return `${d.name}${d.isXbox ? ', Xbox' : ''} |`;
 }

@@ -2,6 +2,7 @@
 import { useEffect, useState } from 'react';
 import { downloadText } from '../../download.js';
 import { useStoreObject } from '../../react/use-store.js';
+import { duration, localDateTime } from '../../store/format.js';
 import { linkColumns } from '../../store/store.js';
 import { importLogFiles, toCsv } from './import-logs.js';
 
@@ -12,7 +13,20 @@ interface ListedLog {
   seconds?: number;
   robot?: boolean;
   match?: { matchType: string; matchNumber: number } | null;
+  error?: string;
 }
+
+/** 'Qualification 12', 'Practice 3': a match as a drive team says it; '-' for none. */
+const matchName = (m: ListedLog['match']) =>
+  m ? `${m.matchType.charAt(0).toUpperCase()}${m.matchType.slice(1)} ${m.matchNumber}` : '-';
+
+/** A listed log's start as local time ('' when the server could not read it). */
+const startOf = (l: ListedLog) => (l.start ? localDateTime(Date.parse(l.start)) : '');
+
+/** Newest first; the logs the server could not read last. */
+const newestFirst = (a: ListedLog, b: ListedLog) =>
+  (b.start ? Date.parse(b.start) : Number.NEGATIVE_INFINITY) -
+    (a.start ? Date.parse(a.start) : Number.NEGATIVE_INFINITY) || a.name.localeCompare(b.name);
 
 export function Logs({ onOpened }: { onOpened: () => void }) {
   const store = useStoreObject();
@@ -21,7 +35,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
   useEffect(() => {
     fetch('/api/logs')
       .then((r) => (r.ok ? r.json() : { logs: [] }))
-      .then((j) => setListed(j.logs))
+      .then((j) => setListed([...(j.logs as ListedLog[])].sort(newestFirst)))
       .catch(() => setListed([]));
   }, []);
   // The summary stays above the views for the whole replay (the header's replay line).
@@ -42,7 +56,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
       const log = importLogFiles(files);
       open(
         log.events,
-        `${log.name}: ${log.entries} ${log.name.endsWith('.wpilog') ? 'values' : 'entries'} from ${log.start}${log.problems.length ? `; ${log.problems.join('; ')}` : ''}`,
+        `${log.name}: ${log.entries} ${log.name.endsWith('.wpilog') ? 'values' : 'entries'} from ${localDateTime(Date.parse(log.start))}${log.problems.length ? `; ${log.problems.join('; ')}` : ''}`,
       );
     } catch (error) {
       setStatus((error as Error).message);
@@ -53,7 +67,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
   const openListed = async (l: ListedLog) => {
     try {
       const answer = await (await fetch(`/api/replay/${encodeURIComponent(l.name)}`)).json();
-      const label = `${l.name}: ${l.seconds ?? '?'} s from ${l.start ?? '?'}${l.match ? `, ${l.match.matchType} ${l.match.matchNumber}` : ''}`;
+      const label = `${l.name}: ${duration(l.seconds)} from ${startOf(l) || '?'}${l.match ? `, ${matchName(l.match)}` : ''}`;
       if (!Array.isArray(answer.events))
         return setStatus(`${l.name}: ${answer.error ?? 'not sent'}`);
       const skipped = answer.skippedCount ? `; ${answer.skippedCount} values skipped` : '';
@@ -64,7 +78,8 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
   };
   // The range the shared window shows, as CSV.
   const exportCsv = () => {
-    downloadText(toCsv(store.link.between(...store.range()), linkColumns), 'dslog.csv', 'text/csv');
+    const rows = store.link.between(...store.range(), Number.POSITIVE_INFINITY, false);
+    downloadText(toCsv(rows, linkColumns), 'dslog.csv', 'text/csv');
   };
   return (
     <section className="logs">
@@ -97,22 +112,41 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
         <p>No folder (start frc-dashboard with --logs DIR).</p>
       ) : (
         <div className="log-list-box">
-          <table className="log-list">
+          <table className="log-list" data-testid="log-list">
+            <thead>
+              <tr>
+                <th>start (local time)</th>
+                <th>length</th>
+                <th>match</th>
+                <th>robot</th>
+                <th>Driver Station</th>
+                <th />
+              </tr>
+            </thead>
             <tbody>
-              {listed.map((l) => (
-                <tr key={l.name}>
-                  <td>{l.start}</td>
-                  <td>{l.seconds} s</td>
-                  <td>{l.match ? `${l.match.matchType} ${l.match.matchNumber}` : '-'}</td>
-                  <td>{l.robot ? 'robot' : 'no robot'}</td>
-                  <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
-                  <td>
-                    <button type="button" onClick={() => void openListed(l)}>
-                      open {l.name}
-                    </button>
-                  </td>
-                </tr>
-              ))}
+              {listed.map((l) =>
+                l.error ? (
+                  // A log the server could not read: its name and why, styled as an error.
+                  <tr key={l.name} className="log-error">
+                    <td colSpan={6}>
+                      {l.name}: {l.error}
+                    </td>
+                  </tr>
+                ) : (
+                  <tr key={l.name}>
+                    <td>{startOf(l)}</td>
+                    <td>{duration(l.seconds)}</td>
+                    <td>{matchName(l.match)}</td>
+                    <td>{l.robot ? 'robot' : 'no robot'}</td>
+                    <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
+                    <td>
+                      <button type="button" onClick={() => void openListed(l)}>
+                        open {l.name}
+                      </button>
+                    </td>
+                  </tr>
+                ),
+              )}
             </tbody>
           </table>
         </div>

@@ -10,11 +10,11 @@ import { groupColors, momentGroups, momentKinds, rowAt } from '../../store/timel
 export function EventList() {
   const store = useStoreObject();
   const { count, groups, cursor } = useStore((s) => ({
-    count: s.momentCount,
+    count: s.momentRevision,
     groups: s.markerGroups,
     cursor: s.cursor,
   }));
-  // biome-ignore lint/correctness/useExhaustiveDependencies: count says the moments changed
+  // biome-ignore lint/correctness/useExhaustiveDependencies: count (the revision) says the moments changed
   const shown = useMemo(
     () => store.timeline.moments.filter((m) => groups[momentKinds[m.kind].group]),
     [store, count, groups],
@@ -53,6 +53,7 @@ export function EventList() {
               type="button"
               className={`event ${i === at ? 'at-cursor' : ''}`}
               data-kind={m.kind}
+              title={`${clockMs(m.t)} ${m.label}`}
               onClick={() => store.jumpTo(m.t)}
             >
               <span

@@ -6,7 +6,7 @@ import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
 import { withUnit } from '../../store/format.js';
 import type { StoreState } from '../../store/store.js';
 import { EventList } from './EventList.js';
-import { chartMarkers, modeBands } from './marks.js';
+import { chartBands, chartMarkers } from './marks.js';
 import { WindowBar } from './WindowBar.js';
 
 const charts = [
@@ -56,11 +56,27 @@ const latest: Record<number, (s: StoreState) => number | null> = {
   5: (s) => s.canUtilization,
 };
 
-/** A chart's live value, its own component: only it re-renders as values arrive. */
+/**
+ * A chart's value, its own component (only it re-renders as values arrive): the latest, or live
+ * with a cursor set, the value at the cursor (a replay's state is at the cursor already).
+ */
 function LiveValue({ column, unit, digits }: { column: number; unit: string; digits: number }) {
-  const v = useStore(latest[column]);
+  const store = useStoreObject();
+  const { v, atCursor } = useStore((s) => {
+    if (s.cursor === null || s.connection === 'replay')
+      return { v: latest[column](s), atCursor: false };
+    const row = store.link.rowAt(s.cursor);
+    const value = row ? row.values[column - 1] : Number.NaN;
+    return { v: Number.isFinite(value) ? value : null, atCursor: true };
+  });
+  // Not live (no server or no data): the number is dimmed, never shown as current.
+  const live = useStore((s) => s.link === 'live');
   return (
-    <span className="live-value" data-testid={`live-${column}`}>
+    <span
+      className={`live-value ${live ? '' : 'stale'} ${atCursor ? 'at-cursor-value' : ''}`}
+      data-testid={`live-${column}`}
+      title={atCursor ? 'at the cursor' : 'the latest'}
+    >
       {withUnit(v, unit, digits)}
     </span>
   );
@@ -93,12 +109,13 @@ export function Overview() {
                 data={data(c.column)}
                 onFrame={onFrame}
                 yRange={c.yRange}
+                timeLabels={c === charts[charts.length - 1]}
                 levels={'levels' in c ? c.levels : undefined}
                 xRange={() => {
                   const [from, to] = store.range();
                   return [from / 1000, to / 1000];
                 }}
-                bands={() => modeBands(store)}
+                bands={() => chartBands(store)}
                 markers={() => chartMarkers(store)}
                 cursor={() => (store.state.cursor === null ? null : store.state.cursor / 1000)}
                 onZoom={(from, to) => store.zoom(from, to)}

@@ -73,7 +73,7 @@ export function WindowBar() {
             >
               ◀
             </button>
-            {name}
+            <span className="jump-name">{name}</span>
             <button
               type="button"
               aria-label={`next ${name}`}
@@ -90,6 +90,7 @@ export function WindowBar() {
           className="cursor"
           data-testid="cursor"
           data-t={cursor}
+          data-cursor={cursor}
           onClick={() => store.setCursor(null)}
         >
           cursor {clockMs(cursor)} ✕

@@ -17,7 +17,11 @@ const channelColor = (i: number, count: number) => `hsl(${(i * 360) / count}, 70
 
 export function Power() {
   const store = useStoreObject();
-  const { pdp, channels } = useStore((s) => ({ pdp: s.pdp, channels: s.channels }));
+  const { pdp, channels, firstDs } = useStore((s) => ({
+    pdp: s.pdp,
+    channels: s.channels,
+    firstDs: s.dsStatus?.driverStation === 'first',
+  }));
   const [names, setNames] = useState(loadChannelNames);
   const currents = pdp?.currents ?? [];
   const count = channels || 16;
@@ -43,9 +47,11 @@ export function Power() {
   };
   const totalData = () => {
     const [t, ...cols] = inWindow(1000);
-    const sum = new Float64Array(t.length);
+    // A row with no channel at all (a gap in the data) stays a gap, not a drop to 0 A.
+    const sum = new Float64Array(t.length).fill(Number.NaN);
     for (let c = 0; c < count; c++)
-      for (let i = 0; i < t.length; i++) sum[i] += Number.isNaN(cols[c][i]) ? 0 : cols[c][i];
+      for (let i = 0; i < t.length; i++)
+        if (!Number.isNaN(cols[c][i])) sum[i] = (Number.isNaN(sum[i]) ? 0 : sum[i]) + cols[c][i];
     return [t, sum] as [Float64Array, Float64Array];
   };
   return (
@@ -57,7 +63,9 @@ export function Power() {
         {pdp === null && (
           <span className="empty">
             {' '}
-            (no PDP or PDH data yet: the robot reports it once it runs)
+            {firstDs
+              ? '(the FIRST DS sends no PDP or PDH currents: they are in none of its topics or logs; frc-dashboard --robot ADDRESS reads them from the robot)'
+              : '(no PDP or PDH data yet: the robot reports it once it runs)'}
           </span>
         )}
       </h2>

@@ -52,8 +52,9 @@ export function Robot() {
         <h2>Usage report{s.usage ? ` (team ${s.usage.teamNumber})` : ''}</h2>
         {!s.usage && (
           <p className="empty" data-testid="usage-empty">
-            No usage report: the robot sends it on TCP 1740, which the NI DS does not forward to
-            dashboards; run frc-dashboard --robot ADDRESS to see it.
+            {s.dsStatus?.driverStation === 'first'
+              ? 'No usage report: the robot sends it to the DS on TCP 1740, and the FIRST DS publishes none of it; run frc-dashboard --robot ADDRESS to see it.'
+              : 'No usage report: the robot sends it on TCP 1740, which the NI DS does not forward to dashboards; run frc-dashboard --robot ADDRESS to see it.'}
           </p>
         )}
         <table className="usage" data-testid="usage">

@@ -1,0 +1,86 @@
+// The keyboard as a drive team uses it (issue 22, item 6), in Debian's Chromium against
+// frc-dashboard --demo: ? lists every key and gesture and Esc closes it; Esc leaves a text box (a
+// 1 typed after it switches the view, not the filter); arrows move the cursor a sample, with
+// shift a second; b with no brownout says so; the theme and the view survive a reload.
+import { mkdirSync } from 'node:fs';
+import { afterAll, expect, it } from 'vitest';
+import { describeWith, external } from '../packages/proto/src/test-support/external.js';
+import {
+  artifacts,
+  type Cdp,
+  screenshot,
+  setViewport,
+  startChromium,
+  startDashboard,
+  stopAll,
+} from './browser-support.js';
+import { waitForAsync } from './support.js';
+
+afterAll(stopAll);
+
+/** A key as the keyboard sends it (a printable one with its text). */
+async function press(cdp: Cdp, key: string, code: string, modifiers = 0): Promise<void> {
+  const text = key.length === 1 ? key : undefined;
+  await cdp.send('Input.dispatchKeyEvent', { type: 'keyDown', key, code, modifiers, text });
+  await cdp.send('Input.dispatchKeyEvent', { type: 'keyUp', key, code, modifiers });
+}
+const SHIFT = 8;
+
+describeWith([external.chromium])('the keyboard', () => {
+  it('help, Esc, arrows, a jump with nowhere to go; theme and view kept over a reload', async () => {
+    const { url } = await startDashboard();
+    const cdp = await startChromium();
+    await cdp.send('Runtime.enable');
+    await cdp.send('Page.enable');
+    await setViewport(cdp, 1366, 768);
+    await cdp.send('Page.navigate', { url });
+    const q = <T>(js: string) => cdp.evaluate<T>(js);
+    // (The page draws on its next frame: every read waits for what it expects.)
+    const until = (what: string, js: string) => waitForAsync(what, () => q<boolean>(js), 15_000);
+    const textOf = (sel: string) =>
+      `(document.querySelector(${JSON.stringify(sel)})?.textContent ?? '')`;
+    await until('live', `document.querySelector('[data-link]')?.dataset.link === 'live'`);
+    // ? lists the keys and gestures; Esc closes it.
+    await press(cdp, '?', 'Slash', SHIFT);
+    await until('the help', `!!document.querySelector('[data-testid=help]')`);
+    const help = await q<string>(textOf('[data-testid=help]'));
+    for (const words of ['drag a chart', 'click a chart', '← / →', 'Esc', 'm / b / e'])
+      expect(help).toContain(words);
+    mkdirSync(artifacts, { recursive: true });
+    await screenshot(cdp, 'keys-help');
+    await press(cdp, 'Escape', 'Escape');
+    await until('the help closed', `!document.querySelector('[data-testid=help]')`);
+    // b before any brownout: the page says so.
+    await press(cdp, 'b', 'KeyB');
+    await until('the answer', `${textOf('[data-testid=key-status]')} === 'no brownout yet'`);
+    // Arrows: the cursor appears at the window's end, then moves a sample, and a second.
+    const cursor = `Number(document.querySelector('[data-cursor]')?.dataset.cursor ?? NaN)`;
+    await press(cdp, 'ArrowLeft', 'ArrowLeft');
+    await until('a cursor', `Number.isFinite(${cursor})`);
+    const c0 = await q<number>(cursor);
+    await press(cdp, 'ArrowLeft', 'ArrowLeft');
+    await until('a sample back', `${c0} - ${cursor} === 20`);
+    await press(cdp, 'ArrowLeft', 'ArrowLeft', SHIFT);
+    await until('a second more', `${c0} - ${cursor} === 1020`);
+    await press(cdp, 'Escape', 'Escape'); // clears the cursor
+    await until('no cursor', `!document.querySelector('[data-cursor]')`);
+    // Esc leaves a text box: the 1 after it is the overview key, not the filter's text.
+    await press(cdp, '3', 'Digit3'); // console
+    await until('the console', `!!document.querySelector('input[aria-label=filter]')`);
+    await q(`document.querySelector('input[aria-label=filter]').focus()`);
+    await press(cdp, 'x', 'KeyX');
+    await until('typed', `document.querySelector('input[aria-label=filter]').value === 'x'`);
+    await press(cdp, 'Escape', 'Escape');
+    await press(cdp, '1', 'Digit1');
+    await until('the overview', `!document.querySelector('input[aria-label=filter]')`);
+    // The theme and the view survive a reload.
+    await press(cdp, '2', 'Digit2'); // power
+    await until('power', `${textOf('nav button.active')} === 'power'`);
+    await press(cdp, 't', 'KeyT');
+    const theme = await q<string>('document.body.className');
+    await cdp.send('Page.reload');
+    await until('reloaded on power', `${textOf('nav button.active')} === 'power'`);
+    expect(await q<string>('document.body.className')).toBe(theme);
+    cdp.close();
+  }, 60_000);
+});

@@ -136,29 +136,47 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
       },
     ];
     // All three at once, a browser each (a background tab gets no animation frames, so its page
-    // would not draw), so one minute covers them all.
+    // would not draw), so one minute covers them all. Each page is open before its robot starts,
+    // so every alarm is one it watched happen (not one it read from the server's history).
     const tabs = await Promise.all(
       runs.map(async (run) => {
         const server = await startServer();
         cleanups.push(() => server.close());
-        const pair = await robotAndDs({ scenario: run.scenario }, {});
-        cleanups.push(pair.close);
-        const mirror = await mirrorInto(pair.ds, server);
-        cleanups.push(() => mirror.close());
         const tab = await startChromium();
         await tab.send('Runtime.enable');
         await tab.send('Page.enable');
         await setViewport(tab, 1366, 768);
-        // The page notes when each alarm first appears, by its own clock (the server's too).
+        // The page notes each time an alarm appears or fires again, with the newest robot time it
+        // had received then (its WebSocket, read before the page's own handler): "at once" is in
+        // the data's time, which a busy machine slows for the page and the stream alike.
         await tab.send('Page.addScriptToEvaluateOnNewDocument', {
-          source: `window.__seen = {};
+          source: `window.__newest = 0; window.__shown = [];
+            const Socket = window.WebSocket;
+            window.WebSocket = class extends Socket {
+              constructor(...a) {
+                super(...a);
+                this.addEventListener('message', (m) => {
+                  const msg = JSON.parse(m.data);
+                  for (const e of msg.events ?? []) if (e.kind === 'sample') window.__newest = Math.max(window.__newest, e.t);
+                });
+              }
+            };
+            const seen = new Set();
             new MutationObserver(() => {
-              for (const el of document.querySelectorAll('[data-alarm]'))
-                window.__seen[el.dataset.alarm] ??= Date.now();
-            }).observe(document, { subtree: true, childList: true });`,
+              for (const el of document.querySelectorAll('[data-alarm]')) {
+                const key = el.dataset.alarm + '@' + el.dataset.last;
+                if (seen.has(key)) continue;
+                seen.add(key);
+                window.__shown.push({ alarm: el.dataset.alarm, t: Number(el.dataset.last), newest: window.__newest, at: Date.now() });
+              }
+            }).observe(document, { subtree: true, childList: true, attributes: true, attributeFilter: ['data-last'] });`,
         });
         await tab.send('Page.navigate', { url: server.http });
         await until('the page', async () => (await text(tab, '.connection')) === 'open');
+        const pair = await robotAndDs({ scenario: run.scenario }, {});
+        cleanups.push(pair.close);
+        const mirror = await mirrorInto(pair.ds, server);
+        cleanups.push(() => mirror.close());
         if (run.enable) {
           await waitFor('robot code', () => pair.ds.state.robotCode, 5000);
           pair.ds.enable('teleop');
@@ -176,18 +194,22 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         return run.alarms.every((a) => on.includes(a));
       });
     const firstLatch = Date.now();
-    // Shown at once: the page's clock when it appeared, less the event's time. Alone this is
-    // 17-300 ms; beside the rest of the suite on 2 cores it has been 1.3 s, so the bound here is
-    // what says "live, not on some later refresh" (the figures are printed).
+    // Shown at once: each time an alarm fired, the page drew it before it had received more than
+    // 2 s of data past that moment (code lost needs 0.25 s of data to say so; the rest, one
+    // sample). Only a view that waits for some later refresh gets past it.
     for (const { tab, run } of tabs) {
-      const seen = await tab.evaluate<Record<string, number>>('window.__seen');
-      const times = await tab.evaluate<Record<string, number>>(
-        `Object.fromEntries([...document.querySelectorAll('[data-alarm]')].map((e) => [e.dataset.alarm, Number(e.dataset.first)]))`,
+      const shown = await tab.evaluate<{ alarm: string; t: number; newest: number; at: number }[]>(
+        'window.__shown',
       );
       for (const a of run.alarms) {
-        const lag = seen[a] - times[a];
-        console.log(`${JSON.stringify(run.scenario).slice(0, 20)} ${a}: shown ${lag} ms after`);
-        expect(lag).toBeLessThan(3000);
+        const times = shown.filter((s) => s.alarm === a);
+        expect(times.length, a).toBeGreaterThan(0);
+        const lag = Math.max(...times.map((s) => s.newest - s.t));
+        const wall = Math.max(...times.map((s) => s.at - s.t));
+        console.log(
+          `${JSON.stringify(run.scenario).slice(0, 20)} ${a}: ${times.length} firing(s) drawn at most ${lag} ms of data (${wall} ms of this machine's clock) after`,
+        );
+        expect(lag).toBeLessThan(2000);
       }
     }
     // A minute on, each is still there, the same latch since it first fired (its first time

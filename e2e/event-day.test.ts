@@ -198,9 +198,10 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
     // 2 s of data past that moment (code lost needs 0.25 s of data to say so; the rest, one
     // sample). Only a view that waits for some later refresh gets past it.
     for (const { tab, run } of tabs) {
-      const shown = await tab.evaluate<{ alarm: string; t: number; newest: number; at: number }[]>(
-        'window.__shown',
-      );
+      const shown =
+        await tab.evaluate<{ alarm: string; t: number; newest: number; at: number }[]>(
+          'window.__shown',
+        );
       for (const a of run.alarms) {
         const times = shown.filter((s) => s.alarm === a);
         expect(times.length, a).toBeGreaterThan(0);

@@ -24,6 +24,7 @@ export default defineConfig({
       { find: /^@frc-sim\/proto\/node$/, replacement: file('proto/src/node/index.ts') },
       { find: /^@frc-sim\/server\/wire$/, replacement: file('server/src/wire/schema.ts') },
       { find: /^@frc-sim\/server\/replay$/, replacement: file('server/src/sources/replay.ts') },
+      { find: /^@frc-sim\/server\/story$/, replacement: file('server/src/story/story.ts') },
       ...packages.map((pkg) => ({
         find: new RegExp(`^@frc-sim/${pkg}$`),
         replacement: file(`${pkg}/src/index.ts`),

@@ -2,7 +2,7 @@
 import { spawn, spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { createServer } from 'node:net';
-import { join } from 'node:path';
+import { dirname, join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
 const bin = join(import.meta.dirname, '../dist/main.js');
@@ -67,9 +67,22 @@ describe('frc-dashboard', () => {
       expect(help.stdout).toContain(f);
   });
 
-  it('the wire schema imports only zod, so the browser can use it', () => {
-    const source = readFileSync(join(import.meta.dirname, 'wire/schema.ts'), 'utf8');
-    const imports = [...source.matchAll(/from '([^']+)'/g)].map((m) => m[1]);
-    expect(imports).toEqual(['zod']);
+  it('the wire schema and the story import only zod and each other, so the browser can use them', () => {
+    // Every module the page's entries reach, followed through relative imports.
+    const seen = new Set<string>();
+    const outside = new Set<string>();
+    const visit = (file: string) => {
+      if (seen.has(file)) return;
+      seen.add(file);
+      const source = readFileSync(file, 'utf8');
+      for (const [, from] of source.matchAll(/from '([^']+)'/g)) {
+        if (from.startsWith('.')) visit(join(dirname(file), from.replace(/\.js$/, '.ts')));
+        else outside.add(from);
+      }
+    };
+    for (const entry of ['wire/schema.ts', 'story/story.ts'])
+      visit(join(import.meta.dirname, entry));
+    expect([...outside]).toEqual(['zod']);
+    expect(seen.size).toBeGreaterThanOrEqual(4);
   });
 });

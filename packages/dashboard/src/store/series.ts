@@ -29,6 +29,11 @@ export class Series {
     else this.start = (this.start + 1) % this.capacity;
   }
 
+  /** Drops the rows at or after `tMs` (Unix ms): what a snapshot's history replaces. */
+  dropFrom(tMs: number): void {
+    this.length = this.firstAfter(tMs / 1000, true);
+  }
+
   clear(): void {
     this.start = 0;
     this.length = 0;

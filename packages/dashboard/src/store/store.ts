@@ -1,7 +1,19 @@
 // The dashboard's data, outside React: a snapshot plus the event stream (live) or a log's events
 // (replay) -> current state, typed-array series and a bounded console. Views read it once a frame.
-import { type HubEvent, orNaN, type Snapshot, sampleFlagBits } from '@frc-sim/server/wire';
-import { type Alarm, type AlarmKind, Alarms } from './alarms.js';
+import {
+  type Alarm,
+  type AlarmKind,
+  firstAfter,
+  joinStories,
+  type MomentGroup,
+  type MomentKind,
+  momentGroups,
+  momentKinds,
+  nextMomentRound,
+  Story,
+  type Timeline,
+} from '@frc-sim/server/story';
+import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
 import { Series } from './series.js';
 import {
   centredOn,
@@ -11,15 +23,6 @@ import {
   windowRange,
   zoomed,
 } from './time-window.js';
-import {
-  firstAfter,
-  type MomentGroup,
-  type MomentKind,
-  momentGroups,
-  momentKinds,
-  nextMomentRound,
-  Timeline,
-} from './timeline.js';
 
 export type Level = 'stdout' | 'warning' | 'error' | 'message';
 export interface ConsoleEntry {
@@ -69,7 +72,7 @@ export interface StoreState {
   consoleCount: number;
   /** The timeline's revision: bumps when a moment is added or an episode is completed. */
   momentRevision: number;
-  /** Latched alarms until acknowledged (store/alarms.ts). */
+  /** Latched alarms until acknowledged (@frc-sim/server/story). */
   alarms: Alarm[];
   /** The time (Unix ms) every view marks: a click on a chart, an alarm, an event; null: none. */
   cursor: number | null;
@@ -123,13 +126,19 @@ export class Store {
   link: Series;
   currents: Series;
   readonly console: ConsoleEntry[] = [];
-  timeline = new Timeline();
+  /** Moments and latched alarms: live, the server's carried on; a replay's own (issue 22). */
+  private story = new Story();
   private readonly listeners = new Set<() => void>();
-  private latches = new Alarms();
+  /** Acknowledged alarms, each through its last time then (kept over a reload). */
+  private readonly acks: AckStore;
   /** A replay's events by kind, in time order, to show the state at the cursor. */
   private replayed = new Map<HubEvent['kind'], HubEvent[]>();
 
-  constructor(private readonly historySeconds = HISTORY_SECONDS) {
+  constructor(
+    private readonly historySeconds = HISTORY_SECONDS,
+    storage: Pick<Storage, 'getItem' | 'setItem'> | null = sessionStorageOrNull(),
+  ) {
+    this.acks = new AckStore(storage);
     this.link = new Series(historySeconds * 50, linkColumns);
     this.currents = new Series(historySeconds * 50, currentColumns);
   }
@@ -210,15 +219,23 @@ export class Store {
     return this.state.connection === 'replay';
   }
 
+  get timeline(): Timeline {
+    return this.story.timeline;
+  }
+
   /**
-   * Starts over from a snapshot (a new connection, a reload, a client that fell behind): the
-   * server's whole history, its samples run through the same timeline and alarms as live ones, so
-   * every page shows the same moments and alarms with the same first and last times.
+   * A snapshot (a new connection, a reload, a reconnection, a client that fell behind): the
+   * server's history, console and story, after whatever this page holds from before they begin (a
+   * server restarted without its recording knows less than the page); the page carries on from
+   * the server's story, so every page shows the same moments and alarms (issue 22).
    */
   applySnapshot(s: Snapshot): void {
-    this.reset(this.state.connection);
+    if (this.replaying) return;
     const h = s.history;
-    const source = s.latest.sample?.source ?? 'history';
+    const historyFrom = h.time[0] ?? Number.POSITIVE_INFINITY;
+    this.link.dropFrom(historyFrom);
+    const bands = this.state.modeBands.filter(([t]) => t < historyFrom);
+    this.state.modeBands = bands;
     for (let i = 0; i < h.time.length; i++) {
       this.link.push(h.time[i], [
         orNaN(h.battery[i]),
@@ -228,47 +245,37 @@ export class Store {
         Number.NaN,
       ]);
       this.trackMode(h.time[i], h.enabled[i], h.mode[i]);
-      const flag = (f: keyof typeof sampleFlagBits) => (h.flags[i] & sampleFlagBits[f]) !== 0;
-      const sample = {
-        kind: 'sample' as const,
-        source,
-        sequence: i & 0xffff,
-        comms: flag('comms'),
-        robotCode: flag('robotCode'),
-        enabled: h.enabled[i],
-        mode: h.mode[i],
-        estop: flag('estop'),
-        brownout: flag('brownout'),
-        codeInitializing: flag('codeInitializing'),
-        battery: h.battery[i],
-        tripMs: h.tripMs[i],
-        lostPercent: h.lostPercent[i],
-        n: 0,
-        t: h.time[i],
-      };
-      // The oldest row is what was already so (the ring may have rolled over): no moment of its
-      // own, never an invented "robot code started" at the start of the history.
-      if (i === 0) this.timeline.prime(sample);
-      else this.latches.apply(sample, this.timeline.apply(sample));
     }
+    const consoleFrom = s.console[0]?.t ?? Number.POSITIVE_INFINITY;
+    const keep = firstAfter(this.console, consoleFrom, true);
+    this.console.length = keep;
+    const mine = this.story.since === null ? null : this.story.state(Number.POSITIVE_INFINITY);
+    this.story = Story.restore(joinStories(mine, s.story));
+    for (const [kind, through] of this.acks.entries())
+      this.story.alarms.acknowledge(kind, through);
+    // The latest of each kind are already in the server's story: shown, not told again.
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);
-    this.applyEvents([...latest.filter((e) => e.kind !== 'sample'), ...s.console], false);
-    const sample = s.latest.sample;
-    if (sample?.kind === 'sample') {
-      this.timeline.prime(sample); // what was so before this page: no moment of its own
-      this.update({ sample });
-    }
-    this.notify();
+    this.applyEvents([...latest, ...s.console], { history: false, story: false });
+    this.update({
+      modeBands: [...this.state.modeBands],
+      momentRevision: this.state.momentRevision + 1,
+      alarms: this.story.alarms.list(),
+    });
   }
 
-  /** Applies events in order; `history` false skips adding samples to the series (a snapshot's latest). */
-  applyEvents(events: readonly HubEvent[], history = true): void {
+  /**
+   * Applies events in order. `history` false: samples are not added to the series; `story` false:
+   * nor told to the story (a snapshot's latest, which the server's story already holds).
+   */
+  applyEvents(events: readonly HubEvent[], { history = true, story = true } = {}): void {
     let changes: Partial<StoreState> = {};
     for (const e of events) {
-      const moments = this.timeline.apply(e);
-      if (this.timeline.revision !== (changes.momentRevision ?? this.state.momentRevision))
-        changes.momentRevision = this.timeline.revision;
-      if (this.latches.apply(e, moments)) changes.alarms = this.latches.list();
+      if (story) {
+        const before = this.timeline.revision;
+        if (this.story.apply(e).alarmsChanged) changes.alarms = this.story.alarms.list();
+        if (this.timeline.revision !== before)
+          changes.momentRevision = (changes.momentRevision ?? this.state.momentRevision) + 1;
+      }
       switch (e.kind) {
         case 'sample': {
           const cpu = this.state.cpuPercent ?? changes.cpuPercent ?? Number.NaN;
@@ -334,10 +341,12 @@ export class Store {
     this.update(changes);
   }
 
-  /** Takes an alarm off the header until it fires again. */
+  /** Takes an alarm off the header until it fires again (live, over a reload too). */
   acknowledgeAlarm(kind: AlarmKind): void {
-    this.latches.acknowledge(kind);
-    this.update({ alarms: this.latches.list() });
+    const alarm = this.story.alarms.list().find((a) => a.kind === kind);
+    if (alarm && !this.replaying) this.acks.add(kind, alarm.lastT);
+    this.story.alarms.acknowledge(kind);
+    this.update({ alarms: this.story.alarms.list() });
   }
 
   /** Marks a time in every view (a click on a chart); a replay shows its state then. */
@@ -511,8 +520,7 @@ export class Store {
   }
 
   private reset(connection: StoreState['connection']): void {
-    this.latches = new Alarms();
-    this.timeline = new Timeline();
+    this.story = new Story();
     this.replayed = new Map();
     // Back to the live size after a long log (and cleared either way).
     if (this.link.capacity !== this.historySeconds * 50) {
@@ -547,5 +555,45 @@ export class Store {
 
   private notify(): void {
     for (const fn of this.listeners) fn();
+  }
+}
+
+/** The page's acknowledgements: kind -> the last time acknowledged, in sessionStorage. */
+class AckStore {
+  private static readonly KEY = 'frc-dashboard.acknowledged';
+  private readonly acks: Map<AlarmKind, number>;
+
+  constructor(private readonly storage: Pick<Storage, 'getItem' | 'setItem'> | null) {
+    let saved: unknown = null;
+    try {
+      saved = JSON.parse(storage?.getItem(AckStore.KEY) ?? 'null');
+    } catch {
+      saved = null; // a damaged entry is no acknowledgement
+    }
+    const valid = Object.entries(saved && typeof saved === 'object' ? saved : {}).filter(
+      ([, t]) => typeof t === 'number',
+    ) as [AlarmKind, number][];
+    this.acks = new Map(valid);
+  }
+
+  entries(): [AlarmKind, number][] {
+    return [...this.acks];
+  }
+
+  add(kind: AlarmKind, through: number): void {
+    this.acks.set(kind, Math.max(through, this.acks.get(kind) ?? through));
+    try {
+      this.storage?.setItem(AckStore.KEY, JSON.stringify(Object.fromEntries(this.acks)));
+    } catch {
+      // storage full or refused: the acknowledgement holds for this page only
+    }
+  }
+}
+
+function sessionStorageOrNull(): Storage | null {
+  try {
+    return globalThis.sessionStorage ?? null;
+  } catch {
+    return null; // a sandboxed page may refuse storage
   }
 }

@@ -9,6 +9,7 @@ import {
   type Snapshot,
   sampleFlagBits,
 } from '../wire/schema.js';
+import { Story } from '../story/story.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 
@@ -26,7 +27,7 @@ export interface HubOptions {
    * match just played; at most MAX_SNAPSHOT_SAMPLES, ~3 MB of JSON).
    */
   snapshotSeconds?: number;
-  /** Console lines a new client gets (default 2,000), and at most this many bytes of them. */
+  /** Console lines a new client gets (default: all), and at most this many bytes of them (4 MiB). */
   snapshotConsoleLines?: number;
   snapshotConsoleBytes?: number;
   metrics?: Metrics;
@@ -74,6 +75,8 @@ export class Hub {
   private readonly snapshotConsole: number;
   private readonly snapshotConsoleBytes: number;
   readonly console: ConsoleCounters;
+  /** The moments and latched alarms of everything published (issue 22: the server owns them). */
+  readonly story = new Story();
 
   constructor(options: HubOptions = {}) {
     this.metrics = options.metrics ?? new Metrics();
@@ -102,8 +105,8 @@ export class Hub {
       MAX_SNAPSHOT_SAMPLES,
       Math.round((options.snapshotSeconds ?? options.historySeconds ?? 600) * 50),
     );
-    this.snapshotConsole = options.snapshotConsoleLines ?? 2000;
-    this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 1 << 20;
+    this.snapshotConsole = options.snapshotConsoleLines ?? 100_000;
+    this.snapshotConsoleBytes = options.snapshotConsoleBytes ?? 4 << 20;
   }
 
   /** Keeps a console line within the byte limits: its text cut, the oldest lines pushed out. */
@@ -160,6 +163,7 @@ export class Hub {
         if (event[flag as SampleFlag]) flags |= bit;
       h.flags.push(flags);
     }
+    this.story.apply(event);
     for (const fn of this.subscribers) fn(event);
     return event;
   }
@@ -191,6 +195,7 @@ export class Hub {
         flags: h.flags.tail(k),
       },
       console: this.consoleTail(),
+      story: this.story.state(),
     };
   }
 

@@ -48,7 +48,7 @@ export async function websocketSink(
     let pending: HubEvent[] = [];
     let coalesced = 0;
     let behindSince = 0;
-    /** The last snapshot's size: a client draining it is not behind (it may be ~3 MB). */
+    /** The last snapshot's size: a client draining it is not behind (it may be several MB). */
     let snapshotBytes = 0;
     const send = (message: ServerMessage) => {
       const text = JSON.stringify(message);
@@ -64,7 +64,10 @@ export async function websocketSink(
     const flush = () => {
       scheduled = false;
       const buffered = socket.bufferedAmount;
-      if (buffered > hard || (behindSince > 0 && Date.now() - behindSince > maxBehindMs)) {
+      if (
+        buffered > hard + snapshotBytes ||
+        (behindSince > 0 && Date.now() - behindSince > maxBehindMs)
+      ) {
         hub.metrics.failure(
           SOURCE,
           'client-dropped',

@@ -1,6 +1,8 @@
 // Every WebSocket message, described once with zod; the dashboard imports these (`./wire`).
-// Imports only zod, so the browser can use it. Types are z.infer of the schemas.
+// Imports only zod and the story's kind names (browser-safe), so the browser can use it. Types are z.infer of the schemas.
 import { z } from 'zod';
+import { alarmKindNames } from '../story/alarms.js';
+import { momentKindNames } from '../story/timeline.js';
 
 // No code generation: the page runs under a CSP without 'unsafe-eval' (docs/security.md), where
 // zod's eval probe alone is a console error; its interpreted checks are what it falls back to.
@@ -220,9 +222,60 @@ export const historySchema = z.object({
   lostPercent: z.array(measured),
   enabled: z.array(z.boolean()),
   mode: z.array(modeSchema),
-  /** comms, robot code, e-stop, brownout, code starting (sampleFlagBits): a page that connects
-   * rebuilds the same moments and alarms from them as a page that watched. */
+  /** comms, robot code, e-stop, brownout, code starting (sampleFlagBits), each sample's. */
   flags: z.array(z.number().int()),
+});
+
+const momentSchema = z.object({
+  t: z.number(),
+  kind: z.enum(momentKindNames),
+  label: z.string(),
+  endT: z.number().optional(),
+});
+const episodeSchema = z
+  .object({ t: z.number(), clearSince: z.number().nullable(), minVolts: z.number().nullable() })
+  .nullable();
+const alarmSchema = z.object({
+  kind: z.enum(alarmKindNames),
+  label: z.string(),
+  severity: z.enum(['red', 'yellow']),
+  count: z.number().int(),
+  firstT: z.number(),
+  lastT: z.number(),
+  times: z.array(z.number()),
+});
+/** The hub's story (story/story.ts): moments, latched alarms and the edges to carry on from. */
+export const storySchema = z.object({
+  since: z.number().nullable(),
+  timeline: z.object({
+    moments: z.array(momentSchema),
+    revision: z.number().int(),
+    episodes: z.object({ brownout: episodeSchema, comms: episodeSchema, code: episodeSchema }),
+    was: z.object({
+      seen: z.boolean(),
+      comms: z.boolean(),
+      code: z.boolean(),
+      codeSeen: z.boolean(),
+      codeGoneAt: z.number().nullable(),
+      enabled: z.boolean(),
+      mode: z.string(),
+      estop: z.boolean(),
+      inMatch: z.boolean(),
+      teleopInMatch: z.boolean(),
+      currents: z.array(z.number().nullable()),
+    }),
+  }),
+  alarms: z.object({
+    latched: z.array(alarmSchema),
+    was: z.object({
+      low: z.boolean(),
+      critical: z.boolean(),
+      busOff: z.number().nullable(),
+      txFull: z.number().nullable(),
+      busy: z.boolean(),
+      lossy: z.boolean(),
+    }),
+  }),
 });
 
 export const snapshotSchema = z.object({
@@ -232,6 +285,8 @@ export const snapshotSchema = z.object({
   latest: z.record(z.string(), eventSchema),
   history: historySchema,
   console: z.array(eventSchema),
+  /** The server's moments and latched alarms (issue 22): every page tells the same story. */
+  story: storySchema,
 });
 
 export const serverMessageSchema = z.discriminatedUnion('type', [

@@ -10,7 +10,7 @@ import { ROW_PX, VirtualList } from '../../react/VirtualList.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
 import { clockMs } from '../../store/format.js';
 import type { ConsoleEntry } from '../../store/store.js';
-import { rowAt } from '../../store/timeline.js';
+import { rowAt } from '@frc-sim/server/story';
 import { WindowBar } from '../overview/WindowBar.js';
 
 /** Which line a cursor on several at one time marks. */

@@ -2,7 +2,7 @@
 // large (red under 7 V), match and time left, and the WebSocket's state.
 import { useRef, useState } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
-import type { Alarm } from '../../store/alarms.js';
+import type { Alarm } from '@frc-sim/server/story';
 import { clockMs } from '../../store/format.js';
 
 /** The time as every view says it, to the second. */

@@ -5,7 +5,8 @@ import { useMemo } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { VirtualList } from '../../react/VirtualList.js';
 import { clockMs } from '../../store/format.js';
-import { groupColors, momentGroups, momentKinds, rowAt } from '../../store/timeline.js';
+import { momentGroups, momentKinds, rowAt } from '@frc-sim/server/story';
+import { groupColors } from '../../store/moment-colors.js';
 
 export function EventList() {
   const store = useStoreObject();

@@ -4,7 +4,7 @@
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { clockMs } from '../../store/format.js';
 import { type SpanName, spans } from '../../store/time-window.js';
-import type { MomentKind } from '../../store/timeline.js';
+import type { MomentKind } from '@frc-sim/server/story';
 
 /** The jumps, with their keys (shift: previous). */
 export const jumps: [MomentKind, string, string][] = [

@@ -50,7 +50,7 @@ describe('chart bands', () => {
     ]);
     const marks = chartMarkers(store);
     expect(marks.filter((m) => m.strip)).toHaveLength(343);
-    // The error is a line (so is the first sample's "robot code started", at 1 s).
-    expect(marks.filter((m) => !m.strip).map((m) => m.t)).toEqual([1, 1.5]);
+    // The error is a line (the first sample is what was so: no moment of its own).
+    expect(marks.filter((m) => !m.strip).map((m) => m.t)).toEqual([1.5]);
   });
 });

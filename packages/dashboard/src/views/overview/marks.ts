@@ -3,7 +3,8 @@
 // on, only those inside the shared window (a 2-hour log's thousands of errors cost a binary
 // search).
 import type { Store } from '../../store/store.js';
-import { firstAfter, groupColors, type MomentGroup, momentKinds } from '../../store/timeline.js';
+import { firstAfter, type MomentGroup, momentKinds } from '@frc-sim/server/story';
+import { groupColors } from '../../store/moment-colors.js';
 
 const bandColors: Record<string, string> = {
   autonomous: 'rgba(255, 170, 0, 0.12)',

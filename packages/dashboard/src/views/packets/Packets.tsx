@@ -4,7 +4,7 @@
 import { useEffect, useState } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { clockMs } from '../../store/format.js';
-import { rowAt } from '../../store/timeline.js';
+import { rowAt } from '@frc-sim/server/story';
 
 interface Recent {
   t: number;

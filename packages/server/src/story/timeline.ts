@@ -1,11 +1,12 @@
 // The moments a drive team or CSA looks for (issue 12), found once as events arrive (live or
-// replay) and kept in time order: mode changes, enable/disable, match start and end, brownouts,
+// replay) and kept in time order (browser-safe: the hub keeps one, every page and replay another,
+// fed the same events; issue 22): mode changes, enable/disable, match start and end, brownouts,
 // robot code starting and lost, comms lost and back, e-stop, DS errors and warnings. The event
 // list, the chart markers, "next match / next brownout" and the latching alarms all read them.
 // A fault that flickers is one episode (issue 22): a brownout from its first flagged sample until
 // the flag has been clear for 1 s (the season index's definition), comms and code lost until they
 // have been back for 1 s; one moment each, its label completed with its length when it is over.
-import type { HubEvent } from '@frc-sim/server/wire';
+import type { HubEvent } from '../wire/schema.js';
 
 export type MomentKind =
   | 'match-start'
@@ -61,22 +62,21 @@ export const momentKinds: Record<MomentKind, { group: MomentGroup; label: string
   'breaker-trip': { group: 'power', label: 'breaker trip' },
 };
 
-/**
- * Marker colours, one hue per group, each at least 3:1 against both theme backgrounds (WCAG's
- * figure for graphics). The mode group is hidden on the charts by default: the bands show it.
- */
-export const groupColors: Record<MomentGroup, string> = {
-  match: '#2f81f7',
-  mode: '#8b949e',
-  brownout: '#d63384',
-  code: '#a371f7',
-  comms: '#d06a00',
-  estop: '#1f9e89',
-  error: '#e5342f',
-  warning: '#b07d0a',
-  power: '#0f8a5f',
-};
-export const momentGroups = Object.keys(groupColors) as MomentGroup[];
+/** Every kind, for the wire schema. */
+export const momentKindNames = Object.keys(momentKinds) as [MomentKind, ...MomentKind[]];
+
+/** The groups in the order the event list and the chips show them. */
+export const momentGroups: readonly MomentGroup[] = [
+  'match',
+  'mode',
+  'brownout',
+  'code',
+  'comms',
+  'estop',
+  'error',
+  'warning',
+  'power',
+];
 
 /** Robot code must be gone this long (with comms) to count as lost: a real .dslog has single
  * entries with an empty robot trace around mode changes (518 in one 4-minute log). */
@@ -90,13 +90,49 @@ export const MAX_MOMENTS = 50_000;
 /** An episode is over once its fault has been clear this long. */
 export const EPISODE_CLEAR_MS = 1000;
 
-/** A fault in progress: its moment, since when it has been clear (null: not clear), its depth. */
+/** A fault in progress: when its moment is, since when it has been clear (null: not clear), its depth. */
 interface Episode {
-  moment: Moment;
+  t: number;
   clearSince: number | null;
-  /** The lowest battery seen in it (with comms), volts. */
-  minVolts: number;
+  /** The lowest battery seen in it (with comms), volts (null: none yet). */
+  minVolts: number | null;
 }
+type EpisodeKey = 'brownout' | 'comms' | 'code';
+/** The moment each episode is. */
+const episodeMoments: Record<EpisodeKey, MomentKind> = {
+  brownout: 'brownout',
+  comms: 'comms-lost',
+  code: 'code-lost',
+};
+
+/** What the timeline knew of the last events (for the next one's edges). */
+interface Was {
+  seen: boolean;
+  comms: boolean;
+  code: boolean;
+  codeSeen: boolean;
+  /** When code went away (with comms), until it is called lost or comes back. */
+  codeGoneAt: number | null;
+  enabled: boolean;
+  mode: string;
+  estop: boolean;
+  /** Inside a match: autonomous was enabled after a disabled stretch. */
+  inMatch: boolean;
+  teleopInMatch: boolean;
+  /** The last PDP currents by channel (null: none). */
+  currents: (number | null)[];
+}
+
+/** A timeline as JSON (the hub's, in a snapshot: a page carries on from it; issue 22). */
+export interface TimelineState {
+  moments: Moment[];
+  revision: number;
+  episodes: Record<EpisodeKey, Episode | null>;
+  was: Was;
+}
+
+const lowest = (a: number | null, volts: number | null) =>
+  volts === null ? a : a === null ? volts : Math.min(a, volts);
 
 const seconds = (ms: number) => `${(ms / 1000).toFixed(1)} s`;
 
@@ -105,33 +141,51 @@ export class Timeline {
   readonly moments: Moment[] = [];
   /** Bumps when a moment is added or an episode's moment is completed. */
   revision = 0;
-  private readonly episodes: Record<'brownout' | 'comms' | 'code', Episode | null> = {
+  private episodes: Record<EpisodeKey, Episode | null> = {
     brownout: null,
     comms: null,
     code: null,
   };
-  private was = {
+  private was: Was = {
     seen: false,
     comms: false,
     code: false,
     codeSeen: false,
-    /** When code went away (with comms), until it is called lost or comes back. */
-    codeGoneAt: null as number | null,
+    codeGoneAt: null,
     enabled: false,
     mode: '',
     estop: false,
-    /** Inside a match: autonomous was enabled after a disabled stretch. */
     inMatch: false,
     teleopInMatch: false,
-    /** The last PDP currents by channel (NaN: none). */
-    currents: new Float64Array(24).fill(Number.NaN),
+    currents: Array(24).fill(null),
   };
 
+  /** A timeline that carries on from a saved one (the moments, the edges, the open episodes). */
+  static restore(state: TimelineState): Timeline {
+    const t = new Timeline();
+    t.moments.push(...state.moments);
+    t.revision = state.revision;
+    t.episodes = structuredClone(state.episodes);
+    t.was = structuredClone(state.was);
+    return t;
+  }
+
+  /** This timeline as JSON, with at most the newest `maxMoments` moments. */
+  state(maxMoments = MAX_MOMENTS): TimelineState {
+    return {
+      moments: this.moments.slice(-maxMoments),
+      revision: this.revision,
+      episodes: structuredClone(this.episodes),
+      was: structuredClone(this.was),
+    };
+  }
+
   /**
-   * Takes a sample as what was already so (a snapshot's latest, when a page connects or reloads):
-   * it makes no moment, so a reload never invents a "robot code started" or "enabled".
+   * Takes a sample as what was already so (the first one a timeline sees: a server started
+   * beside a running robot, a log that opens mid-session): it makes no moment, so nothing is
+   * invented ("robot code started", "enabled") at the moment someone started watching.
    */
-  prime(e: Extract<HubEvent, { kind: 'sample' }>): void {
+  private prime(e: Extract<HubEvent, { kind: 'sample' }>): void {
     const w = this.was;
     w.seen = true;
     w.comms = e.comms;
@@ -153,17 +207,26 @@ export class Timeline {
       return m;
     };
     const ep = this.episodes;
-    if (e.kind === 'sample') {
+    const open = (key: EpisodeKey, volts: number | null): Episode => ({
+      t: add(episodeMoments[key]).t,
+      clearSince: null,
+      minVolts: volts,
+    });
+    const voltsOf = (s: Extract<HubEvent, { kind: 'sample' }>) =>
+      s.comms && s.battery !== null && s.battery > 0 ? s.battery : null;
+    if (e.kind === 'sample' && !this.was.seen) {
+      // What was so when watching began: no moment, but a brownout going on is one.
+      this.prime(e);
+      if (e.brownout) ep.brownout = open('brownout', voltsOf(e));
+    } else if (e.kind === 'sample') {
       const w = this.was;
-      const volts =
-        e.comms && e.battery !== null && e.battery > 0 ? e.battery : Number.POSITIVE_INFINITY;
+      const volts = voltsOf(e);
       // Comms lost: one episode until comms have been back for EPISODE_CLEAR_MS.
-      if (!e.comms && w.seen && w.comms && !ep.comms)
-        ep.comms = { moment: add('comms-lost'), clearSince: null, minVolts: volts };
+      if (!e.comms && w.seen && w.comms && !ep.comms) ep.comms = open('comms', volts);
       else if (ep.comms && !e.comms) ep.comms.clearSince = null;
       else if (ep.comms && this.cleared(ep.comms, e.t)) {
         const back = ep.comms.clearSince as number;
-        this.complete(ep.comms, back, `comms lost ${seconds(back - ep.comms.moment.t)}`);
+        this.complete('comms', back, `comms lost ${seconds(back - ep.comms.t)}`);
         ep.comms = null;
         add('comms-back', back);
       }
@@ -176,18 +239,14 @@ export class Timeline {
           if (w.code) w.codeGoneAt = e.t;
           if (ep.code) ep.code.clearSince = null;
           else if (w.codeGoneAt !== null && e.t - w.codeGoneAt >= CODE_LOST_MS) {
-            ep.code = {
-              moment: add('code-lost', w.codeGoneAt),
-              clearSince: null,
-              minVolts: volts,
-            };
+            ep.code = { t: add('code-lost', w.codeGoneAt).t, clearSince: null, minVolts: volts };
             w.codeGoneAt = null;
           }
         }
         // Code lost: one episode until code has been back for EPISODE_CLEAR_MS.
         if (e.robotCode && ep.code && this.cleared(ep.code, e.t)) {
           const back = ep.code.clearSince as number;
-          this.complete(ep.code, back, `robot code lost ${seconds(back - ep.code.moment.t)}`);
+          this.complete('code', back, `robot code lost ${seconds(back - ep.code.t)}`);
           ep.code = null;
           add('code-start', back);
         }
@@ -214,15 +273,14 @@ export class Timeline {
       // Brownout: one episode from the first flagged sample until the flag has been clear for
       // EPISODE_CLEAR_MS, with its length and the lowest battery in it.
       const b = ep.brownout;
-      if (e.brownout && !b)
-        ep.brownout = { moment: add('brownout'), clearSince: null, minVolts: volts };
+      if (e.brownout && !b) ep.brownout = open('brownout', volts);
       else if (b) {
-        b.minVolts = Math.min(b.minVolts, volts);
+        b.minVolts = lowest(b.minVolts, volts);
         if (e.brownout) b.clearSince = null;
         else if (this.cleared(b, e.t)) {
           const end = b.clearSince as number;
-          const lowest = Number.isFinite(b.minVolts) ? `, lowest ${b.minVolts.toFixed(2)} V` : '';
-          this.complete(b, end, `BROWNOUT ${seconds(end - b.moment.t)}${lowest}`);
+          const depth = b.minVolts === null ? '' : `, lowest ${b.minVolts.toFixed(2)} V`;
+          this.complete('brownout', end, `BROWNOUT ${seconds(end - b.t)}${depth}`);
           ep.brownout = null;
         }
       }
@@ -235,7 +293,7 @@ export class Timeline {
     } else if (e.kind === 'console' && (e.level === 'error' || e.level === 'warning')) {
       add(e.level, e.t, e.message.replace(/\s+/g, ' ').trim().slice(0, 120));
     } else if (e.kind === 'pdp') {
-      const before = this.was.currents;
+      const before = this.was.currents.map((a) => a ?? Number.NaN);
       const now = (ch: number) => e.currents[ch] ?? Number.NaN;
       // A trip (issue 22): a channel over its rating falls to ~0 while the robot stays enabled
       // and the other channels that were drawing still draw. Letting go of the sticks after hard
@@ -252,7 +310,7 @@ export class Timeline {
             `breaker trip? channel ${ch}: ${before[ch].toFixed(0)} A to 0 while ${others.length} other${others.length === 1 ? '' : 's'} still drew`,
           );
       }
-      for (let ch = 0; ch < before.length; ch++) before[ch] = now(ch);
+      this.was.currents = before.map((_, ch) => e.currents[ch] ?? null);
     }
     for (const m of found) this.insert(m);
     if (found.length > 0) this.revision++;
@@ -266,9 +324,15 @@ export class Timeline {
   }
 
   /** An episode is over: its moment, a new object (never changed in place), gets its end. */
-  private complete(episode: Episode, endT: number, label: string): void {
-    const at = this.moments.lastIndexOf(episode.moment);
-    if (at >= 0) this.moments[at] = { ...episode.moment, endT, label };
+  private complete(key: EpisodeKey, endT: number, label: string): void {
+    const { t } = this.episodes[key] as Episode;
+    const kind = episodeMoments[key];
+    const list = this.moments;
+    for (let i = firstAfter(list, t) - 1; i >= 0 && list[i].t === t; i--)
+      if (list[i].kind === kind && list[i].endT === undefined) {
+        list[i] = { ...list[i], endT, label };
+        break;
+      }
     this.revision++;
   }
 

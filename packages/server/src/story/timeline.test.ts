@@ -1,9 +1,9 @@
 // The timeline's moments from an event stream: a match (auto, disabled gap, teleop, end), mode
 // and enable changes, brownouts, code start and loss, comms, e-stop, errors placed in time order
 // even when they arrive late; next/previous with and without going round; the cap.
-import type { HubEvent } from '@frc-sim/server/wire';
+import type { HubEvent } from '../wire/schema.js';
 import { describe, expect, it } from 'vitest';
-import { sampleEvent } from '../../../server/src/test-support/events.js';
+import { sampleEvent } from '../test-support/events.js';
 import { MAX_MOMENTS, nextMoment, nextMomentRound, rowAt, Timeline } from './timeline.js';
 
 let n = 0;
@@ -75,7 +75,6 @@ describe('timeline', () => {
     tl.apply(sample(480, { estop: true }));
     for (let t = 500; t <= 1500; t += 20) tl.apply(sample(t));
     expect(tl.moments.map((m) => [m.t, m.kind, m.label, m.endT])).toEqual([
-      [0, 'code-start', 'robot code started', undefined],
       [60, 'code-lost', 'robot code lost 0.4 s', 440],
       [420, 'comms-lost', 'comms lost 0.0 s', 440],
       [440, 'comms-back', 'comms back', undefined],
@@ -113,7 +112,7 @@ describe('timeline', () => {
     tl.apply(sample(1000, { brownout: true }));
     tl.apply(line(500, 'warning', 'early'));
     tl.apply(line(2000, 'stdout', 'not a moment'));
-    expect(tl.moments.map((m) => m.t)).toEqual([0, 500, 1000]);
+    expect(tl.moments.map((m) => m.t)).toEqual([500, 1000]);
   });
 
   it('next and previous of a kind from any time, and round past the ends', () => {
@@ -166,71 +165,25 @@ describe('the row at the cursor', () => {
   });
 });
 
-describe('a page that connects or reloads', () => {
-  it('takes the snapshot as what was so: no invented "robot code started" or "enabled"', async () => {
-    const { Store } = await import('./store.js');
-    const { Hub } = await import('../../../server/src/hub/hub.js');
-    const hub = new Hub();
-    for (let i = 0; i < 100; i++)
-      hub.publish(sampleEvent({ robotCode: true, enabled: true, mode: 'teleop' }), 1000 + i * 20);
-    const store = new Store();
-    store.applySnapshot(hub.snapshot());
-    store.applyEvents([sample(3100, { robotCode: true, enabled: true, mode: 'teleop' })]);
-    expect(store.timeline.moments).toEqual([]);
-    expect(store.link.length).toBe(101); // the whole history, and the live sample after it
-    // What changes after the reload is still a moment.
-    store.applyEvents([sample(3120, { robotCode: true, enabled: false, mode: 'teleop' })]);
-    expect(store.timeline.moments.map((m) => m.kind)).toEqual(['disabled']);
+describe('the first sample', () => {
+  it('is what was so when watching began: no "robot code started" or "enabled", but a brownout', () => {
+    const tl = new Timeline();
+    tl.apply(sample(0, { robotCode: true, enabled: true, mode: 'teleop', brownout: true }));
+    tl.apply(sample(20, { robotCode: true, enabled: true, mode: 'teleop' }));
+    expect(tl.moments.map((m) => m.kind)).toEqual(['brownout']);
   });
 });
 
-describe('every page, the same story', () => {
-  it('a page that connects later (or reloads) has the moments and alarms of the one that watched', async () => {
-    const { Store } = await import('./store.js');
-    const { Hub } = await import('../../../server/src/hub/hub.js');
-    const hub = new Hub();
-    const watching = new Store();
-    hub.subscribe((e) => watching.applyEvents([e]));
-    // A minute of a match: code up, enabled, three sags (one flickering), comms lost once, an error.
-    for (let i = 0; i < 3000; i++) {
-      const t = 1_000_000 + i * 20;
-      const sag =
-        (i > 500 && i < 560 && i % 4 < 2) || (i > 1500 && i < 1510) || (i > 2200 && i < 2230);
-      hub.publish(
-        sampleEvent({
-          robotCode: i > 10,
-          enabled: i > 100,
-          mode: 'teleop',
-          brownout: sag,
-          battery: sag ? 6.1 : 12.2,
-          comms: !(i > 1800 && i < 1900),
-        }),
-        t,
-      );
-      if (i === 2500)
-        hub.publish(
-          {
-            kind: 'console',
-            source: 's',
-            level: 'error',
-            message: 'CAN timeout',
-            sequence: null,
-            timestamp: null,
-          },
-          t,
-        );
+describe('a saved timeline', () => {
+  it('carries on as the one it was saved from: an open episode ends the same', () => {
+    const a = new Timeline();
+    for (let t = 0; t < 400; t += 20) a.apply(sample(t, { brownout: t >= 100 && t < 200 }));
+    const b = Timeline.restore(JSON.parse(JSON.stringify(a.state())));
+    for (let t = 400; t < 2000; t += 20) {
+      a.apply(sample(t));
+      b.apply(sample(t));
     }
-    const later = new Store();
-    later.applySnapshot(hub.snapshot());
-    const story = (s: InstanceType<typeof Store>) => ({
-      moments: s.timeline.moments.map((m) => [m.t, m.kind, m.label]),
-      alarms: s.state.alarms.map((a) => [a.kind, a.count, a.firstT, a.lastT]),
-    });
-    // The watching page saw the very first sample (no code yet), so its story starts with "robot
-    // code started"; the history's oldest row is that same sample, taken as what was so.
-    const watched = story(watching);
-    expect(watched.moments[0][1]).toBe('code-start');
-    expect(story(later)).toEqual({ moments: watched.moments, alarms: watched.alarms });
-    expect(watched.alarms.find((a) => a[0] === 'brownout')?.[1]).toBe(3);
+    expect(b.moments).toEqual(a.moments);
+    expect(b.moments[0]).toMatchObject({ kind: 'brownout', t: 100, endT: 200 });
   });
 });

@@ -3,7 +3,7 @@
 // timeline's moments (timeline.ts) say when brownout, code lost, comms lost, e-stop and DS errors
 // happened; the thresholds here (battery, CAN, lost packets) fire on their rising edge. Thresholds
 // are options; the defaults follow the NI DS's own (brownout at 6.8 V).
-import type { HubEvent } from '@frc-sim/server/wire';
+import type { HubEvent } from '../wire/schema.js';
 import type { Moment, MomentKind } from './timeline.js';
 
 export type AlarmKind =
@@ -80,20 +80,50 @@ const labels: Record<AlarmKind, [string, Alarm['severity']]> = {
   source: ['source down', 'yellow'],
 };
 
+/** What the last events said, for rising edges. */
+interface Was {
+  low: boolean;
+  critical: boolean;
+  busOff: number | null;
+  txFull: number | null;
+  busy: boolean;
+  lossy: boolean;
+}
+
+/** Every kind, for the wire schema. */
+export const alarmKindNames = Object.keys(labels) as [AlarmKind, ...AlarmKind[]];
+
+/** The latches as JSON (the hub's, in a snapshot: a page carries on from them; issue 22). */
+export interface AlarmsState {
+  latched: Alarm[];
+  was: Was;
+}
+
 /** The latches, fed every event in order (live or replay) with the moments it made. */
 export class Alarms {
   private readonly latched = new Map<AlarmKind, Alarm>();
-  /** What the last events said, for rising edges. */
-  private was = {
+  private was: Was = {
     low: false,
     critical: false,
-    busOff: null as number | null,
-    txFull: null as number | null,
+    busOff: null,
+    txFull: null,
     busy: false,
     lossy: false,
   };
 
   constructor(readonly thresholds: AlarmThresholds = defaultThresholds) {}
+
+  /** Latches that carry on from saved ones (their counts and times, the edges). */
+  static restore(state: AlarmsState, thresholds = defaultThresholds): Alarms {
+    const alarms = new Alarms(thresholds);
+    for (const a of state.latched) alarms.latched.set(a.kind, a);
+    alarms.was = { ...state.was };
+    return alarms;
+  }
+
+  state(): AlarmsState {
+    return { latched: [...this.latched.values()], was: { ...this.was } };
+  }
 
   /** The latched alarms, red first, then by last time (newest first). */
   list(): Alarm[] {
@@ -102,8 +132,18 @@ export class Alarms {
     );
   }
 
-  acknowledge(kind: AlarmKind): void {
-    this.latched.delete(kind);
+  /**
+   * Takes an alarm down: every occurrence at or before `through` (all of them by default). One
+   * that fired again since stays, with only the later ones (a page re-applies its
+   * acknowledgements this way after a reload).
+   */
+  acknowledge(kind: AlarmKind, through = Number.POSITIVE_INFINITY): void {
+    const a = this.latched.get(kind);
+    if (!a) return;
+    const times = a.times.filter((t) => t > through);
+    const count = a.lastT > through ? a.count - (a.times.length - times.length) : 0;
+    if (count <= 0) this.latched.delete(kind);
+    else this.latched.set(kind, { ...a, count, times, firstT: times[0] ?? a.lastT });
   }
 
   /** Applies one event and the moments it made; true when the latches changed. */

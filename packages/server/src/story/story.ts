@@ -1,0 +1,121 @@
+// The story of a session: the timeline's moments and the alarms latched from them, fed every
+// event in order. The hub keeps one for as long as it runs (issue 22: the server owns the
+// history), every page carries on from the hub's in its snapshot, and a replay runs a log through
+// a new one: one implementation, so every page and every reload tells the same story.
+import type { HubEvent } from '../wire/schema.js';
+import {
+  type Alarm,
+  type AlarmKind,
+  Alarms,
+  type AlarmsState,
+  type AlarmThresholds,
+  defaultThresholds,
+  MAX_ALARM_TIMES,
+} from './alarms.js';
+import { type Moment, Timeline, type TimelineState } from './timeline.js';
+
+/** A story as JSON: the snapshot's `story`. */
+export interface StoryState {
+  /** The time (Unix ms) of the first event this story saw; null before any. */
+  since: number | null;
+  timeline: TimelineState;
+  alarms: AlarmsState;
+}
+
+/** Moments a snapshot carries at most (the newest; ~100 bytes of JSON each). */
+export const MAX_SNAPSHOT_MOMENTS = 10_000;
+
+export class Story {
+  timeline: Timeline;
+  alarms: Alarms;
+  since: number | null = null;
+
+  constructor(thresholds: AlarmThresholds = defaultThresholds) {
+    this.timeline = new Timeline();
+    this.alarms = new Alarms(thresholds);
+  }
+
+  static restore(state: StoryState, thresholds = defaultThresholds): Story {
+    const story = new Story(thresholds);
+    story.timeline = Timeline.restore(state.timeline);
+    story.alarms = Alarms.restore(state.alarms, thresholds);
+    story.since = state.since;
+    return story;
+  }
+
+  /** One event: the moments it made (already in the timeline) and whether the latches changed. */
+  apply(e: HubEvent): { moments: Moment[]; alarmsChanged: boolean } {
+    this.since ??= e.t;
+    const moments = this.timeline.apply(e);
+    return { moments, alarmsChanged: this.alarms.apply(e, moments) };
+  }
+
+  state(maxMoments = MAX_SNAPSHOT_MOMENTS): StoryState {
+    return {
+      since: this.since,
+      timeline: this.timeline.state(maxMoments),
+      alarms: this.alarms.state(),
+    };
+  }
+}
+
+/**
+ * What a page that reconnects shows: its own story before the server's began (`newer.since`: a
+ * server restarted without its recording knows nothing older), the server's from then on, and the
+ * server's edges and open episodes to carry on with. A first connection has no story of its own:
+ * the server's, whole.
+ */
+export function joinStories(older: StoryState | null, newer: StoryState): StoryState {
+  const from = newer.since ?? Number.POSITIVE_INFINITY;
+  if (older === null || older.since === null || older.since >= from) return newer;
+  const kept = older.timeline.moments.filter((m) => m.t < from);
+  const moments = [...kept, ...newer.timeline.moments.filter((m) => m.t >= from)];
+  const kinds = new Set<AlarmKind>([
+    ...older.alarms.latched.map((a) => a.kind),
+    ...newer.alarms.latched.map((a) => a.kind),
+  ]);
+  const latched: Alarm[] = [];
+  for (const kind of kinds) {
+    const joined = joinAlarm(
+      older.alarms.latched.find((a) => a.kind === kind),
+      newer.alarms.latched.find((a) => a.kind === kind),
+      from,
+    );
+    if (joined) latched.push(joined);
+  }
+  return {
+    since: older.since,
+    timeline: {
+      ...newer.timeline,
+      moments,
+      revision: older.timeline.revision + newer.timeline.revision + 1,
+    },
+    alarms: { latched, was: newer.alarms.was },
+  };
+}
+
+/** One alarm's occurrences before `from` (the page's) and from it on (the server's). */
+function joinAlarm(older: Alarm | undefined, newer: Alarm | undefined, from: number): Alarm | null {
+  // A count past the times kept is taken to be on the side of the times it follows.
+  const part = (a: Alarm | undefined, keep: (t: number) => boolean) => {
+    if (!a) return { times: [] as number[], count: 0 };
+    const times = a.times.filter(keep);
+    return { times, count: a.count - (a.times.length - times.length) };
+  };
+  const before = part(older, (t) => t < from);
+  const after = part(newer, (t) => t >= from);
+  const count = before.count + after.count;
+  const base = newer ?? older;
+  if (count <= 0 || !base) return null;
+  const times = [...before.times, ...after.times].slice(0, MAX_ALARM_TIMES);
+  return {
+    ...base,
+    count,
+    times,
+    firstT: times[0] ?? base.firstT,
+    lastT: after.count > 0 && newer ? newer.lastT : (older?.lastT ?? base.lastT),
+  };
+}
+
+export * from './alarms.js';
+export * from './timeline.js';

@@ -251,8 +251,7 @@ export class Store {
     this.console.length = keep;
     const mine = this.story.since === null ? null : this.story.state(Number.POSITIVE_INFINITY);
     this.story = Story.restore(joinStories(mine, s.story));
-    for (const [kind, through] of this.acks.entries())
-      this.story.alarms.acknowledge(kind, through);
+    for (const [kind, through] of this.acks.entries()) this.story.alarms.acknowledge(kind, through);
     // The latest of each kind are already in the server's story: shown, not told again.
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);
     this.applyEvents([...latest, ...s.console], { history: false, story: false });

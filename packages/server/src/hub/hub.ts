@@ -1,6 +1,7 @@
 // The hub: the current state, a bounded history and every event numbered. Sources publish into
 // it; sinks subscribe. It knows no socket and no file.
 import { ownedPrefix } from '@frc-sim/proto';
+import { Story } from '../story/story.js';
 import {
   type EventBody,
   type HubEvent,
@@ -9,7 +10,6 @@ import {
   type Snapshot,
   sampleFlagBits,
 } from '../wire/schema.js';
-import { Story } from '../story/story.js';
 import { Metrics } from './metrics.js';
 import { NumberRing, ObjectRing } from './ring.js';
 

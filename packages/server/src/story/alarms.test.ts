@@ -1,8 +1,9 @@
 // Alarms latch on their rising edge, count repeats, stay until acknowledged; robot code lost is
 // told apart from never seen; the battery has two tiers; CAN counters alarm when they rise.
-import type { HubEvent } from '../wire/schema.js';
+
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../test-support/events.js';
+import type { HubEvent } from '../wire/schema.js';
 import { Alarms } from './alarms.js';
 import { Timeline } from './timeline.js';
 

@@ -1,9 +1,10 @@
 // The timeline's moments from an event stream: a match (auto, disabled gap, teleop, end), mode
 // and enable changes, brownouts, code start and loss, comms, e-stop, errors placed in time order
 // even when they arrive late; next/previous with and without going round; the cap.
-import type { HubEvent } from '../wire/schema.js';
+
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../test-support/events.js';
+import type { HubEvent } from '../wire/schema.js';
 import { MAX_MOMENTS, nextMoment, nextMomentRound, rowAt, Timeline } from './timeline.js';
 
 let n = 0;

@@ -3,6 +3,8 @@
 // filters, search with highlights, pause, jump to latest, copy and export; a click opens the
 // details beside the list and moves the shared cursor there. The cursor moving elsewhere (an
 // alarm, the event list, "next error") brings its line into view.
+
+import { rowAt } from '@frc-sim/server/story';
 import { useMemo, useState } from 'react';
 import { downloadText } from '../../download.js';
 import { useStore, useStoreObject } from '../../react/use-store.js';
@@ -10,7 +12,6 @@ import { ROW_PX, VirtualList } from '../../react/VirtualList.js';
 import { highlight, matchesFilter, parseFilter } from '../../store/console-filter.js';
 import { clockMs } from '../../store/format.js';
 import type { ConsoleEntry } from '../../store/store.js';
-import { rowAt } from '@frc-sim/server/story';
 import { WindowBar } from '../overview/WindowBar.js';
 
 /** Which line a cursor on several at one time marks. */

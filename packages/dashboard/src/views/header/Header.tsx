@@ -1,8 +1,9 @@
 // Always visible: DS / comms / code / FMS lights, mode and enable, e-stop, brownout, the battery
 // large (red under 7 V), match and time left, and the WebSocket's state.
+
+import type { Alarm } from '@frc-sim/server/story';
 import { useRef, useState } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
-import type { Alarm } from '@frc-sim/server/story';
 import { clockMs } from '../../store/format.js';
 
 /** The time as every view says it, to the second. */

@@ -1,11 +1,12 @@
 // The moments of the timeline as a list beside the charts (issue 12): mode changes, matches,
 // brownouts, code, comms, e-stop, errors and warnings, each in its group's colour. A click moves
 // the shared cursor and window there; the chips choose which groups the list and the charts show.
+
+import { momentGroups, momentKinds, rowAt } from '@frc-sim/server/story';
 import { useMemo } from 'react';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { VirtualList } from '../../react/VirtualList.js';
 import { clockMs } from '../../store/format.js';
-import { momentGroups, momentKinds, rowAt } from '@frc-sim/server/story';
 import { groupColors } from '../../store/moment-colors.js';
 
 export function EventList() {

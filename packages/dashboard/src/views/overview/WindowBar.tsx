@@ -1,10 +1,11 @@
 // The shared window's controls, above every view that shows time (issue 12): its span, panning,
 // follow live, and jumps to the previous or next match, brownout and error. The window, the
 // cursor and the jumps are the store's, so the Overview, Power, Console and Packets move together.
+
+import type { MomentKind } from '@frc-sim/server/story';
 import { useStore, useStoreObject } from '../../react/use-store.js';
 import { clockMs } from '../../store/format.js';
 import { type SpanName, spans } from '../../store/time-window.js';
-import type { MomentKind } from '@frc-sim/server/story';
 
 /** The jumps, with their keys (shift: previous). */
 export const jumps: [MomentKind, string, string][] = [

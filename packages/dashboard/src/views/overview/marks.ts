@@ -2,9 +2,10 @@
 // code lost) as translucent bands of their group's colour, and the moments of the groups switched
 // on, only those inside the shared window (a 2-hour log's thousands of errors cost a binary
 // search).
-import type { Store } from '../../store/store.js';
+
 import { firstAfter, type MomentGroup, momentKinds } from '@frc-sim/server/story';
 import { groupColors } from '../../store/moment-colors.js';
+import type { Store } from '../../store/store.js';
 
 const bandColors: Record<string, string> = {
   autonomous: 'rgba(255, 170, 0, 0.12)',

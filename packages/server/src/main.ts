@@ -29,6 +29,7 @@ import {
   firstDsLimitFlags,
 } from './sources/first-ds/first-ds.js';
 import { FmsSource, stationNames } from './sources/fms.js';
+import { pickUpLastRecording } from './sources/last-recording.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
 
@@ -171,6 +172,13 @@ export async function main(argv: string[]): Promise<number | undefined> {
   const recorder = v.record
     ? new Recorder(v.record as string, { maxFileBytes: v['record-max-bytes'] as number })
     : null;
+  // Before anything publishes: a restart under an open page loses nothing (issue 22).
+  const pickedUp = v.record
+    ? pickUpLastRecording(hub, v.record as string, {
+        historyMs: v.history as number,
+        maxBytes: v['max-log-bytes'] as number,
+      })
+    : null;
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
   const port = v.port as number;
@@ -248,6 +256,10 @@ export async function main(argv: string[]): Promise<number | undefined> {
     );
   }
   if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
+  if (pickedUp)
+    console.log(
+      `frc-dashboard: picked up the last recording, ${pickedUp.file} (its last ${Math.round((pickedUp.to - pickedUp.from) / 1000)} s)`,
+    );
   const stop = async () => {
     recorder?.stop();
     await app.close();

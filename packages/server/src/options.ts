@@ -127,7 +127,7 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     name: 'record',
     kind: 'string',
     arg: 'folder',
-    help: 'write every live session as .dslog/.dsevents here',
+    help: 'write every live session as .dslog/.dsevents here (a restart reads the newest back)',
   },
   {
     name: 'record-max-bytes',

@@ -1,8 +1,12 @@
-// The page never looks live when it is not (issue 22, item 2), in Debian's Chromium against
-// frc-dashboard --demo: live, the link says "live" and the lights are lit; the server killed
-// (SIGKILL) under the open page: within 2 s the link is "down", every light unknown, the battery
-// dimmed and a banner says since when; the server back on the same port: live again, no reload.
-// Before that, a reload keeps the moments the page had (the server's whole history).
+// The page never forgets and never looks live when it is not (issue 22, items 1 and 2), in
+// Debian's Chromium against frc-dashboard --demo --record: the server starts on the recording of
+// the last 8 minutes (its brownout latched, with its first time); a reload keeps every moment and
+// alarm (none invented); the server killed (SIGKILL) under the open page: within 2 s the link is
+// "down", every light unknown, the battery dimmed and a banner says since when; the server back
+// on the same port: live again without a reload, and the page (then a reload) still tells all of
+// it, the minutes before the kill read back from the recording.
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, expect, it } from 'vitest';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
@@ -12,20 +16,24 @@ import {
   type KeptProcess,
   spawnKept,
 } from '../packages/proto/src/test-support/processes.js';
-import { screenshot, setViewport, startChromium, stopAll } from './browser-support.js';
-import { waitFor, waitForAsync } from './support.js';
+import { recording } from '../packages/server/src/test-support/recording.js';
+import { pageErrors, screenshot, setViewport, startChromium, stopAll } from './browser-support.js';
+import { sleep, waitFor, waitForAsync } from './support.js';
 
 const running: KeptProcess[] = [];
+const record = mkdtempSync(join(tmpdir(), 'frc-link-record-'));
 afterAll(async () => {
   for (const p of running) p.child.kill('SIGKILL');
   await stopAll();
+  rmSync(record, { recursive: true, force: true });
 });
 
-/** frc-dashboard --demo on `port` (the rest free), up and listening. */
+/** frc-dashboard --demo --record on `port` (the rest free), up and listening. */
 async function dashboard(port: number): Promise<KeptProcess> {
   const p = spawnKept(process.execPath, [
     join(repoRoot, 'packages/server/dist/main.js'),
     '--demo',
+    ...['--record', record],
     ...['--port', String(port), '--control-port', '0', '--status-port', '0'],
     ...['--dashboard-tcp-port', '0', '--ds-status-port', '1', '--source', 'ni-ds'],
   ]);
@@ -35,9 +43,16 @@ async function dashboard(port: number): Promise<KeptProcess> {
 }
 
 describeWith([external.chromium])('the page knows when it is not live', () => {
-  it('a killed server is "down" within 2 s: lights unknown, a banner; back, it is live again', async () => {
+  it('a recorded history, a reload, a killed server "down" within 2 s, back: nothing forgotten', async () => {
     const port = await freeTcpPort();
+    // The last 8 minutes, recorded, ended 5 s ago: a brownout 3 minutes in.
+    const startMs = Date.now() - 485_000;
+    const brownoutAt = startMs + 180_000;
+    writeFileSync(join(record, 'before.dslog'), recording(startMs, 480, 180));
     let server = await dashboard(port);
+    await waitFor('the recording picked up', () =>
+      /picked up the recorded history \(480 s from before\.dslog\)/.test(server.out()),
+    );
     const cdp = await startChromium();
     await cdp.send('Runtime.enable');
     await cdp.send('Page.enable');
@@ -62,13 +77,24 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
     await waitForAsync('live', async () => (await state()).link === 'live', 15_000);
     await waitForAsync('three lights on', async () => (await lit()) === 3, 15_000);
     expect((await state()).banner).toBeNull();
-    // A reload keeps the story: the same first moments (no invented "robot code started" at
-    // the reload), from the server's whole history.
+    // The recording's minutes are the page's: the brownout in the list and latched, with its time.
     const moments = () =>
       cdp.evaluate<string[]>(
         `[...document.querySelectorAll('[data-testid=events] [data-kind]')].map((b) => b.textContent)`,
       );
-    await waitForAsync('a moment', async () => (await moments()).length > 0, 10_000);
+    const alarm = (kind: string) =>
+      cdp.evaluate<{ count: number; first: number } | null>(
+        `(() => { const a = document.querySelector('[data-alarm=${kind}]');
+          return a && { count: Number(a.dataset.count), first: Number(a.dataset.first) }; })()`,
+      );
+    await waitForAsync(
+      'the recorded brownout',
+      async () => (await alarm('brownout')) !== null,
+      10_000,
+    );
+    expect(await alarm('brownout')).toEqual({ count: 1, first: brownoutAt });
+    expect((await moments()).some((m) => m.includes('BROWNOUT 0.3 s, lowest 6.20 V'))).toBe(true);
+    // A reload keeps the story: the same moments and alarm (none invented at the reload).
     const before = await moments();
     await cdp.send('Page.reload');
     await waitForAsync(
@@ -85,14 +111,26 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
     expect(after.slice(0, before.length)).toEqual(before);
     const started = (list: string[]) => list.filter((m) => m.includes('robot code started'));
     expect(started(after)).toEqual(started(before)); // none invented at the reload
-    // Killed: no close handshake, as when a laptop's server dies.
+    expect(await alarm('brownout')).toEqual({ count: 1, first: brownoutAt });
+    // The demo live for a few seconds more, recorded (a session starts at its first sample).
+    await waitFor(
+      'the demo recorded',
+      () => server.out().includes('recording live sessions'),
+      5000,
+    );
+    const beforeKill = await moments();
+    // Killed: no close handshake, as when a laptop's server dies. The page notes when its link
+    // changed, by its own clock (the same machine's).
+    await cdp.evaluate(`window.__downAt = null; new MutationObserver(() => {
+      if (document.querySelector('[data-link=down]')) window.__downAt ??= Date.now();
+    }).observe(document.body, { subtree: true, attributes: true, attributeFilter: ['data-link'] })`);
+    const killedAt = Date.now();
     server.child.kill('SIGKILL');
     await server.exited;
-    const killedAt = Date.now();
     await waitForAsync('down', async () => (await state()).link === 'down', 5000);
     const down = await state();
-    // The page's own clock said it within 2 s (the bound is what a drive team may miss).
-    expect(Date.now() - killedAt).toBeLessThan(2000 + 250);
+    // Said within 2 s (the bound is what a drive team may miss).
+    expect((await cdp.evaluate<number>('window.__downAt')) - killedAt).toBeLessThan(2000);
     expect(down.lights.slice(1).every((c) => c.includes('unknown'))).toBe(true);
     expect(down.banner).toMatch(/^No connection to frc-dashboard since \d\d:\d\d:\d\d/);
     expect(down.battery).toContain('stale');
@@ -101,6 +139,22 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
     server = await dashboard(port);
     await waitForAsync('live again', async () => (await state()).link === 'live', 15_000);
     expect((await state()).banner).toBeNull();
+    // Nothing forgotten: the page's moments and the brownout as before, and after a reload too
+    // (the restarted server read its recording back: the demo's minutes and the 8 before them).
+    expect((await moments()).slice(0, beforeKill.length)).toEqual(beforeKill);
+    expect(await alarm('brownout')).toEqual({ count: 1, first: brownoutAt });
+    await cdp.send('Page.reload');
+    await waitForAsync('live after a reload', async () => (await state()).link === 'live', 15_000);
+    await waitForAsync(
+      'the brownout again',
+      async () => (await alarm('brownout')) !== null,
+      10_000,
+    );
+    expect(await alarm('brownout')).toEqual({ count: 1, first: brownoutAt });
+    expect((await moments()).some((m) => m.includes('BROWNOUT 0.3 s, lowest 6.20 V'))).toBe(true);
+    // The demo's minute before the kill, from its recording (to its 20 ms entries).
+    expect(started(await moments()).length).toBeGreaterThanOrEqual(started(beforeKill).length);
+    expect(pageErrors(cdp)).toEqual([]);
     cdp.close();
   }, 60_000);
 });

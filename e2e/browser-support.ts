@@ -154,6 +154,18 @@ export async function startChromium(): Promise<Cdp> {
 }
 
 /** The page as a DS laptop shows it: its CSS size, at 1 device pixel per CSS pixel. */
+/** What the page threw or logged as an error (and the browser's own error log), each cut short. */
+export function pageErrors(cdp: Cdp): string[] {
+  return cdp.events
+    .filter(
+      (e) =>
+        e.method === 'Runtime.exceptionThrown' ||
+        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error') ||
+        (e.method === 'Log.entryAdded' && (e.params.entry as { level: string }).level === 'error'),
+    )
+    .map((e) => JSON.stringify(e.params).slice(0, 300));
+}
+
 export async function setViewport(cdp: Cdp, width: number, height: number): Promise<void> {
   await cdp.send('Emulation.setDeviceMetricsOverride', {
     width,

@@ -15,7 +15,13 @@ import {
   type KeptProcess,
   spawnKept,
 } from '../packages/proto/src/test-support/processes.js';
-import { artifacts, startChromium, startDashboard, stopAll } from './browser-support.js';
+import {
+  artifacts,
+  pageErrors,
+  startChromium,
+  startDashboard,
+  stopAll,
+} from './browser-support.js';
 import { sleep, waitFor } from './support.js';
 
 afterAll(stopAll);
@@ -153,13 +159,7 @@ describeWith([external.chromium])('dashboard in headless Chromium', () => {
     ).toBe(false);
     expect(await cdp.evaluate<string>('document.body.innerText')).not.toMatch(/NaN/);
 
-    const errors = cdp.events.filter(
-      (e) =>
-        e.method === 'Runtime.exceptionThrown' ||
-        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error') ||
-        (e.method === 'Log.entryAdded' && (e.params.entry as { level: string }).level === 'error'),
-    );
-    expect(errors.map((e) => JSON.stringify(e.params).slice(0, 300))).toEqual([]);
+    expect(pageErrors(cdp)).toEqual([]);
     cdp.close();
   }, 90_000);
 });
@@ -240,12 +240,7 @@ describeWith([external.chromium, external.firstDsPeer])('the FIRST DS in headles
     expect(canvases).toBeGreaterThanOrEqual(3);
     const shot = await cdp.send<{ data: string }>('Page.captureScreenshot', { format: 'png' });
     writeFileSync(join(artifacts, 'first-ds-replay.png'), Buffer.from(shot.data, 'base64'));
-    const errors = cdp.events.filter(
-      (e) =>
-        e.method === 'Runtime.exceptionThrown' ||
-        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error'),
-    );
-    expect(errors.map((e) => JSON.stringify(e.params).slice(0, 300))).toEqual([]);
+    expect(pageErrors(cdp)).toEqual([]);
     cdp.close();
   }, 90_000);
 });

@@ -24,6 +24,7 @@ import {
   clickView,
   contrastProblems,
   layoutProblems,
+  pageErrors,
   screenshot,
   setViewport,
   startChromium,
@@ -69,15 +70,6 @@ const setTheme = async (cdp: Cdp, theme: 'light' | 'dark') => {
     await cdp.evaluate(`window.dispatchEvent(new KeyboardEvent('keydown', { key: 't' }))`);
   expect(await cdp.evaluate<string>('document.body.className')).toBe(theme);
 };
-const pageErrors = (cdp: Cdp) =>
-  cdp.events
-    .filter(
-      (e) =>
-        e.method === 'Runtime.exceptionThrown' ||
-        (e.method === 'Runtime.consoleAPICalled' && e.params.type === 'error'),
-    )
-    .map((e) => JSON.stringify(e.params).slice(0, 300));
-
 describeWith([external.chromium])('the event-day dashboard in headless Chromium', () => {
   it('every view fits 1366x768 and 1366x520 in both themes, AA contrast, axes readable; screenshots', async () => {
     mkdirSync(artifacts, { recursive: true });

@@ -29,7 +29,7 @@ import {
   firstDsLimitFlags,
 } from './sources/first-ds/first-ds.js';
 import { FmsSource, stationNames } from './sources/fms.js';
-import { pickUpLastRecording } from './sources/last-recording.js';
+import { pickUpRecordings } from './sources/recorded-history.js';
 import { RobotSource } from './sources/robot.js';
 import type { Source } from './sources/source.js';
 
@@ -174,7 +174,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     : null;
   // Before anything publishes: a restart under an open page loses nothing (issue 22).
   const pickedUp = v.record
-    ? pickUpLastRecording(hub, v.record as string, {
+    ? pickUpRecordings(hub, v.record as string, {
         historyMs: v.history as number,
         maxBytes: v['max-log-bytes'] as number,
       })
@@ -258,7 +258,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
   if (recorder) console.log(`frc-dashboard: recording live sessions to ${v.record}`);
   if (pickedUp)
     console.log(
-      `frc-dashboard: picked up the last recording, ${pickedUp.file} (its last ${Math.round((pickedUp.to - pickedUp.from) / 1000)} s)`,
+      `frc-dashboard: picked up the recorded history (${Math.round((pickedUp.to - pickedUp.from) / 1000)} s from ${pickedUp.files.join(', ')})`,
     );
   const stop = async () => {
     recorder?.stop();

@@ -129,6 +129,8 @@ export class Store {
   /** Moments and latched alarms: live, the server's carried on; a replay's own (issue 22). */
   private story = new Story();
   private readonly listeners = new Set<() => void>();
+  /** The server of the last snapshot (its hub's id). */
+  private server: string | null = null;
   /** Acknowledged alarms, each through its last time then (kept over a reload). */
   private readonly acks: AckStore;
   /** A replay's events by kind, in time order, to show the state at the cursor. */
@@ -249,8 +251,14 @@ export class Store {
     const consoleFrom = s.console[0]?.t ?? Number.POSITIVE_INFINITY;
     const keep = firstAfter(this.console, consoleFrom, true);
     this.console.length = keep;
-    const mine = this.story.since === null ? null : this.story.state(Number.POSITIVE_INFINITY);
-    this.story = Story.restore(joinStories(mine, s.story));
+    // The same server told this page all it holds since it began: the page's own is what came
+    // before that. Another server (a restart) holds less, or coarser: the page keeps all it saw.
+    const mine = this.story.state(Number.POSITIVE_INFINITY);
+    const since = s.story.since ?? Number.POSITIVE_INFINITY;
+    const until = mine.until ?? Number.NEGATIVE_INFINITY;
+    const ours = s.server === this.server ? (t: number) => t < since : (t: number) => t <= until;
+    this.server = s.server;
+    this.story = Story.restore(joinStories(mine, s.story, ours));
     for (const [kind, through] of this.acks.entries()) this.story.alarms.acknowledge(kind, through);
     // The latest of each kind are already in the server's story: shown, not told again.
     const latest = Object.values(s.latest).sort((a, b) => a.n - b.n);

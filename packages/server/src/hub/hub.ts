@@ -77,6 +77,8 @@ export class Hub {
   readonly console: ConsoleCounters;
   /** The moments and latched alarms of everything published (issue 22: the server owns them). */
   readonly story = new Story();
+  /** This hub, in every snapshot: a page tells a restarted server from a reconnection. */
+  readonly id = globalThis.crypto.randomUUID();
 
   constructor(options: HubOptions = {}) {
     this.metrics = options.metrics ?? new Metrics();
@@ -184,6 +186,7 @@ export class Hub {
     return {
       type: 'snapshot',
       n: this.n,
+      server: this.id,
       latest: { ...this.latest },
       history: {
         time: h.time.tail(k),

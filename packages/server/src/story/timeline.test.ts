@@ -5,7 +5,14 @@
 import { describe, expect, it } from 'vitest';
 import { sampleEvent } from '../test-support/events.js';
 import type { HubEvent } from '../wire/schema.js';
-import { MAX_MOMENTS, nextMoment, nextMomentRound, rowAt, Timeline } from './timeline.js';
+import {
+  MAX_MOMENTS,
+  nextMoment,
+  nextMomentRound,
+  rowAt,
+  Timeline,
+  WATCH_GAP_MS,
+} from './timeline.js';
 
 let n = 0;
 const sample = (t: number, over: Parameters<typeof sampleEvent>[0] = {}) =>
@@ -22,20 +29,22 @@ const line = (t: number, level: 'error' | 'warning' | 'stdout', message: string)
     t,
   }) as HubEvent;
 
-/** A practice match: code up, auto 15 s, 2 s gap, teleop 135 s, a brownout in teleop. */
+/** A practice match: code up, auto 15 s, 2 s gap, teleop 135 s, a brownout in teleop; ten samples a second. */
 function match(): Timeline {
   const tl = new Timeline();
-  const off = { enabled: false, mode: 'autonomous' as const };
-  tl.apply(sample(0, { ...off, robotCode: false }));
-  tl.apply(sample(500, off));
-  tl.apply(sample(1000, { enabled: true, mode: 'autonomous' }));
-  tl.apply(sample(16_000, off));
-  tl.apply(sample(17_000, { enabled: false, mode: 'teleop' }));
-  tl.apply(sample(18_000, { enabled: true, mode: 'teleop' }));
-  tl.apply(sample(40_000, { enabled: true, mode: 'teleop', brownout: true }));
-  tl.apply(sample(40_200, { enabled: true, mode: 'teleop' }));
-  tl.apply(line(50_000, 'error', 'CAN  timeout\n on 3'));
-  tl.apply(sample(153_000, { enabled: false, mode: 'teleop' }));
+  const at = (t: number): Parameters<typeof sampleEvent>[0] => {
+    if (t < 500) return { enabled: false, mode: 'autonomous', robotCode: false };
+    if (t < 1000) return { enabled: false, mode: 'autonomous' };
+    if (t < 16_000) return { enabled: true, mode: 'autonomous' };
+    if (t < 17_000) return { enabled: false, mode: 'autonomous' };
+    if (t < 18_000) return { enabled: false, mode: 'teleop' };
+    if (t < 153_000) return { enabled: true, mode: 'teleop', brownout: t >= 40_000 && t < 40_200 };
+    return { enabled: false, mode: 'teleop' };
+  };
+  for (let t = 0; t <= 153_000; t += 100) {
+    tl.apply(sample(t, at(t)));
+    if (t === 50_000) tl.apply(line(50_000, 'error', 'CAN  timeout\n on 3'));
+  }
   return tl;
 }
 
@@ -186,5 +195,16 @@ describe('a saved timeline', () => {
     }
     expect(b.moments).toEqual(a.moments);
     expect(b.moments[0]).toMatchObject({ kind: 'brownout', t: 100, endT: 200 });
+  });
+});
+
+describe('a gap in the samples', () => {
+  it(`over ${WATCH_GAP_MS / 1000} s is nobody watching: the next sample is what was so`, () => {
+    const tl = new Timeline();
+    for (let t = 0; t < 1000; t += 20) tl.apply(sample(t, { robotCode: true, enabled: true }));
+    // A server down 5 s; back, the robot's code is restarting and it is disabled.
+    for (let t = 6000; t < 6100; t += 20) tl.apply(sample(t, { robotCode: false }));
+    tl.apply(sample(6100, { robotCode: true }));
+    expect(tl.moments.map((m) => m.kind)).toEqual(['code-start']);
   });
 });

@@ -89,6 +89,8 @@ const OTHERS_DRAWING_AMPS = 4;
 export const MAX_MOMENTS = 50_000;
 /** An episode is over once its fault has been clear this long. */
 export const EPISODE_CLEAR_MS = 1000;
+/** No sample for this long: nobody was watching (a server down, a restart); the next is what was so. */
+export const WATCH_GAP_MS = 2000;
 
 /** A fault in progress: when its moment is, since when it has been clear (null: not clear), its depth. */
 interface Episode {
@@ -121,6 +123,8 @@ interface Was {
   teleopInMatch: boolean;
   /** The last PDP currents by channel (null: none). */
   currents: (number | null)[];
+  /** When the last sample came (null: none yet). */
+  sampleT: number | null;
 }
 
 /** A timeline as JSON (the hub's, in a snapshot: a page carries on from it; issue 22). */
@@ -158,6 +162,7 @@ export class Timeline {
     inMatch: false,
     teleopInMatch: false,
     currents: Array(24).fill(null),
+    sampleT: null,
   };
 
   /** A timeline that carries on from a saved one (the moments, the edges, the open episodes). */
@@ -196,6 +201,7 @@ export class Timeline {
     w.enabled = e.enabled;
     w.mode = e.mode;
     w.estop = e.estop;
+    w.codeGoneAt = null;
   }
 
   /** The moments this event makes (often none), already added. */
@@ -214,10 +220,12 @@ export class Timeline {
     });
     const voltsOf = (s: Extract<HubEvent, { kind: 'sample' }>) =>
       s.comms && s.battery !== null && s.battery > 0 ? s.battery : null;
-    if (e.kind === 'sample' && !this.was.seen) {
-      // What was so when watching began: no moment, but a brownout going on is one.
+    const gap = this.was.sampleT !== null && e.t - this.was.sampleT > WATCH_GAP_MS;
+    if (e.kind === 'sample') this.was.sampleT = e.t;
+    if (e.kind === 'sample' && (!this.was.seen || gap)) {
+      // What was so when watching began (or began again): no moment, but a brownout going on is.
       this.prime(e);
-      if (e.brownout) ep.brownout = open('brownout', voltsOf(e));
+      if (e.brownout && !ep.brownout) ep.brownout = open('brownout', voltsOf(e));
     } else if (e.kind === 'sample') {
       const w = this.was;
       const volts = voltsOf(e);

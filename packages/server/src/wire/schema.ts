@@ -247,6 +247,7 @@ const alarmSchema = z.object({
 /** The hub's story (story/story.ts): moments, latched alarms and the edges to carry on from. */
 export const storySchema = z.object({
   since: z.number().nullable(),
+  until: z.number().nullable(),
   timeline: z.object({
     moments: z.array(momentSchema),
     revision: z.number().int(),
@@ -263,6 +264,7 @@ export const storySchema = z.object({
       inMatch: z.boolean(),
       teleopInMatch: z.boolean(),
       currents: z.array(z.number().nullable()),
+      sampleT: z.number().nullable(),
     }),
   }),
   alarms: z.object({
@@ -282,6 +284,8 @@ export const snapshotSchema = z.object({
   type: z.literal('snapshot'),
   /** The number of the last event included; the stream continues at n + 1. */
   n: z.number().int(),
+  /** This server process (random at its start): a page that sees another one joins stories. */
+  server: z.string(),
   latest: z.record(z.string(), eventSchema),
   history: historySchema,
   console: z.array(eventSchema),

@@ -34,16 +34,17 @@ function useDockedOverlap(): number {
   return overlap;
 }
 
-/** What the page remembers across a reload (issue 22): the theme and the view. */
+/** What the page remembers across a reload (issue 22): the theme, the view, the clock. */
+type Remembered = 'theme' | 'view' | 'clock';
 const remembered = {
-  get: (key: 'theme' | 'view') => {
+  get: (key: Remembered) => {
     try {
       return localStorage.getItem(`frc-dashboard.${key}`);
     } catch {
       return null; // storage off (a private window): nothing remembered
     }
   },
-  set: (key: 'theme' | 'view', value: string) => {
+  set: (key: Remembered, value: string) => {
     try {
       localStorage.setItem(`frc-dashboard.${key}`, value);
     } catch {
@@ -64,6 +65,8 @@ const keys: [string, string][] = [
   ['click a chart', 'set the cursor there (every view shows it)'],
   ['Esc', 'close this help, leave a text box, else clear the cursor'],
   ['t', 'light or dark theme (remembered)'],
+  ['u', "times in UTC or the laptop's local time (remembered)"],
+  ['hover a chart', 'every value beside the charts as it was then'],
   ['?', 'this help'],
 ];
 
@@ -80,6 +83,7 @@ export function App() {
       ? theme === 'dark'
       : (window.matchMedia?.('(prefers-color-scheme: dark)').matches ?? false);
   });
+  const utc = useStore((s) => s.utc);
   const [help, setHelp] = useState(false);
   const helpOpen = useRef(false);
   helpOpen.current = help;
@@ -90,6 +94,9 @@ export function App() {
     remembered.set('theme', dark ? 'dark' : 'light');
   }, [dark]);
   useEffect(() => remembered.set('view', view), [view]);
+  useEffect(() => {
+    if (remembered.get('clock') === 'utc') store.setUtc(true);
+  }, [store]);
   useEffect(() => {
     if (said === null) return;
     const timer = setTimeout(() => setSaid(null), 3000);
@@ -113,7 +120,10 @@ export function App() {
       const n = Number(e.key);
       if (n >= 1 && n <= views.length) setView(views[n - 1]);
       else if (e.key === 't') setDark((d) => !d);
-      else if (e.key === '?') setHelp((h) => !h);
+      else if (e.key === 'u') {
+        store.setUtc(!store.state.utc);
+        remembered.set('clock', store.state.utc ? 'utc' : 'local');
+      } else if (e.key === '?') setHelp((h) => !h);
       else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
         const direction = e.key === 'ArrowRight' ? 1 : -1;
         e.preventDefault();
@@ -153,6 +163,17 @@ export function App() {
         ))}
         <button type="button" onClick={() => setDark(!dark)}>
           {dark ? 'light' : 'dark'}
+        </button>
+        <button
+          type="button"
+          data-testid="clock"
+          title="times in UTC or the laptop's local time (key u)"
+          onClick={() => {
+            store.setUtc(!utc);
+            remembered.set('clock', utc ? 'local' : 'utc');
+          }}
+        >
+          {utc ? 'UTC' : 'local time'}
         </button>
         <button type="button" onClick={() => setHelp(!help)}>
           ?

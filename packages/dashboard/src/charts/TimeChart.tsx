@@ -35,6 +35,8 @@ export interface TimeChartProps {
   onZoom?: (fromMs: number, toMs: number) => void;
   /** A click on the chart at a time (Unix ms). */
   onPick?: (tMs: number) => void;
+  /** The pointer over the plot at a time (Unix ms), or off it (null). */
+  onHover?: (tMs: number | null) => void;
   /** A double-click: back to the default window. */
   onReset?: () => void;
   /** Show uPlot's legend (a chart of many series, where colour alone does not say which). */
@@ -189,6 +191,11 @@ export function TimeChart(props: TimeChartProps) {
           ctx.lineTo(x, u.bbox.top + u.bbox.height);
           ctx.stroke();
           ctx.restore();
+        },
+        // The pointer's time, for the values beside the charts (issue 22: a readout on hover).
+        setCursor: (u) => {
+          const left = u.cursor.left ?? -1;
+          latest.current.onHover?.(left < 0 ? null : u.posToVal(left, 'x') * 1000);
         },
         // A drag selects a range: the shared window zooms to it (every view), not this chart alone.
         setSelect: (u) => {

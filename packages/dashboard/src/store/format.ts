@@ -3,11 +3,43 @@
 
 const pad = (n: number, width = 2) => String(n).padStart(width, '0');
 
-/** A Unix ms time as local HH:MM:SS.mmm (console lines and moments are ms apart). */
+/** Times read in the laptop's local time, or in UTC (the page's toggle, issue 22): one clock for
+ * every view, the charts' axes, the log list and the replay bar alike. */
+let utc = false;
+export function setClockUtc(on: boolean): void {
+  utc = on;
+}
+export const clockIsUtc = (): boolean => utc;
+
+/** The parts of a Unix ms time on the page's clock. */
+function parts(t: number) {
+  const d = new Date(t);
+  return utc
+    ? [
+        d.getUTCFullYear(),
+        d.getUTCMonth(),
+        d.getUTCDate(),
+        d.getUTCHours(),
+        d.getUTCMinutes(),
+        d.getUTCSeconds(),
+        d.getUTCMilliseconds(),
+      ]
+    : [
+        d.getFullYear(),
+        d.getMonth(),
+        d.getDate(),
+        d.getHours(),
+        d.getMinutes(),
+        d.getSeconds(),
+        d.getMilliseconds(),
+      ];
+}
+
+/** A Unix ms time as HH:MM:SS.mmm (console lines and moments are ms apart). */
 export function clockMs(t: number): string {
   if (!Number.isFinite(t)) return '--:--:--.---';
-  const d = new Date(t);
-  return `${pad(d.getHours())}:${pad(d.getMinutes())}:${pad(d.getSeconds())}.${pad(d.getMilliseconds(), 3)}`;
+  const [, , , h, m, s, ms] = parts(t);
+  return `${pad(h)}:${pad(m)}:${pad(s)}.${pad(ms, 3)}`;
 }
 
 /** A value with its unit, or -- when there is none (null, missing, NaN). */
@@ -23,12 +55,12 @@ export function bytes(v: number | null | undefined): string {
   return v >= 2 ** 30 ? `${(v / 2 ** 30).toFixed(2)} GiB` : `${(v / 2 ** 20).toFixed(1)} MiB`;
 }
 
-/** A Unix ms time as the laptop's local date and time, YYYY-MM-DD HH:MM:SS (the log list, the
- * replay bar: the same clock the charts use, never UTC ISO beside local axes). */
+/** A Unix ms time as YYYY-MM-DD HH:MM:SS on the page's clock (the log list, the replay bar: the
+ * same clock the charts use, never UTC ISO beside local axes), " UTC" after it in UTC. */
 export function localDateTime(t: number): string {
   if (!Number.isFinite(t)) return '----------  --:--:--';
-  const d = new Date(t);
-  return `${d.getFullYear()}-${pad(d.getMonth() + 1)}-${pad(d.getDate())} ${pad(d.getHours())}:${pad(d.getMinutes())}:${pad(d.getSeconds())}`;
+  const [y, mo, d, h, m, s] = parts(t);
+  return `${y}-${pad(mo + 1)}-${pad(d)} ${pad(h)}:${pad(m)}:${pad(s)}${utc ? ' UTC' : ''}`;
 }
 
 /** Seconds as m:ss (h:mm:ss from an hour), or -- when unknown. */

@@ -14,6 +14,7 @@ import {
   type Timeline,
 } from '@frc-sim/server/story';
 import { type HubEvent, orNaN, type Snapshot } from '@frc-sim/server/wire';
+import { clockIsUtc, setClockUtc } from './format.js';
 import { Series } from './series.js';
 import {
   centredOn,
@@ -76,6 +77,10 @@ export interface StoreState {
   alarms: Alarm[];
   /** The time (Unix ms) every view marks: a click on a chart, an alarm, an event; null: none. */
   cursor: number | null;
+  /** The time (Unix ms) under the pointer on a chart, while it is there: the values read then. */
+  hover: number | null;
+  /** Times read in UTC (true) or the laptop's local time (store/format.ts). */
+  utc: boolean;
   /** The zoom window every view shares. */
   timeWindow: TimeWindow;
   /** Which moment groups the charts mark. */
@@ -173,6 +178,8 @@ export class Store {
       lastDataAt: null,
       alarms: [],
       cursor: null,
+      hover: null,
+      utc: clockIsUtc(),
       timeWindow: { seconds: 60, end: null },
       markerGroups: Object.fromEntries(momentGroups.map((g) => [g, g !== 'mode'])) as Record<
         MomentGroup,
@@ -362,6 +369,26 @@ export class Store {
     this.update({ cursor: t, ...at });
   }
 
+  /** The pointer over a chart at a time (null: off the charts). */
+  setHover(t: number | null): void {
+    if (t !== this.state.hover) this.update({ hover: t });
+  }
+
+  /** The page's clock: UTC (true) or the laptop's local time. */
+  setUtc(on: boolean): void {
+    setClockUtc(on);
+    this.update({ utc: on });
+  }
+
+  /**
+   * When the values beside the charts are read: under the pointer, else at the cursor; null: the
+   * latest (a replay's state is at its cursor already).
+   */
+  readoutTime(): number | null {
+    const s = this.state;
+    return s.hover ?? (s.connection === 'replay' ? null : s.cursor);
+  }
+
   /** Marks a time and moves the shared window to it (an alarm, an event, "next brownout"). */
   jumpTo(t: number): void {
     this.setCursor(t);
@@ -438,7 +465,7 @@ export class Store {
   drawKey(): string {
     const s = this.state;
     const groups = Object.values(s.markerGroups).map(Number).join('');
-    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentRevision}|${groups}`;
+    const key = `${s.timeWindow.seconds}|${s.timeWindow.end}|${s.cursor}|${s.momentRevision}|${groups}|${s.utc}`;
     return s.timeWindow.end === null ? `${key}|${s.version}` : key;
   }
 

@@ -471,6 +471,58 @@ describe('a readout at the cursor, live too', () => {
       await new Promise((r) => setTimeout(r, 100));
     });
     expect([battery().textContent, battery().title]).toEqual(['11.50 V', 'the latest']);
+    // Under the pointer (a chart hovered), live too: the value then, whatever the cursor.
+    await act(async () => {
+      store.setCursor(1020);
+      store.setHover(1000);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['12.25 V', 'at the pointer']);
+    await act(async () => {
+      store.setHover(null);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect([battery().textContent, battery().title]).toEqual(['11.50 V', 'at the cursor']);
+  });
+
+  it('the power view: a channel hidden or alone on the chart; its amps under the pointer', async () => {
+    const store = new Store();
+    const pdp = (t: number, a: number) =>
+      ({ kind: 'pdp', source: 's', currents: Array(16).fill(a), n: t, t }) as HubEvent;
+    store.applyEvents([pdp(1000, 10), pdp(1020, 20)]);
+    const el = render(store, <Power />);
+    const shown = () =>
+      [...el.querySelectorAll<HTMLInputElement>('input.show-channel')].map((c) => c.checked);
+    const solos = () => [...el.querySelectorAll<HTMLButtonElement>('button.solo')];
+    expect(shown().filter(Boolean)).toHaveLength(16);
+    act(() => el.querySelectorAll<HTMLInputElement>('input.show-channel')[3].click());
+    expect(shown()[3]).toBe(false);
+    act(() => solos()[5].click());
+    expect(shown().map((on, i) => (on ? i : -1)).filter((i) => i >= 0)).toEqual([5]);
+    expect(solos()[5].getAttribute('aria-pressed')).toBe('true');
+    act(() => solos()[5].click()); // solo again: every channel
+    expect(shown().every(Boolean)).toBe(true);
+    const amps = () => el.querySelector('.channel .amps')?.textContent;
+    expect(amps()).toBe('20.00 A');
+    await act(async () => {
+      store.setHover(1000);
+      await new Promise((r) => setTimeout(r, 100));
+    });
+    expect(amps()).toBe('10.00 A');
+  });
+});
+
+describe("the page's clock", () => {
+  it('local time by default; UTC on the toggle, said so, everywhere the format is used', () => {
+    const store = new Store();
+    const t = Date.UTC(2022, 1, 25, 21, 25, 39);
+    const local = localDateTime(t);
+    store.setUtc(true);
+    expect(localDateTime(t)).toBe('2022-02-25 21:25:39 UTC');
+    expect(store.state.utc).toBe(true);
+    store.setUtc(false);
+    expect(localDateTime(t)).toBe(local);
+    expect(local.endsWith('UTC')).toBe(false);
   });
 });
 

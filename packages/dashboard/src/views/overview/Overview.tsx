@@ -42,7 +42,8 @@ const charts = [
     unit: '%',
     digits: 0,
     column: 5,
-    stroke: '#bf8700',
+    // Brown: no moment group's colour (warnings are amber).
+    stroke: '#8c564b',
     yRange: [0, 100] as [number, number],
   },
 ];
@@ -57,25 +58,29 @@ const latest: Record<number, (s: StoreState) => number | null> = {
 };
 
 /**
- * A chart's value, its own component (only it re-renders as values arrive): the latest, or live
- * with a cursor set, the value at the cursor (a replay's state is at the cursor already).
+ * A chart's value, its own component (only it re-renders as values arrive): under the pointer,
+ * else at the cursor, else the latest (a replay's state is at the cursor already).
  */
 function LiveValue({ column, unit, digits }: { column: number; unit: string; digits: number }) {
   const store = useStoreObject();
-  const { v, atCursor } = useStore((s) => {
-    if (s.cursor === null || s.connection === 'replay')
-      return { v: latest[column](s), atCursor: false };
-    const row = store.link.rowAt(s.cursor);
+  const { v, at } = useStore((s) => {
+    const t = store.readoutTime();
+    if (t === null) return { v: latest[column](s), at: null };
+    const row = store.link.rowAt(t);
     const value = row ? row.values[column - 1] : Number.NaN;
-    return { v: Number.isFinite(value) ? value : null, atCursor: true };
+    return {
+      v: Number.isFinite(value) ? value : null,
+      at: s.hover !== null ? 'pointer' : 'cursor',
+    };
   });
   // Not live (no server or no data): the number is dimmed, never shown as current.
   const live = useStore((s) => s.link === 'live');
   return (
     <span
-      className={`live-value ${live ? '' : 'stale'} ${atCursor ? 'at-cursor-value' : ''}`}
+      className={`live-value ${live ? '' : 'stale'} ${at ? 'at-cursor-value' : ''}`}
       data-testid={`live-${column}`}
-      title={atCursor ? 'at the cursor' : 'the latest'}
+      data-at={at ?? 'latest'}
+      title={at ? `at the ${at}` : 'the latest'}
     >
       {withUnit(v, unit, digits)}
     </span>
@@ -120,6 +125,7 @@ export function Overview() {
                 cursor={() => (store.state.cursor === null ? null : store.state.cursor / 1000)}
                 onZoom={(from, to) => store.zoom(from, to)}
                 onPick={(t) => store.setCursor(t)}
+                onHover={(t) => store.setHover(t)}
                 onReset={() => store.resetWindow()}
                 sync="timeline"
                 version={() => store.drawKey()}

@@ -1,9 +1,11 @@
-// Every PDP/PDH channel (16 or 24, from the data) as a live bar (at the cursor in a replay), the
-// total, history charts in the shared window, and channel names kept in localStorage.
+// Every PDP/PDH channel (16 or 24, from the data) as a live bar (under the pointer, else at the
+// cursor, else the latest), the total, history charts in the shared window, and channel names
+// kept in localStorage. The channel rows are the chart's legend: a swatch, the name, and a
+// checkbox that shows or hides the channel's line, or "solo" for it alone (issue 22).
 import { useState } from 'react';
 import { TimeChart } from '../../charts/TimeChart.js';
 import { onFrame, useStore, useStoreObject } from '../../react/use-store.js';
-import { withUnit } from '../../store/format.js';
+import { clockMs, withUnit } from '../../store/format.js';
 import { chartMarkers } from '../overview/marks.js';
 import { WindowBar } from '../overview/WindowBar.js';
 import { loadChannelNames, saveChannelNames } from './channels.js';
@@ -12,21 +14,49 @@ import { loadChannelNames, saveChannelNames } from './channels.js';
 const amps = (a: number | null | undefined) =>
   a === null || a === undefined ? '-- A' : `${a.toFixed(2)} A`;
 
-/** A channel's line colour, also its swatch beside the bar (the chart has no legend). */
+/** A channel's line colour, also its swatch beside the bar (the rows are the chart's legend). */
 const channelColor = (i: number, count: number) => `hsl(${(i * 360) / count}, 70%, 45%)`;
 
 export function Power() {
   const store = useStoreObject();
-  const { pdp, channels, firstDs } = useStore((s) => ({
+  const { pdp, channels, firstDs, at } = useStore((s) => ({
     pdp: s.pdp,
     channels: s.channels,
     firstDs: s.dsStatus?.driverStation === 'first',
+    at: store.readoutTime(),
   }));
   const [names, setNames] = useState(loadChannelNames);
-  const currents = pdp?.currents ?? [];
+  // Channels whose line is hidden on the chart (their bars stay).
+  const [hidden, setHidden] = useState<ReadonlySet<number>>(new Set());
+  const row = at === null ? null : store.currents.rowAt(at);
+  const currents: (number | null)[] = row
+    ? [...row.values].map((a) => (Number.isFinite(a) ? a : null))
+    : (pdp?.currents ?? []);
   const count = channels || 16;
   // A channel whose value is missing (null: not a finite number) counts as 0 in the total.
   const total = currents.reduce<number>((a, b) => a + (b ?? 0), 0);
+  const toggle = (i: number) => {
+    const next = new Set(hidden);
+    if (!next.delete(i)) next.add(i);
+    setHidden(next);
+  };
+  // Solo: that channel alone; solo again on it: every channel.
+  const solo = (i: number) => {
+    const alone = hidden.size === count - 1 && !hidden.has(i);
+    setHidden(
+      alone
+        ? new Set()
+        : new Set(Array.from({ length: count }, (_, c) => c).filter((c) => c !== i)),
+    );
+  };
+  const channelData = () => {
+    const [t, ...cols] = inWindow(1000);
+    const none = new Float64Array(t.length).fill(Number.NaN);
+    return [t, ...cols.slice(0, count).map((c, i) => (hidden.has(i) ? none : c))] as [
+      Float64Array,
+      ...Float64Array[],
+    ];
+  };
   const rename = (i: number, name: string) => {
     const next = [...names];
     next[i] = name;
@@ -41,9 +71,10 @@ export function Power() {
     cursor: () => (store.state.cursor === null ? null : store.state.cursor / 1000),
     onZoom: (from: number, to: number) => store.zoom(from, to),
     onPick: (t: number) => store.setCursor(t),
+    onHover: (t: number | null) => store.setHover(t),
     onReset: () => store.resetWindow(),
     sync: 'timeline',
-    version: () => store.drawKey(),
+    version: () => `${store.drawKey()}|${[...hidden].join(',')}`,
   };
   const totalData = () => {
     const [t, ...cols] = inWindow(1000);
@@ -73,6 +104,14 @@ export function Power() {
         {Array.from({ length: count }, (_, i) => (
           // biome-ignore lint/suspicious/noArrayIndexKey: the index is the channel number, its identity
           <div className="channel" key={`ch${i}`}>
+            <input
+              type="checkbox"
+              className="show-channel"
+              aria-label={`show channel ${i} on the chart`}
+              checked={!hidden.has(i)}
+              onChange={() => toggle(i)}
+              style={{ accentColor: channelColor(i, count) }}
+            />
             <span className="swatch" style={{ background: channelColor(i, count) }} />
             <input
               aria-label={`channel ${i} name`}
@@ -85,12 +124,27 @@ export function Power() {
               style={{ width: `${Math.min(100, ((currents[i] ?? 0) / 40) * 100)}%` }}
             />
             <span className="amps">{amps(currents[i])}</span>
+            <button
+              type="button"
+              className="solo"
+              aria-pressed={hidden.size === count - 1 && !hidden.has(i)}
+              title={`channel ${i} alone on the chart (again: all)`}
+              onClick={() => solo(i)}
+            >
+              solo
+            </button>
           </div>
         ))}
       </div>
       <div className="chart-box">
         <div className="chart-head">
           <span className="chart-title">Channel currents (A)</span>
+          <span
+            className="live-value"
+            data-at={at === null ? 'latest' : store.state.hover !== null ? 'pointer' : 'cursor'}
+          >
+            {at === null ? 'the latest' : `at ${clockMs(at)}`}
+          </span>
         </div>
         <TimeChart
           key={`channels-${count}`}
@@ -99,7 +153,7 @@ export function Power() {
             label: names[i] || `ch ${i}`,
             stroke: channelColor(i, count),
           }))}
-          data={() => inWindow(1000).slice(0, count + 1) as [Float64Array, ...Float64Array[]]}
+          data={channelData}
           markers={() => chartMarkers(store, ['power'])}
           {...timeline}
         />

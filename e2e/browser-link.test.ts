@@ -112,12 +112,13 @@ describeWith([external.chromium])('the page knows when it is not live', () => {
     const started = (list: string[]) => list.filter((m) => m.includes('robot code started'));
     expect(started(after)).toEqual(started(before)); // none invented at the reload
     expect(await alarm('brownout')).toEqual({ count: 1, first: brownoutAt });
-    // The demo live for a few seconds more, recorded (a session starts at its first sample).
-    await waitFor(
-      'the demo recorded',
-      () => server.out().includes('recording live sessions'),
-      5000,
+    // The demo's code starting, live (and recorded: a session starts at its first sample).
+    await waitForAsync(
+      'the demo code started',
+      async () => started(await moments()).length > 0,
+      10_000,
     );
+    await sleep(1000);
     const beforeKill = await moments();
     // Killed: no close handshake, as when a laptop's server dies. The page notes when its link
     // changed, by its own clock (the same machine's).

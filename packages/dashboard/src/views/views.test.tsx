@@ -498,7 +498,11 @@ describe('a readout at the cursor, live too', () => {
     act(() => el.querySelectorAll<HTMLInputElement>('input.show-channel')[3].click());
     expect(shown()[3]).toBe(false);
     act(() => solos()[5].click());
-    expect(shown().map((on, i) => (on ? i : -1)).filter((i) => i >= 0)).toEqual([5]);
+    expect(
+      shown()
+        .map((on, i) => (on ? i : -1))
+        .filter((i) => i >= 0),
+    ).toEqual([5]);
     expect(solos()[5].getAttribute('aria-pressed')).toBe('true');
     act(() => solos()[5].click()); // solo again: every channel
     expect(shown().every(Boolean)).toBe(true);

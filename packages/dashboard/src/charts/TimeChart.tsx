@@ -177,6 +177,17 @@ export function TimeChart(props: TimeChartProps) {
           ctx.restore();
         },
         draw: (u) => {
+          // What was drawn, for tests and outside checks: the scales (x in Unix s) and the plot's
+          // box in CSS px within the canvas.
+          const r = devicePixelRatio;
+          const b = u.bbox;
+          Object.assign(u.root.dataset, {
+            xMin: String(u.scales.x.min),
+            xMax: String(u.scales.x.max),
+            yMin: String(u.scales.y.min),
+            yMax: String(u.scales.y.max),
+            plot: [b.left / r, b.top / r, b.width / r, b.height / r].join(' '),
+          });
           const t = latest.current.cursor?.();
           if (t === null || t === undefined) return;
           const x = u.valToPos(t, 'x', true);

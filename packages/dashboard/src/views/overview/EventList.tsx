@@ -55,6 +55,7 @@ export function EventList() {
               type="button"
               className={`event ${i === at ? 'at-cursor' : ''}`}
               data-kind={m.kind}
+              data-t={m.t}
               title={`${clockMs(m.t)} ${m.label}`}
               onClick={() => store.jumpTo(m.t)}
             >

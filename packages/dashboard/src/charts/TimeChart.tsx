@@ -127,6 +127,22 @@ function finiteExtent(u: uPlot): [number, number] {
 }
 
 /**
+ * The data with every NaN (a gap: no robot, an outage, an empty bucket) as null: uPlot breaks a
+ * line only at null, and draws straight across a NaN (issue 22: a 6 s outage was a diagonal).
+ */
+export function withGaps(data: uPlot.AlignedData): uPlot.AlignedData {
+  return data.map((column, i) => {
+    if (i === 0) return column;
+    const out: (number | null)[] = new Array(column.length);
+    for (let k = 0; k < column.length; k++) {
+      const v = column[k];
+      out[k] = v === null || v === undefined || Number.isNaN(v) ? null : v;
+    }
+    return out;
+  }) as uPlot.AlignedData;
+}
+
+/**
  * A usual range that always holds what is shown (issue 22): a battery chart of 6-13 V still shows
  * a sag to 4.7 V, down to the whole volt below it.
  */
@@ -253,7 +269,7 @@ export function TimeChart(props: TimeChartProps) {
         plugins: [overlay],
         legend: { show: props.legend ?? false, live: true },
       },
-      props.data(),
+      withGaps(props.data()),
       el,
     );
     plot.root.setAttribute('aria-label', props.title);
@@ -292,7 +308,7 @@ export function TimeChart(props: TimeChartProps) {
       if (now - drawnAt < wait || version === drawnVersion) return;
       drawnAt = now;
       drawnVersion = version;
-      plot.setData(latest.current.data());
+      plot.setData(withGaps(latest.current.data()));
     });
     return () => {
       stop();

@@ -27,3 +27,13 @@ describe('time labels', () => {
     expect(new Set(fine).size).toBe(3);
   });
 });
+
+describe('gaps', () => {
+  it('every NaN goes to uPlot as null (it breaks a line only there), times untouched', async () => {
+    const { withGaps } = await import('./TimeChart.js');
+    const time = Float64Array.from([1, 2, 3]);
+    const drawn = withGaps([time, Float64Array.from([12, Number.NaN, 11])]);
+    expect(drawn[0]).toBe(time);
+    expect(drawn[1]).toEqual([12, null, 11]);
+  });
+});

@@ -292,15 +292,16 @@ export class Store {
       }
       switch (e.kind) {
         case 'sample': {
-          const cpu = this.state.cpuPercent ?? changes.cpuPercent ?? Number.NaN;
-          const can = this.state.canUtilization ?? changes.canUtilization ?? Number.NaN;
+          // The robot's own figures (battery, CPU, CAN) are a gap while it cannot be heard.
+          const robot = (v: number | null | undefined) =>
+            e.comms && v !== null && v !== undefined ? v : Number.NaN;
           if (history)
             this.link.push(e.t, [
-              e.comms ? orNaN(e.battery) : Number.NaN,
+              robot(e.battery),
               orNaN(e.tripMs),
               orNaN(e.lostPercent),
-              cpu ?? Number.NaN,
-              can ?? Number.NaN,
+              robot(this.state.cpuPercent ?? changes.cpuPercent),
+              robot(this.state.canUtilization ?? changes.canUtilization),
             ]);
           this.trackMode(e.t, e.enabled, e.mode);
           changes.sample = e;

@@ -1,7 +1,7 @@
 // Open a log pair by drag-and-drop or from the server's --logs folder; the same views play it.
 import { useEffect, useState } from 'react';
 import { downloadText } from '../../download.js';
-import { useStoreObject } from '../../react/use-store.js';
+import { useStore, useStoreObject } from '../../react/use-store.js';
 import { duration, localDateTime } from '../../store/format.js';
 import { linkColumns } from '../../store/store.js';
 import { importLogFiles, toCsv } from './import-logs.js';
@@ -30,6 +30,7 @@ const newestFirst = (a: ListedLog, b: ListedLog) =>
 
 export function Logs({ onOpened }: { onOpened: () => void }) {
   const store = useStoreObject();
+  const utc = useStore((s) => s.utc);
   const [listed, setListed] = useState<ListedLog[] | null>(null);
   const [status, setStatus] = useState('');
   useEffect(() => {
@@ -115,7 +116,7 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
           <table className="log-list" data-testid="log-list">
             <thead>
               <tr>
-                <th>start (local time)</th>
+                <th>start ({utc ? 'UTC' : 'local time'})</th>
                 <th>length</th>
                 <th>match</th>
                 <th>robot</th>

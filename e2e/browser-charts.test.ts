@@ -53,7 +53,7 @@ function sagLog(): Uint8Array {
   const entries = Array.from({ length: 3000 }, (_, i) => encodeDslogEntry(entry(i / 50)));
   const out = new Uint8Array(20 + entries.length * entries[0].length);
   out.set(encodeDslogHeader(unixMsToLabview(START)));
-  entries.forEach((e, i) => out.set(e, 20 + i * e.length));
+  for (const [i, e] of entries.entries()) out.set(e, 20 + i * e.length);
   return out;
 }
 const NAME = '2026_03_07 09_04_05 Sat';

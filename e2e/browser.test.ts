@@ -217,6 +217,13 @@ describeWith([external.chromium, external.firstDsPeer])('the FIRST DS in headles
       cdp.evaluate(
         `[...document.querySelectorAll('nav button')].find((b) => b.textContent === ${JSON.stringify(name)}).click()`,
       );
+    // What the FIRST DS does not send is said so (never a promise of PDP data, nor NI DS advice).
+    await clickView('power');
+    await until('the power view', async () => (await text('.power h2')) !== null);
+    expect(await text('.power h2')).toContain('the FIRST DS sends no PDP or PDH currents');
+    await clickView('robot');
+    await until('the robot view', async () => (await text('.robot')) !== null);
+    expect(await text('.robot')).toContain('the FIRST DS publishes none of it');
     await clickView('console');
     await until('the robot error', async () =>
       ((await text('.lines')) ?? '').includes(

@@ -228,6 +228,17 @@ describeWith([external.chromium])('the event-day dashboard in headless Chromium'
         return Number(badge.dataset.first);
       })()`);
       await until('the cursor', async () => (await text(tab, '[data-testid=cursor]')) !== null);
+      // One count per episode: the alarm's count is the event list's rows of its kind (a sag,
+      // however much the flag flickered within it).
+      if (kind === 'brownout') {
+        const rows = await tab.evaluate<number>(
+          `document.querySelectorAll('[data-testid=events] [data-kind=brownout]').length`,
+        );
+        const count = await tab.evaluate<number>(
+          `Number(document.querySelector('[data-alarm=brownout]').dataset.count)`,
+        );
+        expect(count).toBe(rows);
+      }
       expect(
         await tab.evaluate<boolean>(`document.querySelector('[data-testid=follow]').checked`),
       ).toBe(false);

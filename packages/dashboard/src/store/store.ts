@@ -143,7 +143,7 @@ export class Store {
 
   constructor(
     private readonly historySeconds = HISTORY_SECONDS,
-    storage: Pick<Storage, 'getItem' | 'setItem'> | null = sessionStorageOrNull(),
+    storage: KeyValueStorage | null = sessionStorageOrNull(),
   ) {
     this.acks = new AckStore(storage);
     this.link = new Series(historySeconds * 50, linkColumns);
@@ -598,7 +598,7 @@ class AckStore {
   private static readonly KEY = 'frc-dashboard.acknowledged';
   private readonly acks: Map<AlarmKind, number>;
 
-  constructor(private readonly storage: Pick<Storage, 'getItem' | 'setItem'> | null) {
+  constructor(private readonly storage: KeyValueStorage | null) {
     let saved: unknown = null;
     try {
       saved = JSON.parse(storage?.getItem(AckStore.KEY) ?? 'null');
@@ -625,9 +625,15 @@ class AckStore {
   }
 }
 
-function sessionStorageOrNull(): Storage | null {
+/** What the page keeps its acknowledgements in (the browser's sessionStorage). */
+export interface KeyValueStorage {
+  getItem(key: string): string | null;
+  setItem(key: string, value: string): void;
+}
+
+function sessionStorageOrNull(): KeyValueStorage | null {
   try {
-    return globalThis.sessionStorage ?? null;
+    return (globalThis as { sessionStorage?: KeyValueStorage }).sessionStorage ?? null;
   } catch {
     return null; // a sandboxed page may refuse storage
   }

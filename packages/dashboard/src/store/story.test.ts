@@ -5,7 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { Hub } from '../../../server/src/hub/hub.js';
 import { sampleEvent } from '../../../server/src/test-support/events.js';
-import { Store } from './store.js';
+import { type KeyValueStorage, Store } from './store.js';
 
 type Over = Parameters<typeof sampleEvent>[0];
 /** A minute of a match: code up, enabled, three sags (one flickering), comms lost once, an error. */
@@ -42,7 +42,7 @@ const story = (s: Store) => ({
   alarms: s.state.alarms.map((a) => [a.kind, a.count, a.firstT, a.lastT]),
 });
 /** A sessionStorage of its own. */
-function storage(): Pick<Storage, 'getItem' | 'setItem'> {
+function storage(): KeyValueStorage {
   const m = new Map<string, string>();
   return { getItem: (k) => m.get(k) ?? null, setItem: (k, v) => void m.set(k, v) };
 }

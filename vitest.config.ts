@@ -3,7 +3,7 @@ import { defineConfig } from 'vitest/config';
 
 const file = (path: string): string =>
   fileURLToPath(new URL(`./packages/${path}`, import.meta.url));
-const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim', 'server'];
+const packages = ['proto', 'fpga-sim', 'rio-sim', 'ds-sim', 'season', 'server'];
 const everything = [
   'packages/*/src/**/*.test.ts',
   'packages/*/src/**/*.test.tsx',

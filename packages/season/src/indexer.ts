@@ -1,0 +1,155 @@
+// frc-season index: the folder's logs into the database, incrementally (a file whose size and
+// modification time are unchanged is not read again; one that grew or changed is; a deleted one
+// leaves the tables; one that had a problem is tried again), read on worker threads (one per
+// core), written in batches.
+import { existsSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
+import { Worker } from 'node:worker_threads';
+import type { SeasonDb } from './database.js';
+import { type LogFile, type ReadLog, readLog } from './read-log.js';
+import { scanFolder } from './scan.js';
+
+export interface IndexProgress {
+  filesDone: number;
+  filesTotal: number;
+  bytesDone: number;
+  bytesTotal: number;
+  elapsedMs: number;
+}
+
+export interface IndexResult {
+  new: number;
+  changed: number;
+  unchanged: number;
+  /** Read this run with a problem (a row each, tried again next run). */
+  damaged: number;
+  deleted: number;
+  seconds: number;
+  /** Folders or files the scan could not read, with why. */
+  skipped: string[];
+}
+
+export interface IndexOptions {
+  /** Worker threads (default: one per core; 0 reads on this thread). */
+  workers?: number;
+  /** Logs written per transaction. */
+  batch?: number;
+  onProgress?: (p: IndexProgress) => void;
+  now?: () => number;
+}
+
+/**
+ * The worker's built file: beside this one (dist/), else the package's dist/ (the monorepo's
+ * tests run src/ unbuilt); null reads on this thread.
+ */
+function workerFile(): URL | null {
+  for (const candidate of ['./worker.js', '../dist/worker.js']) {
+    const url = new URL(candidate, import.meta.url);
+    if (existsSync(url)) return url;
+  }
+  return null;
+}
+
+/** Reads `logs` on `count` workers (or this thread), handing each result to `take` as it comes. */
+async function readAll(
+  logs: readonly LogFile[],
+  count: number,
+  take: (r: ReadLog) => Promise<void>,
+): Promise<void> {
+  const file = count > 0 ? workerFile() : null;
+  if (!file || logs.length === 0) {
+    for (const log of logs) await take(readLog(log));
+    return;
+  }
+  let next = 0;
+  let pending = Promise.resolve();
+  const one = (worker: Worker) =>
+    new Promise<void>((resolve, reject) => {
+      const send = () => {
+        if (next >= logs.length) {
+          resolve();
+          return;
+        }
+        worker.postMessage(logs[next++]);
+      };
+      worker.on('message', (r: ReadLog) => {
+        // Results are taken in order of arrival, one write at a time.
+        pending = pending.then(() => take(r));
+        pending.then(send, reject);
+      });
+      worker.on('error', reject);
+      send();
+    });
+  const workers = Array.from({ length: Math.min(count, logs.length) }, () => new Worker(file));
+  try {
+    await Promise.all(workers.map(one));
+    await pending;
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+}
+
+export async function indexFolder(
+  folder: string,
+  db: SeasonDb,
+  options: IndexOptions = {},
+): Promise<IndexResult> {
+  const now = options.now ?? Date.now;
+  const started = now();
+  const { logs, skipped } = scanFolder(folder);
+  const known = await db.known();
+  const todo: LogFile[] = [];
+  let fresh = 0;
+  let changed = 0;
+  for (const log of logs) {
+    const k = known.get(log.path);
+    if (!k) fresh++;
+    // (times are kept to the microsecond)
+    else if (
+      k.sizeBytes !== log.sizeBytes ||
+      Math.abs(k.mtimeMs - log.mtimeMs) > 0.001 ||
+      k.problem
+    )
+      changed++;
+    else continue;
+    todo.push(log);
+  }
+  const present = new Set(logs.map((l) => l.path));
+  const deleted = [...known.keys()].filter((p) => !present.has(p));
+  await db.remove(deleted);
+  const labels = new Map([...known].map(([path, k]) => [path, k.battery]));
+  const progress: IndexProgress = {
+    filesDone: 0,
+    filesTotal: todo.length,
+    bytesDone: 0,
+    bytesTotal: todo.reduce((n, l) => n + l.sizeBytes, 0),
+    elapsedMs: 0,
+  };
+  const batchSize = options.batch ?? 32;
+  let batch: ReadLog[] = [];
+  let damaged = 0;
+  const flush = async () => {
+    await db.write(batch, labels);
+    batch = [];
+  };
+  options.onProgress?.({ ...progress });
+  await readAll(todo, options.workers ?? availableParallelism(), async (r) => {
+    if (r.problem) damaged++;
+    batch.push(r);
+    if (batch.length >= batchSize) await flush();
+    progress.filesDone++;
+    progress.bytesDone += r.log.sizeBytes;
+    progress.elapsedMs = now() - started;
+    options.onProgress?.({ ...progress });
+  });
+  await flush();
+  return {
+    new: fresh,
+    changed,
+    unchanged: logs.length - todo.length,
+    damaged,
+    deleted: deleted.length,
+    seconds: (now() - started) / 1000,
+    skipped,
+  };
+}

@@ -1,0 +1,253 @@
+// One log's row of the season table and its console rows, from the decoded files: the
+// definitions the package README states, in one place (issue 21), so any two readers agree.
+// Pure: no file, no database (a worker thread runs it; the tests check it against their own sums).
+import {
+  type Dsevents,
+  type Dslog,
+  dslogFlag,
+  PdType,
+  type Wpilog,
+  type WpilogTopic,
+} from '@frc-sim/proto';
+
+/** A .dslog entry is 20 ms. */
+export const ENTRY_S = 0.02;
+/** A sag ends once the brownout flag has been clear this long (the dashboard's episode too). */
+export const SAG_CLEAR_S = 1;
+
+/** What the `logs` table says of one log (the file's own columns are added by the indexer). */
+export interface LogSummary {
+  kind: 'ni-ds' | 'first-ds';
+  /** Unix ms of the log's start; null when the file says none. */
+  startMs: number | null;
+  durationS: number | null;
+  entries: number;
+  event: string | null;
+  matchType: string | null;
+  matchNumber: number | null;
+  enabledS: number | null;
+  minBatteryV: number | null;
+  brownouts: number | null;
+  brownoutS: number | null;
+  commsLost: number | null;
+  codeLost: number | null;
+  lostPacketsPct: number | null;
+  tripMsP50: number | null;
+  maxTotalCurrentA: number | null;
+  ampHours: number | null;
+  errors: number | null;
+  warnings: number | null;
+  /** What the reader said was wrong (a torn last entry, a damaged record), null when clean. */
+  problem: string | null;
+}
+
+/** One row of the `console` table. */
+export interface ConsoleRow {
+  timeMs: number;
+  level: 'error' | 'warning' | 'message' | 'info' | 'stdout';
+  code: number | null;
+  message: string;
+  location: string | null;
+}
+
+/** Robot code must be gone this long (with comms) to be lost: a real .dslog has single entries
+ * with an empty robot trace around mode changes (the dashboard's CODE_LOST_MS). */
+export const CODE_LOST_S = 0.25;
+
+/**
+ * Episodes of `on` entries: one starts at a run of at least `minEntries` and ends once `on` has
+ * been false for `clearEntries` (a sag: a flag that flickers inside it is one brownout).
+ */
+export function episodes(
+  count: number,
+  on: (i: number) => boolean,
+  clearEntries: number,
+  minEntries = 1,
+): number {
+  let n = 0;
+  let inside = false;
+  let clear = 0;
+  let run = 0;
+  for (let i = 0; i < count; i++) {
+    if (on(i)) {
+      run++;
+      clear = 0;
+      if (!inside && run >= minEntries) {
+        n++;
+        inside = true;
+      }
+    } else {
+      run = 0;
+      if (inside && ++clear >= clearEntries) inside = false;
+    }
+  }
+  return n;
+}
+
+function median(values: Float64Array): number | null {
+  if (values.length === 0) return null;
+  const sorted = Float64Array.from(values).sort();
+  const mid = sorted.length >> 1;
+  return sorted.length % 2 ? sorted[mid] : (sorted[mid - 1] + sorted[mid]) / 2;
+}
+
+/** An NI DS log pair: the .dslog's entries, the .dsevents' FMS lines and messages. */
+export function summarizeDslog(log: Dslog, events: Dsevents | null): LogSummary {
+  const n = log.count;
+  const has = (i: number) => !Number.isNaN(log.battery[i]);
+  let enabled = 0;
+  let flagged = 0;
+  let minV = Number.POSITIVE_INFINITY;
+  let lostSum = 0;
+  let lostN = 0;
+  let maxTotal = Number.NEGATIVE_INFINITY;
+  let ampSeconds = 0;
+  const trips: number[] = [];
+  for (let i = 0; i < n; i++) {
+    const s = log.status[i];
+    if (
+      !dslogFlag(s, 'robotDisabled') &&
+      (dslogFlag(s, 'robotAuto') || dslogFlag(s, 'robotTeleop'))
+    )
+      enabled++;
+    if (dslogFlag(s, 'brownout')) flagged++;
+    if (has(i)) {
+      if (log.battery[i] < minV) minV = log.battery[i];
+      if (!Number.isNaN(log.tripMs[i])) trips.push(log.tripMs[i]);
+    }
+    if (!Number.isNaN(log.lostPercent[i])) {
+      lostSum += log.lostPercent[i];
+      lostN++;
+    }
+    const pd = log.pdType[i];
+    if (pd === PdType.ctre || pd === PdType.rev) {
+      let total = 0;
+      for (const column of log.currents) if (!Number.isNaN(column[i])) total += column[i];
+      if (total > maxTotal) maxTotal = total;
+      ampSeconds += total * ENTRY_S;
+    }
+  }
+  const clear = Math.round(SAG_CLEAR_S / ENTRY_S);
+  let firstData = -1;
+  for (let i = 0; i < n && firstData < 0; i++) if (has(i)) firstData = i;
+  const robotCode = (i: number) => {
+    const s = log.status[i];
+    return (
+      dslogFlag(s, 'robotDisabled') || dslogFlag(s, 'robotAuto') || dslogFlag(s, 'robotTeleop')
+    );
+  };
+  const messages = (events?.records ?? []).flatMap((r) => r.messages);
+  const match = events?.match;
+  const problems = [...log.problems, ...(events?.problems ?? [])].map((p) => p.reason);
+  return {
+    kind: 'ni-ds',
+    startMs: log.startUnixMs + log.firstIndex * ENTRY_S * 1000,
+    durationS: n / 50,
+    entries: n,
+    event: match?.eventName ?? null,
+    matchType: match?.matchType ?? null,
+    matchNumber: match?.matchNumber ?? null,
+    enabledS: enabled / 50,
+    minBatteryV: Number.isFinite(minV) ? minV : null,
+    brownouts: episodes(n, (i) => dslogFlag(log.status[i], 'brownout'), clear),
+    brownoutS: flagged / 50,
+    // Comms lost: no battery data after some had it, until back for 1 s; code lost: no robot
+    // code with comms for 0.25 s, until back for 1 s (the dashboard's episodes).
+    commsLost: episodes(n, (i) => !has(i) && firstData >= 0 && i > firstData, clear),
+    codeLost: episodes(n, (i) => has(i) && !robotCode(i), clear, Math.round(CODE_LOST_S / ENTRY_S)),
+    lostPacketsPct: lostN > 0 ? (lostSum / lostN) * 100 : null,
+    tripMsP50: median(Float64Array.from(trips)),
+    maxTotalCurrentA: Number.isFinite(maxTotal) ? maxTotal : null,
+    ampHours: Number.isFinite(maxTotal) ? ampSeconds / 3600 : null,
+    errors: events ? messages.filter((m) => m.kind === 'error').length : null,
+    warnings: events ? messages.filter((m) => m.kind === 'warning').length : null,
+    problem: problems.length > 0 ? problems.join('; ') : null,
+  };
+}
+
+/** The .dsevents messages as console rows, oldest first. */
+export function dseventsConsole(events: Dsevents | null): ConsoleRow[] {
+  const rows: ConsoleRow[] = [];
+  for (const r of events?.records ?? [])
+    for (const m of r.messages)
+      rows.push({
+        timeMs: r.unixMs,
+        level: m.kind,
+        code: m.code ?? null,
+        message: (m.details ?? m.message).trim(),
+        location: m.location ?? null,
+      });
+  return rows;
+}
+
+/** The FIRST DS's keys, under `DS:/Dscomm/` in its .wpilog (June's flat and July's layouts). */
+const keys = {
+  battery: ['Status/Power/Battery', 'Status/Battery'],
+  statusWord: ['Status/Robot/StatusWord', 'Status/StatusByte'],
+  rtt: ['Status/Timing/Rtt', 'Status/Rtt'],
+  matchInfo: ['Control/Robot/MatchInfo', 'Control/MatchInfo'],
+};
+const topicOf = (log: Wpilog, names: string[]): WpilogTopic | undefined =>
+  log.topics.find((t) =>
+    names.some((n) => t.name === `DS:/Dscomm/${n}` || t.name === `/Dscomm/${n}`),
+  );
+
+/**
+ * A FIRST DS .wpilog: the same names where its keys record them (battery, brownout from its
+ * status word, round trip), NULL where the FIRST DS records nothing of the kind (PDP currents,
+ * NI DS events). Times from its `systemTime`, else `fileMs` taken as its last record's.
+ */
+export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
+  const sys = log.topics.find((t) => t.name === 'systemTime' && t.type === 'int64' && t.count > 0);
+  const zeroMs = sys
+    ? (Number(sys.valueAt(0)) - sys.timestamps[0]) / 1000
+    : fileMs - log.lastUs / 1000;
+  const battery = topicOf(log, keys.battery)?.numbers() ?? null;
+  let minV = Number.POSITIVE_INFINITY;
+  for (const v of battery ?? []) if (v > 0 && v < minV) minV = v;
+  const status = topicOf(log, keys.statusWord);
+  const words = status?.numbers() ?? null;
+  // Bit 4 of the status word is brownout (the FIRST DS's documented map); a sag as in a .dslog,
+  // by the values' own times.
+  let brownouts: number | null = null;
+  if (status && words) {
+    brownouts = 0;
+    let inside = false;
+    let clearSince: number | null = null;
+    for (let i = 0; i < words.length; i++) {
+      const t = status.timeAt(i) / 1e6;
+      if ((words[i] & 0x10) !== 0) {
+        if (!inside) brownouts++;
+        inside = true;
+        clearSince = null;
+      } else if (inside) {
+        clearSince ??= t;
+        if (t - clearSince >= SAG_CLEAR_S) inside = false;
+      }
+    }
+  }
+  const rtt = topicOf(log, keys.rtt)?.numbers();
+  const hasRecords = log.records > 0 && log.lastUs >= log.firstUs;
+  return {
+    kind: 'first-ds',
+    startMs: hasRecords ? zeroMs + log.firstUs / 1000 : null,
+    durationS: hasRecords ? (log.lastUs - log.firstUs) / 1e6 : null,
+    entries: log.records,
+    event: null,
+    matchType: null,
+    matchNumber: null,
+    enabledS: null,
+    minBatteryV: Number.isFinite(minV) ? minV : null,
+    brownouts,
+    brownoutS: null,
+    commsLost: null,
+    codeLost: null,
+    lostPacketsPct: null,
+    tripMsP50: rtt ? median(rtt.filter((v) => v >= 0)) : null,
+    maxTotalCurrentA: null,
+    ampHours: null,
+    errors: null,
+    warnings: null,
+    problem: log.problems.length > 0 ? log.problems.map((p) => p.reason).join('; ') : null,
+  };
+}

@@ -95,12 +95,11 @@ function makeLog(dir: string, name: string, p: Plan): void {
         { kind: 'info' as const, message: `FMS Event Name: ${p.match.event}` },
       ],
     });
-  p.errors.forEach((e, i) =>
+  for (const [i, e] of p.errors.entries())
     records.push({
       time: at(1000 + i),
       messages: [{ kind: 'error' as const, message: e, code: -200, location: 'Talon FX 3' }],
-    }),
-  );
+    });
   for (let i = 0; i < p.warnings; i++)
     records.push({
       time: at(2000 + i),

@@ -1,5 +1,6 @@
 // The user's SQL over the season tables, the named reports, the Parquet export, and the three
 // ways a result is printed (a table to read, CSV, one JSON object per line).
+import { mkdirSync } from 'node:fs';
 import { DuckDBTypeId } from '@duckdb/node-api';
 import type { SeasonDb } from './database.js';
 
@@ -66,6 +67,7 @@ const quote = (path: string) => `'${path.replaceAll("'", "''")}'`;
 
 /** `<dir>/logs/` and `<dir>/console/` as Parquet, hive-partitioned by event (NULL: its own). */
 export async function exportParquet(db: SeasonDb, dir: string): Promise<void> {
+  mkdirSync(dir, { recursive: true });
   const c = db.connection;
   await c.run(
     `COPY (SELECT * FROM logs) TO ${quote(`${dir}/logs`)} (FORMAT parquet, PARTITION_BY (event), OVERWRITE_OR_IGNORE)`,

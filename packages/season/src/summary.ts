@@ -84,6 +84,8 @@ export function episodes(
   return n;
 }
 
+const nullableDiv = (v: number | null, by: number) => (v === null ? null : v / by);
+
 function median(values: Float64Array): number | null {
   if (values.length === 0) return null;
   const sorted = Float64Array.from(values).sort();
@@ -185,7 +187,7 @@ const keys = {
   battery: ['Status/Power/Battery', 'Status/Battery'],
   statusWord: ['Status/Robot/StatusWord', 'Status/StatusByte'],
   rtt: ['Status/Timing/Rtt', 'Status/Rtt'],
-  matchInfo: ['Control/Robot/MatchInfo', 'Control/MatchInfo'],
+  lostPackets: ['Status/Timing/LostPackets', 'Status/LostPackets'],
 };
 const topicOf = (log: Wpilog, names: string[]): WpilogTopic | undefined =>
   log.topics.find((t) =>
@@ -193,9 +195,10 @@ const topicOf = (log: Wpilog, names: string[]): WpilogTopic | undefined =>
   );
 
 /**
- * A FIRST DS .wpilog: the same names where its keys record them (battery, brownout from its
- * status word, round trip), NULL where the FIRST DS records nothing of the kind (PDP currents,
- * NI DS events). Times from its `systemTime`, else `fileMs` taken as its last record's.
+ * A FIRST DS .wpilog: the same names where its keys record them plainly (battery, brownouts and
+ * enabled time from its status word, lost packets, round trip); NULL where the FIRST DS records
+ * nothing of the kind (PDP currents) or only inside protobuf messages this reader does not decode
+ * (its match, console lines). Times from its `systemTime`, else `fileMs` as its last record's.
  */
 export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
   const sys = log.topics.find((t) => t.name === 'systemTime' && t.type === 'int64' && t.count > 0);
@@ -226,6 +229,19 @@ export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
       }
     }
   }
+  // Enabled: the status word's 0x04 (first-ds-map.ts reads it so), each value held until the next.
+  let enabledS: number | null = null;
+  if (status && words) {
+    enabledS = 0;
+    for (let i = 0; i + 1 < words.length; i++)
+      if ((words[i] & 0x04) !== 0) enabledS += (status.timeAt(i + 1) - status.timeAt(i)) / 1e6;
+  }
+  // Lost packets: the DS's running count, over the control updates the log holds.
+  const lost = topicOf(log, keys.lostPackets)?.numbers();
+  const lostPacketsPct =
+    lost && lost.length > 1 && words && words.length > 1
+      ? Math.min(100, Math.max(0, ((lost[lost.length - 1] - lost[0]) / (words.length - 1)) * 100))
+      : null;
   const rtt = topicOf(log, keys.rtt)?.numbers();
   const hasRecords = log.records > 0 && log.lastUs >= log.firstUs;
   return {
@@ -236,14 +252,15 @@ export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
     event: null,
     matchType: null,
     matchNumber: null,
-    enabledS: null,
+    enabledS,
     minBatteryV: Number.isFinite(minV) ? minV : null,
     brownouts,
     brownoutS: null,
     commsLost: null,
     codeLost: null,
-    lostPacketsPct: null,
-    tripMsP50: rtt ? median(rtt.filter((v) => v >= 0)) : null,
+    lostPacketsPct,
+    // Rtt is in microseconds (-1 until measured).
+    tripMsP50: rtt ? nullableDiv(median(rtt.filter((v) => v >= 0)), 1000) : null,
     maxTotalCurrentA: null,
     ampHours: null,
     errors: null,

@@ -98,6 +98,11 @@ export const external = {
     ['ntcore', 'google/protobuf', 'grpc_tools'],
     "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'wpilib==2026.2.2' 'protobuf>=6,<8' 'grpcio-tools>=1.70,<2'",
   ),
+  pyarrow: pythonModules(
+    'pyarrow (Python reading the season Parquet)',
+    ['pyarrow'],
+    "python3 -m venv .venv-peer && .venv-peer/bin/pip install 'pyarrow>=20,<27'",
+  ),
   loopbackAliases: {
     what: 'loopback addresses 127.0.0.2 and 127.0.0.3 (one per DS on a field)',
     path: '127.0.0.2',

@@ -6,6 +6,7 @@ import { runDsSimBench } from './ds-sim.js';
 import { runDslogBench } from './dslog.js';
 import { runFpgaBench } from './fpga.js';
 import { runRioSimBench } from './rio-sim.js';
+import { runSeasonBench } from './season.js';
 import { runServerBench } from './server.js';
 import { runWpilogBench } from './wpilog.js';
 
@@ -19,6 +20,7 @@ const benches: Record<string, () => void | Promise<void>> = {
   server: runServerBench,
   dashboard: runDashboardBench,
   attack: runAttackBench,
+  season: runSeasonBench,
 };
 
 const filter = process.argv[2] ?? '';

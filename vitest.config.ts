@@ -1,3 +1,6 @@
+import { mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vitest/config';
 
@@ -16,6 +19,10 @@ const timed = [
   'e2e/browser*.test.ts',
   'e2e/recorder.test.ts',
 ];
+
+// frc-dashboard --logs keeps a season index under FRC_SIM_HOME (default ~/.frc-sim): the tests'
+// servers keep theirs in a folder of this run, never in the user's home.
+process.env.FRC_SIM_HOME ??= mkdtempSync(join(tmpdir(), 'frc-sim-home-'));
 
 export default defineConfig({
   resolve: {

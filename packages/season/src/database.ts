@@ -2,10 +2,13 @@
 // says every column), a schema version, and the writes the indexer makes in batches. DuckDB holds
 // a file lock, so a second indexer on the same file is told so in one line, never corrupts it.
 import {
+  DOUBLE,
   type DuckDBAppender,
   type DuckDBConnection,
   DuckDBInstance,
   DuckDBTimestampValue,
+  LIST,
+  listValue,
 } from '@duckdb/node-api';
 import { CliError } from '@frc-sim/proto/node';
 import type { ReadLog } from './read-log.js';
@@ -39,6 +42,7 @@ export const logColumns = [
   ['problem', 'VARCHAR'],
   ['size_bytes', 'BIGINT'],
   ['mtime', 'TIMESTAMP'],
+  ['battery_trace', 'DOUBLE[]'],
 ] as const;
 export const consoleColumns = [
   ['path', 'VARCHAR'],
@@ -230,5 +234,8 @@ function appendLog(a: DuckDBAppender, l: ReadLog, battery: string | null): void 
   optional(a, l.problem, 'varchar');
   a.appendBigInt(BigInt(l.log.sizeBytes));
   a.appendTimestamp(timestamp(l.log.mtimeMs));
+  const trace = s?.batteryTrace;
+  if (trace) a.appendValue(listValue(trace.map((v) => (v === null ? null : v))), LIST(DOUBLE));
+  else a.appendNull();
   a.endRow();
 }

@@ -17,9 +17,13 @@ export interface Result {
   rows: unknown[][];
 }
 
-/** Values as JSON: timestamps as ISO strings in UTC, big integers as numbers when exact. */
-export async function runQuery(db: SeasonDb, sql: string): Promise<Result> {
-  const reader = await db.connection.runAndReadAll(sql);
+/** Values as JSON: timestamps as text in UTC, big integers as numbers when exact. */
+export async function runQuery(
+  db: SeasonDb,
+  sql: string,
+  values: (string | number | null)[] = [],
+): Promise<Result> {
+  const reader = await db.connection.runAndReadAll(sql, values);
   const objects = reader.getRowObjectsJson();
   const columns = reader.columnNames();
   const wide = reader.columnTypes().map((t) => wideIntegers.has(t.typeId));
@@ -103,8 +107,12 @@ export function formatCsv({ columns, rows }: Result): string {
   return [columns.map(field).join(','), ...rows.map((r) => r.map(field).join(','))].join('\n');
 }
 
-export function formatJsonLines({ columns, rows }: Result): string {
-  return rows
-    .map((r) => JSON.stringify(Object.fromEntries(columns.map((c, i) => [c, r[i]]))))
+export function formatJsonLines(result: Result): string {
+  return rowObjects(result)
+    .map((r) => JSON.stringify(r))
     .join('\n');
 }
+
+/** A result as one object per row. */
+export const rowObjects = ({ columns, rows }: Result): Record<string, unknown>[] =>
+  rows.map((r) => Object.fromEntries(columns.map((c, i) => [c, r[i]])));

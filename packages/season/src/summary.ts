@@ -39,6 +39,25 @@ export interface LogSummary {
   warnings: number | null;
   /** What the reader said was wrong (a torn last entry, a damaged record), null when clean. */
   problem: string | null;
+  /** The lowest battery in each of TRACE_POINTS slices of the log (null: no data there). */
+  batteryTrace: (number | null)[] | null;
+}
+
+/** Points of a log's battery trace (the Season view's sparkline). */
+export const TRACE_POINTS = 64;
+
+/** The lowest finite value in each of TRACE_POINTS equal slices of `values` (null: none). */
+export function lowestBySlice(values: ArrayLike<number>): (number | null)[] | null {
+  if (values.length === 0) return null;
+  const out: (number | null)[] = Array(TRACE_POINTS).fill(null);
+  for (let i = 0; i < values.length; i++) {
+    const v = values[i];
+    if (!Number.isFinite(v) || v <= 0) continue;
+    const b = Math.min(TRACE_POINTS - 1, Math.floor((i / values.length) * TRACE_POINTS));
+    const was = out[b];
+    out[b] = was === null ? Math.round(v * 100) / 100 : Math.min(was, Math.round(v * 100) / 100);
+  }
+  return out;
 }
 
 /** One row of the `console` table. */
@@ -164,6 +183,7 @@ export function summarizeDslog(log: Dslog, events: Dsevents | null): LogSummary 
     errors: events ? messages.filter((m) => m.kind === 'error').length : null,
     warnings: events ? messages.filter((m) => m.kind === 'warning').length : null,
     problem: problems.length > 0 ? problems.join('; ') : null,
+    batteryTrace: lowestBySlice(log.battery),
   };
 }
 
@@ -266,5 +286,6 @@ export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
     errors: null,
     warnings: null,
     problem: log.problems.length > 0 ? log.problems.map((p) => p.reason).join('; ') : null,
+    batteryTrace: battery ? lowestBySlice(battery) : null,
   };
 }

@@ -8,7 +8,9 @@ import { fieldRoutes } from './http/field.js';
 import { type Access, guardRequest, securityHeaders } from './http/guard.js';
 import { MAX_LOG_BYTES } from './http/log-folder.js';
 import { pageRoutes } from './http/page.js';
+import { seasonRoutes } from './http/season.js';
 import type { Hub } from './hub/hub.js';
+import type { SeasonService } from './season/season-service.js';
 import { websocketSink } from './sinks/websocket.js';
 import type { FmsSource } from './sources/fms.js';
 
@@ -28,6 +30,8 @@ export interface AppOptions {
   maxLogBytes?: number;
   logProblems?: number;
   field?: FmsSource | null;
+  /** The season index of the log folder (issue 21; null: none). */
+  season?: SeasonService | null;
   /**
    * The per-run secret that control routes need (with a JSON body); without one, no endpoint
    * controls a robot or a match.
@@ -70,7 +74,9 @@ export async function buildApp(options: AppOptions): Promise<FastifyInstance> {
     limits: options.limits ?? {},
     maxLogBytes: options.maxLogBytes ?? MAX_LOG_BYTES,
     logProblems: options.logProblems ?? MAX_PROBLEMS_KEPT,
+    season: options.season ?? null,
   });
+  await app.register(seasonRoutes, { season: options.season ?? null });
   await app.register(fieldRoutes, { field: options.field ?? null, access });
   await app.register(pageRoutes, { dashboardDir: options.dashboardDir ?? '', access });
   return app;

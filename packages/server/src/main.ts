@@ -20,6 +20,7 @@ import { buildApp } from './app.js';
 import { newControlToken, TOKEN_HEADER } from './http/guard.js';
 import { Hub } from './hub/hub.js';
 import { serverFlags } from './options.js';
+import { defaultSeasonDb, SeasonService } from './season/season-service.js';
 import { Recorder } from './sinks/recorder.js';
 import { DemoSource } from './sources/demo.js';
 import { DsPortsSource } from './sources/ds-ports.js';
@@ -181,6 +182,16 @@ export async function main(argv: string[]): Promise<number | undefined> {
     : null;
   recorder?.start(hub);
   for (const s of sources) await s.start(hub);
+  // The season index of the log folder, kept up to date in the background (issue 21).
+  const season =
+    v.logs && v.season !== false
+      ? new SeasonService(
+          v.logs as string,
+          (v['season-db'] as string | undefined) ?? defaultSeasonDb(v.logs as string),
+          v['season-interval'] as number,
+        )
+      : null;
+  await season?.start();
   const port = v.port as number;
   // One token per run: control needs it in a header; a server reachable from the network needs
   // it on every request, reads included (docs/security.md).
@@ -210,6 +221,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     maxLogBytes: v['max-log-bytes'] as number,
     logProblems: v['log-problems'] as number,
     field,
+    season,
     controlToken,
     readToken: offLoopback ? token : null,
   });
@@ -217,6 +229,7 @@ export async function main(argv: string[]): Promise<number | undefined> {
     await app.listen({ host, port });
   } catch (error) {
     for (const s of sources) await s.stop();
+    await season?.stop();
     if (!isAddressInUse(error)) throw error;
     throw new CliError(
       `HTTP port ${port} on ${host} is in use (another frc-dashboard may hold it); pick another with --port`,
@@ -260,8 +273,11 @@ export async function main(argv: string[]): Promise<number | undefined> {
     console.log(
       `frc-dashboard: picked up the recorded history (${Math.round((pickedUp.to - pickedUp.from) / 1000)} s from ${pickedUp.files.join(', ')})`,
     );
+  if (season?.status.state !== undefined && season.status.state !== 'off')
+    console.log(`frc-dashboard: season index of ${v.logs} in ${season.dbFile}`);
   const stop = async () => {
     recorder?.stop();
+    await season?.stop();
     await app.close();
     for (const s of sources) await s.stop();
     process.exit(0);

@@ -130,6 +130,24 @@ export const serverFlags: FlagSpec[] = withEnv('FRC_DASHBOARD', [
     help: 'write every live session as .dslog/.dsevents here (a restart reads the newest back)',
   },
   {
+    name: 'season-db',
+    kind: 'string',
+    arg: 'file',
+    help: "with --logs: the season index of the folder (frc-season's database; default ~/.frc-sim/season-<folder hash>.duckdb, or under FRC_SIM_HOME)",
+  },
+  {
+    name: 'season-interval',
+    kind: 'duration',
+    default: 10_000,
+    help: 'with --logs: how often the season index looks for new and growing logs (a folder watch adds to it)',
+  },
+  {
+    name: 'season',
+    kind: 'boolean',
+    default: true,
+    help: 'with --logs: keep the season index (--season=false: none)',
+  },
+  {
     name: 'record-max-bytes',
     kind: 'bytes',
     min: 4096,

@@ -2,6 +2,7 @@
 import { ProblemList, readDsevents, readDslog, readWpilogAsync } from '@frc-sim/proto';
 import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
+import type { SeasonService } from '../season/season-service.js';
 import { replayEvents, wpilogReplayInfo, wpilogReplaySteps } from '../sources/replay.js';
 import { LogFolder, publicError } from './log-folder.js';
 import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js';
@@ -10,6 +11,8 @@ import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js
 const replayBodyBytes = (maxLogBytes: number) => 2 * Math.ceil(maxLogBytes / 3) * 4 + (64 << 10);
 
 export interface ApiOptions {
+  /** The season index of the log folder (null: none). */
+  season?: SeasonService | null;
   hub: Hub;
   sources: () => { name: string; observer?: { recent: unknown } }[];
   logsDir: string | null;
@@ -159,6 +162,25 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
       const dslog = await folder.read(`${base}.dslog`);
       if (!dslog) return reply.code(404).send({ error: 'no such log in the folder' });
       return sendReplay(reply, dslog, await folder.read(`${base}.dsevents`).catch(() => null));
+    } catch (error) {
+      return reply.code(400).send({ error: publicError(error) });
+    }
+  });
+
+  // A log of the season index (issue 21), by the path it was indexed under: the same events.
+  app.get<{ Querystring: { path?: string } }>('/api/season/replay', async (request, reply) => {
+    const path = request.query.path ?? '';
+    if (!folder || !options.season) return reply.code(404).send(noFolder);
+    if (!(await options.season.has(path)))
+      return reply.code(404).send({ error: 'no such log in the season index' });
+    try {
+      const file = await folder.readNested(path);
+      if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
+      if (path.endsWith('.wpilog')) return sendWpilog(reply, file.bytes, file.mtimeMs);
+      const events = await folder
+        .readNested(path.replace(/\.dslog$/, '.dsevents'))
+        .catch(() => null);
+      return sendReplay(reply, file.bytes, events?.bytes ?? null);
     } catch (error) {
       return reply.code(400).send({ error: publicError(error) });
     }

@@ -86,6 +86,29 @@ export class LogFolder {
     return readRegularFileAsync(path, name, this.maxBytes, logHeadCheck(kind));
   }
 
+  /**
+   * A log in a subfolder, by the relative path the season index found it under (forward
+   * slashes; the caller checks the index holds it): inside the folder or nothing, a regular file
+   * of its kind within the size limit. Null when there is no such file.
+   */
+  async readNested(path: string): Promise<{ bytes: Uint8Array; mtimeMs: number } | null> {
+    const parts = path.split('/');
+    if (parts.some((p) => p === '' || p === '.' || p === '..' || p.includes('\\'))) return null;
+    if (!/\.(dslog|dsevents|wpilog)$/.test(path)) return null;
+    this.real ??= await realpath(this.dir);
+    const target = await realpath(join(this.dir, ...parts)).catch(() => null);
+    if (target === null || !target.startsWith(this.real + sep)) return null;
+    const name = parts[parts.length - 1];
+    const check = name.endsWith('.wpilog')
+      ? { bytes: WPILOG_HEAD_BYTES, check: checkWpilogHead }
+      : logHeadCheck(name.endsWith('.dslog') ? 'dslog' : 'dsevents');
+    const info = await stat(target);
+    return {
+      bytes: await readRegularFileAsync(target, name, this.maxBytes, check),
+      mtimeMs: info.mtimeMs,
+    };
+  }
+
   /** A listed log's bytes and modification time (a .wpilog without systemTime is placed by it). */
   async readWithTime(name: string): Promise<{ bytes: Uint8Array; mtimeMs: number } | null> {
     const path = await this.resolve(name);

@@ -1,0 +1,126 @@
+// frc-dashboard --logs keeps the season index (issue 21): the folder's logs in nested folders
+// listed, filtered and sorted through /api/season/logs (never SQL from the network), a console
+// search across logs, a battery label, a log opened by its indexed path (and no other), a log
+// that appears later indexed without a restart, and a database that cannot be opened: the Season
+// view off in words, the server up (another program holding it: e2e/season.test.ts).
+import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { buildApp, Hub } from '@frc-sim/server';
+import { afterEach, describe, expect, it } from 'vitest';
+import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
+import { SeasonService } from '../packages/server/src/season/season-service.js';
+import { waitForAsync } from './support.js';
+
+const cleanups: (() => Promise<void> | void)[] = [];
+afterEach(async () => {
+  for (const c of cleanups.splice(0).reverse()) await c();
+});
+const FRI = '2022_02_25 21_25_39 Fri';
+const SUN = '2022_02_27 15_17_59 Sun';
+
+async function server() {
+  const root = mkdtempSync(join(tmpdir(), 'frc-season-server-'));
+  cleanups.push(() => rmSync(root, { recursive: true, force: true }));
+  const logs = join(root, 'Log Files');
+  mkdirSync(join(logs, '2022', 'week 1'), { recursive: true });
+  for (const ext of ['.dslog', '.dsevents'])
+    cpSync(join(realLogs, `${FRI}${ext}`), join(logs, '2022', 'week 1', `${FRI}${ext}`));
+  const season = new SeasonService(logs, join(root, 'season.duckdb'), 60_000, () => {});
+  await season.start();
+  await season.refresh();
+  cleanups.push(() => season.stop());
+  const app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: logs, season });
+  cleanups.push(() => app.close());
+  return { app, season, logs, root };
+}
+
+describe('the season index behind --logs', () => {
+  it('lists, filters and sorts the rows; searches every console; labels a battery; opens a log by its indexed path', async () => {
+    const { app } = await server();
+    const get = async (url: string) => app.inject({ method: 'GET', url });
+    const list = (await get('/api/season/logs')).json();
+    expect(list.status.state).toBe('ready');
+    expect(list.logs).toHaveLength(1);
+    expect(list.logs[0]).toMatchObject({
+      path: `2022/week 1/${FRI}.dslog`,
+      kind: 'ni-ds',
+      errors: 86,
+      warnings: 343,
+    });
+    expect(list.logs[0].battery_trace).toHaveLength(64);
+    expect((await get('/api/season/logs?q=week%201')).json().logs).toHaveLength(1);
+    expect((await get('/api/season/logs?q=nothing-like-it')).json().logs).toHaveLength(0);
+    expect((await get('/api/season/logs?sort=min_battery_v&desc=1')).statusCode).toBe(200);
+    // Only a column by name: no SQL through the sort.
+    const injected = await get(
+      `/api/season/logs?sort=${encodeURIComponent('path; DROP TABLE logs')}`,
+    );
+    expect(injected.statusCode).toBe(400);
+    const lines = (await get('/api/season/console?q=No%20new%20response')).json().lines;
+    expect(lines.length).toBeGreaterThan(0);
+    expect(lines[0]).toMatchObject({ path: `2022/week 1/${FRI}.dslog`, level: 'error' });
+    expect(typeof lines[0].time_ms).toBe('number');
+    const label = await app.inject({
+      method: 'POST',
+      url: '/api/season/battery',
+      payload: { path: `2022/week 1/${FRI}.dslog`, battery: 'B7' },
+    });
+    expect(label.statusCode).toBe(200);
+    expect((await get('/api/season/logs')).json().logs[0].battery).toBe('B7');
+    const nope = await app.inject({
+      method: 'POST',
+      url: '/api/season/battery',
+      payload: { path: 'x.dslog', battery: 'B1' },
+    });
+    expect(nope.statusCode).toBe(404);
+    // The log opens by the path the index holds; any other path is not one.
+    const replay = await get(
+      `/api/season/replay?path=${encodeURIComponent(`2022/week 1/${FRI}.dslog`)}`,
+    );
+    expect(replay.statusCode).toBe(200);
+    const { events } = replay.json();
+    expect(events.filter((e: { kind: string }) => e.kind === 'console').length).toBeGreaterThan(
+      400,
+    );
+    for (const path of [
+      '../season.duckdb',
+      '2022/week 1/../../../etc/passwd',
+      '/etc/passwd',
+      `2022/week 1/${FRI}.dsevents`,
+    ])
+      expect(
+        (await get(`/api/season/replay?path=${encodeURIComponent(path)}`)).statusCode,
+        path,
+      ).toBe(404);
+  });
+
+  it('a log that appears later is indexed without a restart (the folder watched)', async () => {
+    const { app, logs, season } = await server();
+    mkdirSync(join(logs, '2022', 'week 3'), { recursive: true });
+    for (const ext of ['.dslog', '.dsevents'])
+      cpSync(join(realLogs, `${SUN}${ext}`), join(logs, '2022', 'week 3', `${SUN}${ext}`));
+    // The watch (or the interval) starts a run; the test waits on the API, bounded in time.
+    await season.refresh();
+    const count = async () =>
+      (await app.inject({ method: 'GET', url: '/api/season/logs' })).json().logs.length;
+    await waitForAsync('the new log', async () => (await count()) === 2, 20_000);
+  });
+
+  it('a database that cannot be opened (here a folder): the Season view is off in words, the rest of the server up', async () => {
+    const root = mkdtempSync(join(tmpdir(), 'frc-season-held-'));
+    cleanups.push(() => rmSync(root, { recursive: true, force: true }));
+    const said: string[] = [];
+    const season = new SeasonService(root, root, 60_000, (l) => said.push(l));
+    await season.start();
+    cleanups.push(() => season.stop());
+    const app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: root, season });
+    cleanups.push(() => app.close());
+    const status = (await app.inject({ method: 'GET', url: '/api/season/status' })).json();
+    expect(status.state).toBe('off');
+    expect(said).toHaveLength(1);
+    expect(said[0]).toMatch(/^frc-dashboard: the season index is off: /);
+    expect((await app.inject({ method: 'GET', url: '/api/health' })).statusCode).toBe(200);
+    expect((await app.inject({ method: 'GET', url: '/api/season/logs' })).json().logs).toEqual([]);
+  });
+});

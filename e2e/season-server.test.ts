@@ -6,10 +6,9 @@
 import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { buildApp, Hub } from '@frc-sim/server';
+import { buildApp, Hub, SeasonService } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
-import { SeasonService } from '../packages/server/src/season/season-service.js';
 import { waitForAsync } from './support.js';
 
 const cleanups: (() => Promise<void> | void)[] = [];

@@ -4,6 +4,13 @@ export { Hub, type HubOptions } from './hub/hub.js';
 export { type FailureKind, failureKinds, Metrics, type SourceCounters } from './hub/metrics.js';
 export { NumberRing, ObjectRing } from './hub/ring.js';
 export { serverFlags } from './options.js';
+export {
+  defaultSeasonDb,
+  type SeasonColumn,
+  SeasonService,
+  type SeasonStatus,
+  seasonColumns,
+} from './season/season-service.js';
 export { logFileName, Recorder, type RecorderFs, type RecorderOptions } from './sinks/recorder.js';
 export { DemoSource } from './sources/demo.js';
 export { type DsPortsOptions, DsPortsSource } from './sources/ds-ports.js';

@@ -65,7 +65,9 @@ describe('frc-dashboard under a TCP flood', () => {
       });
       ws.once('error', reject);
     });
-    expect(snapshot.length).toBeLessThan(4 << 20);
+    // The console's newest 4 MiB (--snapshot-console-bytes) with the history and the story:
+    // never the 16 MiB the console holds.
+    expect(snapshot.length).toBeLessThan(8 << 20);
     expect(JSON.parse(snapshot).type).toBe('snapshot');
   }, 60_000);
 

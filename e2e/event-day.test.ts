@@ -40,7 +40,7 @@ afterAll(async () => {
   await stopAll();
 });
 
-const views = ['overview', 'power', 'console', 'robot', 'logs', 'field', 'packets'];
+const views = ['overview', 'power', 'console', 'robot', 'logs', 'season', 'field', 'packets'];
 const text = (cdp: Cdp, selector: string) =>
   cdp.evaluate<string | null>(
     `document.querySelector(${JSON.stringify(selector)})?.textContent ?? null`,

@@ -70,6 +70,9 @@ describe('frc-season on the real logs', () => {
       if (Number.isFinite(minV)) expect(row.min_battery_v).toBeCloseTo(minV, 5);
       else expect(row.min_battery_v).toBeNull(); // no robot in the whole log
       expect(row.path).toMatch(/^2022\/week [13]\//);
+      let lost = 0;
+      for (const p of log.lostPercent) lost += p;
+      expect(row.lost_packets_pct).toBeCloseTo(lost / log.count, 6);
       let events = null;
       try {
         events = readDsevents(new Uint8Array(readFileSync(join(realLogs, `${name}.dsevents`))));

@@ -10,8 +10,18 @@ import { jumps } from './views/overview/WindowBar.js';
 import { Packets } from './views/packets/Packets.js';
 import { Power } from './views/power/Power.js';
 import { Robot } from './views/robot/Robot.js';
+import { Season } from './views/season/Season.js';
 
-export const views = ['overview', 'power', 'console', 'robot', 'logs', 'field', 'packets'] as const;
+export const views = [
+  'overview',
+  'power',
+  'console',
+  'robot',
+  'logs',
+  'season',
+  'field',
+  'packets',
+] as const;
 type View = (typeof views)[number];
 
 /**
@@ -202,6 +212,7 @@ export function App() {
         {view === 'console' && <Console />}
         {view === 'robot' && <Robot />}
         {view === 'logs' && <Logs onOpened={() => setView('overview')} />}
+        {view === 'season' && <Season onOpened={() => setView('overview')} />}
         {view === 'field' && <Field />}
         {view === 'packets' && <Packets />}
       </main>

@@ -176,7 +176,7 @@ export function summarizeDslog(log: Dslog, events: Dsevents | null): LogSummary 
     // code with comms for 0.25 s, until back for 1 s (the dashboard's episodes).
     commsLost: episodes(n, (i) => !has(i) && firstData >= 0 && i > firstData, clear),
     codeLost: episodes(n, (i) => has(i) && !robotCode(i), clear, Math.round(CODE_LOST_S / ENTRY_S)),
-    lostPacketsPct: lostN > 0 ? (lostSum / lostN) * 100 : null,
+    lostPacketsPct: lostN > 0 ? lostSum / lostN : null,
     tripMsP50: median(Float64Array.from(trips)),
     maxTotalCurrentA: Number.isFinite(maxTotal) ? maxTotal : null,
     ampHours: Number.isFinite(maxTotal) ? ampSeconds / 3600 : null,

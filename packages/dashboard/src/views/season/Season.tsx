@@ -227,25 +227,24 @@ export function Season({ onOpened }: { onOpened: () => void }) {
           />
         </div>
       )}
-      <div className="season-table" role="table" aria-label="every log of the season">
-        <div className="season-row head" role="row">
+      <div className="season-table">
+        <div className="season-row head">
           {columns.map((c) => (
             <button
               key={c.sort}
               type="button"
-              role="columnheader"
               data-sort={c.sort}
-              aria-sort={sort.by === c.sort ? (sort.desc ? 'descending' : 'ascending') : 'none'}
+              title={`sort by ${c.head}${sort.by === c.sort ? (sort.desc ? ' (newest or highest first)' : ' (oldest or lowest first)') : ''}`}
               onClick={() => setSort({ by: c.sort, desc: sort.by === c.sort ? !sort.desc : false })}
             >
               {c.head}
               {sort.by === c.sort ? (sort.desc ? ' ▼' : ' ▲') : ''}
             </button>
           ))}
-          <span role="columnheader">battery</span>
-          <span role="columnheader">label</span>
-          <span role="columnheader" />
-          <span role="columnheader">log</span>
+          <span>battery</span>
+          <span>label</span>
+          <span />
+          <span>log</span>
         </div>
         <VirtualList
           items={logs ?? []}
@@ -254,19 +253,16 @@ export function Season({ onOpened }: { onOpened: () => void }) {
           row={(l) => (
             <div
               className={`season-row ${l.problem ? 'log-error' : ''}`}
-              role="row"
               data-path={l.path}
               title={l.problem ?? l.path}
             >
               {columns.map((c) => (
-                <span key={c.sort} role="cell">
-                  {c.cell(l)}
-                </span>
+                <span key={c.sort}>{c.cell(l)}</span>
               ))}
-              <span role="cell">
+              <span>
                 <Sparkline trace={l.battery_trace} />
               </span>
-              <span role="cell">
+              <span>
                 <input
                   aria-label={`battery of ${l.path}`}
                   defaultValue={l.battery ?? ''}
@@ -279,12 +275,12 @@ export function Season({ onOpened }: { onOpened: () => void }) {
                   }}
                 />
               </span>
-              <span role="cell">
+              <span>
                 <button type="button" onClick={() => void open(l.path)}>
                   open
                 </button>
               </span>
-              <span role="cell">{l.problem ? `${l.path}: ${l.problem}` : l.path}</span>
+              <span>{l.problem ? `${l.path}: ${l.problem}` : l.path}</span>
             </div>
           )}
         />

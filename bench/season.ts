@@ -15,6 +15,7 @@ import {
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { performance } from 'node:perf_hooks';
+import { readDslog, writeDslog } from '@frc-sim/proto';
 import { syntheticDslog } from '../packages/proto/src/test-support/synthetic-log.js';
 import { SeasonDb } from '../packages/season/src/database.js';
 import { indexFolder } from '../packages/season/src/indexer.js';
@@ -24,9 +25,10 @@ import { fmt, peakMemory, printTable, type Row, sampleMemory } from './harness.j
 const root = join(import.meta.dirname, '..');
 const fri = join(root, 'fixtures', 'real-logs', '2022_02_25 21_25_39 Fri.dsevents');
 
-/** `count` log pairs, 20 per event folder. */
-function writeSeason(dir: string, count: number): number {
-  const dslog = syntheticDslog(7500);
+/** `count` log pairs, 20 per event folder (`version` 3: the format dslogparser reads). */
+function writeSeason(dir: string, count: number, version: 3 | 4 = 4): number {
+  const v4 = syntheticDslog(7500);
+  const dslog = version === 4 ? v4 : writeDslog(readDslog(v4), 3);
   const events = statSync(fri).size;
   let bytes = 0;
   for (let i = 0; i < count; i++) {
@@ -51,6 +53,52 @@ const queries: [string, string][] = [
     "SELECT path, count(*) FROM console WHERE message ILIKE '%CAN frame%' GROUP BY path",
   ],
 ];
+
+/**
+ * dslogparser (PyPI; it reads only version 3 .dslog files: today's DS writes version 4) on a v3
+ * copy of the same season, beside frc-season indexing that copy.
+ */
+async function againstDslogparser(work: string, count: number): Promise<Row[]> {
+  const script = join(root, '.venv-peer', 'bin', 'dslog2csv.py');
+  const python = join(root, '.venv-peer', 'bin', 'python');
+  if (!existsSync(script))
+    return [
+      {
+        work: 'dslogparser dslog2csv.py',
+        value: 'not installed',
+        note: '.venv-peer/bin/pip install dslogparser',
+      },
+    ];
+  const dir = join(work, 'season-v3');
+  writeSeason(dir, count, 3);
+  const db = await SeasonDb.open(join(work, 'season-v3.duckdb'));
+  const ours = await indexFolder(dir, db);
+  db.close();
+  const files = spawnSync('find', [dir, '-name', '*.dslog'], { encoding: 'utf8' })
+    .stdout.trim()
+    .split('\n');
+  const t = performance.now();
+  const run = spawnSync(python, [script, '-o', join(work, 'out.csv'), ...files], {
+    encoding: 'utf8',
+    maxBuffer: 1 << 26,
+  });
+  const s = (performance.now() - t) / 1000;
+  return [
+    {
+      work: `frc-season, ${count} v3 logs`,
+      value: `${fmt(count / ours.seconds)} logs/s (${ours.seconds.toFixed(2)} s)`,
+      note: 'the table, the console, incremental next time',
+    },
+    {
+      work: `dslogparser dslog2csv.py, the same ${count} v3 logs`,
+      value:
+        run.status === 0
+          ? `${fmt(count / s)} logs/s (${s.toFixed(1)} s)`
+          : `failed: ${run.stderr.trim().split('\n').at(-1)}`,
+      note: 'one CSV of every entry, without --add-match-info (it reads no v4 .dsevents either); no console, nothing incremental',
+    },
+  ];
+}
 
 export async function runSeasonBench(): Promise<void> {
   const rows: Row[] = [];
@@ -81,38 +129,7 @@ export async function runSeasonBench(): Promise<void> {
         value: `${fmt(count / first.seconds)} logs/s, ${(totalMb / first.seconds).toFixed(0)} MB/s (${first.seconds.toFixed(2)} s)`,
         note: `re-index unchanged ${(again.seconds * 1000).toFixed(0)} ms; queries ${latencies.map((ms) => `${ms.toFixed(1)} ms`).join(' / ')}`,
       });
-      if (count === 100) {
-        const script = join(root, '.venv-peer', 'bin', 'dslog2csv.py');
-        const python = join(root, '.venv-peer', 'bin', 'python');
-        if (existsSync(script)) {
-          const files = spawnSync('find', [dir, '-name', '*.dslog'], { encoding: 'utf8' })
-            .stdout.trim()
-            .split('\n');
-          const t = performance.now();
-          const run = spawnSync(
-            python,
-            [script, '--add-match-info', '-o', join(work, 'out.csv'), ...files],
-            {
-              encoding: 'utf8',
-              maxBuffer: 1 << 26,
-            },
-          );
-          const s = (performance.now() - t) / 1000;
-          rows.push({
-            work: 'dslogparser dslog2csv.py, the same 100 logs',
-            value:
-              run.status === 0
-                ? `${fmt(count / s)} logs/s (${s.toFixed(1)} s)`
-                : `failed: ${run.stderr.split('\n').at(-2)}`,
-            note: 'one CSV of every entry; no incremental run, no console',
-          });
-        } else
-          rows.push({
-            work: 'dslogparser dslog2csv.py',
-            value: 'not installed',
-            note: '.venv-peer/bin/pip install dslogparser',
-          });
-      }
+      if (count === 100) rows.push(...(await againstDslogparser(work, count)));
     }
   } finally {
     rmSync(work, { recursive: true, force: true });

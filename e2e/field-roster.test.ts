@@ -2,7 +2,8 @@
 // on it waits (no squatting an empty station), and a team's second DS takes over its station once
 // the first has gone quiet for 2 s (on the field's injected clock), never a second one; while
 // the first is live, a claim from another address is told "waiting" and closed. Spoken as bytes on TCP 1750: team number `00 03 18 00 fe` (254), answers
-// `00 03 19 04 00` (blue 2, good) and `00 03 19 00 02` (waiting).
+// `00 03 19 04 00` (blue 2, good) and `00 03 19 00 02` (waiting); the new handshake's waiting is
+// `00 06 1f 00 02 00 00 00` on a connection read until the DS leaves, never upgraded.
 import { connect, type Socket } from 'node:net';
 import { encodeDsToFmsFrame, toHex } from '@frc-sim/proto';
 import { FmsSource, Hub } from '@frc-sim/server';
@@ -114,5 +115,42 @@ describe('the field roster', () => {
     await waitFor('blue 2 again', () => again.heard().startsWith('0003190400'));
     await waitFor('the first closed', () => bound.closed());
     expect(fms.addresses()).toEqual({ 254: '127.0.0.2' });
+  });
+
+  it('a new-handshake DS not on the roster: 00 06 1f 00 02 00 00 00, then read and never upgraded', async () => {
+    const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC', teams: { 254: 'blue2' } });
+    await fms.start(new Hub());
+    cleanups.push(() => fms.stop());
+    const socket: Socket = connect({ port: fms.bound.tcp as number, host: '127.0.0.1' });
+    socket.on('error', () => {});
+    cleanups.push(() => {
+      socket.destroy();
+    });
+    let heard = '';
+    let closed = false;
+    socket.on('data', (d) => {
+      heard += toHex(new Uint8Array(d));
+    });
+    socket.on('close', () => {
+      closed = true;
+    });
+    await new Promise<void>((r) => socket.once('connect', () => r()));
+    const hello = encodeDsToFmsFrame({
+      type: 'dsHello',
+      udpPort: 1121,
+      flags: 0,
+      teamNumber: 1678,
+    });
+    socket.write(hello);
+    await waitFor('waiting', () => heard === '00061f0002000000');
+    // Now on the roster: this connection still is not upgraded, however often it says hello;
+    // the field keeps reading it (past the 2 s a silent connection gets) until the DS leaves.
+    expect(fms.assignTeam(1678, 'red3')).toBeNull();
+    socket.write(hello);
+    await new Promise((r) => setTimeout(r, 2500));
+    expect([heard, closed]).toEqual(['00061f0002000000', false]);
+    expect(fms.state().stations.find((x) => x.station === 'red3')?.teamNumber ?? null).not.toBe(
+      1678,
+    );
   });
 });

@@ -65,7 +65,7 @@ const matchTypeOfLevel: Record<TournamentLevel, MatchType> = {
 };
 
 const KEEPALIVE_MS = 1000; // Cheesy Arena drops a DS silent for 5 s
-const WAITING_REDIAL_MS = 2000; // "waiting" is never upgraded on the same connection
+const WAITING_REDIAL_MS = 2000; // "waiting" or "wrong station" is never upgraded on a connection
 const CONTROL_TIMEOUT_MS = 2000;
 
 export class FmsLink {
@@ -144,7 +144,9 @@ export class FmsLink {
       if (this.state.tcpConnected && !this.answered)
         this.state.protocol = this.state.protocol === 'new' ? 'classic' : 'new';
       this.state.tcpConnected = false;
-      this.state.stationStatus = null;
+      // A station is lost with its connection; "waiting" (or "wrong station") holds through the
+      // pause before the redial, which is what the DS is doing.
+      if (this.state.stationStatus === 'good') this.state.stationStatus = null;
     });
     this.tcp.on('frame', (f) => this.onFrame(f));
     this.tcp.start();
@@ -183,12 +185,19 @@ export class FmsLink {
     }
     if (frame.type === 'stationInfo' || frame.type === 'stationAssignment') {
       this.answered = true;
-      // The newer handshake echoes the team: one that is not ours was meant for another DS.
-      if (frame.type === 'stationAssignment' && frame.teamNumber !== this.ds.options.teamNumber)
+      // The newer handshake echoes the team: one that is another's was meant for another DS. A
+      // field with no station for us answers team 0 (`00 06 1f 00 02 00 00 00`): that is ours.
+      if (
+        frame.type === 'stationAssignment' &&
+        frame.teamNumber !== 0 &&
+        frame.teamNumber !== this.ds.options.teamNumber
+      )
         return;
       this.state.stationStatus = frame.stationStatus;
-      if (frame.stationStatus === 'waiting') {
-        // Station byte 0 here means "no station", not Red 1; and the match is over.
+      if (frame.stationStatus !== 'good') {
+        // "Waiting" (no station: byte 0 is not Red 1; the match is over) or "wrong station": a
+        // field never upgrades this connection, so close it and dial again, in the same
+        // handshake, as the NI DS does (WIRE-NOTES).
         if (this.ds.state.gameData !== '') this.ds.setGameData('');
         this.tcp.redial(WAITING_REDIAL_MS);
       } else this.ds.setAlliance(frame.alliance);

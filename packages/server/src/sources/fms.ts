@@ -423,7 +423,7 @@ export class FmsSource implements Source {
     };
     const splitter = new FrameSplitter('ds-to-fms-tcp');
     let station: StationState | null = null;
-    /** Named a team (a waiting DS may name it again on the same connection). */
+    /** Named a team (once: a waiting connection is never upgraded). */
     let isNamed = false;
     const silent = setTimeout(() => {
       if (isNamed) return;
@@ -447,9 +447,11 @@ export class FmsSource implements Source {
             metrics.failure(NAME, 'decode-error', `ds-to-fms-tcp: ${(error as Error).message}`);
             return;
           }
-          // The first frame names the team: 0x18 (classic) or the DS hello 0x1e (new).
-          if ((frame.type === 'teamNumber' || frame.type === 'dsHello') && !station) {
-            if (!isNamed) named();
+          // The first frame names the team: 0x18 (classic) or the DS hello 0x1e (new). A
+          // connection answered "waiting" stays so, as a real field's does: it is read until the
+          // DS leaves, never upgraded (the DS redials for its station).
+          if ((frame.type === 'teamNumber' || frame.type === 'dsHello') && !isNamed) {
+            named();
             isNamed = true;
             if (!socket.writableEnded) station = this.claim(socket, frame);
           }
@@ -486,13 +488,20 @@ export class FmsSource implements Source {
       controlPort: frame.type === 'dsHello' && frame.udpPort > 0 ? frame.udpPort : null,
     });
     const station = typeof result === 'string' ? null : result;
-    // No station: "waiting" (station byte 0: none); the DS redials (WIRE-NOTES).
+    // No station: "waiting" (station byte 0: none; the new handshake's team 0, flags 0, as a
+    // real field sends `00 06 1f 00 02 00 00 00`); the DS redials (WIRE-NOTES).
     const alliance = station ? allianceOf(station.station) : allianceOf('red1');
     const stationStatus = station ? 'good' : 'waiting';
     socket.write(
       encodeFmsToDsFrame(
         protocol === 'new'
-          ? { type: 'stationAssignment', alliance, stationStatus, flags: 1, teamNumber: team }
+          ? {
+              type: 'stationAssignment',
+              alliance,
+              stationStatus,
+              flags: station ? 1 : 0,
+              teamNumber: station ? team : 0,
+            }
           : { type: 'stationInfo', alliance, stationStatus },
       ),
     );

@@ -1,7 +1,7 @@
 // The replay story: real logs and the real capture through the server give the live path's events.
 
 import { createSocket } from 'node:dgram';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { connect } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -10,6 +10,7 @@ import { buildApp, eventSchema, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith, readCapture } from '../packages/proto/src/test-support/external.js';
 import { readFixture, realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { publicError } from '../packages/server/src/http/log-folder.js';
 import { startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
@@ -65,6 +66,50 @@ describe('replay', () => {
       url: `/api/logs/${encodeURIComponent('2022_02_28 21_49_43 Mon.dslog')}`,
     });
     expect(raw.rawPayload.length).toBe(3100);
+  });
+
+  it('a folder as teams keep it: subfolders, X.DSLOG with its X.DSEVENTS, served by their paths (issue 24)', async () => {
+    const root = mkdtempSync(join(tmpdir(), 'frc-nested-logs-'));
+    cleanups.push(() => rmSync(root, { recursive: true, force: true }));
+    const fri = '2022_02_25 21_25_39 Fri';
+    mkdirSync(join(root, 'Log Files', 'DSLogs'), { recursive: true });
+    mkdirSync(join(root, '2022', 'week 3'), { recursive: true });
+    copyFileSync(join(realLogs, `${fri}.dslog`), join(root, 'Log Files', 'DSLogs', 'FRI.DSLOG'));
+    copyFileSync(
+      join(realLogs, `${fri}.dsevents`),
+      join(root, 'Log Files', 'DSLogs', 'FRI.DSEVENTS'),
+    );
+    copyFileSync(
+      join(realLogs, '2022_03_19 12_55_56 Sat.dslog'),
+      join(root, '2022', 'week 3', 'Sat.dslog'),
+    );
+    const app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: root });
+    cleanups.push(() => app.close());
+    const list = (await app.inject({ method: 'GET', url: '/api/logs' })).json();
+    expect(list.logs.map((l: { name: string; error?: string }) => [l.name, l.error])).toEqual([
+      ['2022/week 3/Sat', undefined],
+      ['Log Files/DSLogs/FRI', undefined],
+    ]);
+    // The Fri pair's match came from its .DSEVENTS (found whatever its case).
+    const replay = await app.inject({
+      method: 'GET',
+      url: `/api/replay/${encodeURIComponent('Log Files/DSLogs/FRI')}`,
+    });
+    expect(replay.statusCode).toBe(200);
+    expect(replay.json().events.some((e: { kind: string }) => e.kind === 'console')).toBe(true);
+    // A path the walk did not list is none, whatever it spells.
+    for (const bad of ['Log Files/DSLogs/../DSLogs/FRI', '../FRI', 'Log Files//DSLogs/FRI'])
+      expect(
+        (await app.inject({ method: 'GET', url: `/api/replay/${encodeURIComponent(bad)}` }))
+          .statusCode,
+        bad,
+      ).toBe(404);
+    // A file another program holds open is said in words (the DS's current log on Windows).
+    expect(
+      publicError(Object.assign(new Error('EBUSY: resource busy or locked'), { code: 'EBUSY' })),
+    ).toBe(
+      'the Driver Station is writing it (the file is locked); it is listed again when it closes',
+    );
   });
 
   it("serves a FIRST DS .wpilog of the --logs folder (WPILib's real writer's file) as the same events", async () => {

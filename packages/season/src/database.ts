@@ -10,7 +10,7 @@ import {
   LIST,
   listValue,
 } from '@duckdb/node-api';
-import { CliError } from '@frc-sim/proto/node';
+import { CliError, logKindOf } from '@frc-sim/proto/node';
 import type { ReadLog } from './read-log.js';
 
 /** Bumped when a table changes: an older frc-season refuses a newer file in words. */
@@ -210,7 +210,7 @@ function optional(
 function appendLog(a: DuckDBAppender, l: ReadLog, battery: string | null): void {
   const s = l.summary;
   a.appendVarchar(l.log.path);
-  optional(a, s?.kind ?? (l.log.file.endsWith('.wpilog') ? 'first-ds' : 'ni-ds'), 'varchar');
+  optional(a, s?.kind ?? (logKindOf(l.log.file) === 'wpilog' ? 'first-ds' : 'ni-ds'), 'varchar');
   if (s?.startMs != null && Number.isFinite(s.startMs)) a.appendTimestamp(timestamp(s.startMs));
   else a.appendNull();
   optional(a, s?.durationS ?? null, 'double');

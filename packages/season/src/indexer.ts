@@ -96,7 +96,7 @@ export async function indexFolder(
 ): Promise<IndexResult> {
   const now = options.now ?? Date.now;
   const started = now();
-  const { logs, skipped } = scanFolder(folder);
+  const { logs, skipped } = await scanFolder(folder);
   const known = await db.known();
   const todo: LogFile[] = [];
   let fresh = 0;

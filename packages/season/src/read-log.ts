@@ -3,7 +3,7 @@
 // result with the reader's own words: the index keeps it as a row with its problem.
 import { readFileSync } from 'node:fs';
 import { readDsevents, readDslog, readWpilog } from '@frc-sim/proto';
-import { describeError } from '@frc-sim/proto/node';
+import { describeError, logKindOf } from '@frc-sim/proto/node';
 import {
   type ConsoleRow,
   dseventsConsole,
@@ -39,7 +39,7 @@ export function readLog(log: LogFile, maxBytes = MAX_LOG_BYTES): ReadLog {
     return { log, summary: null, console: [], problem: `over ${maxBytes >> 20} MiB: not read` };
   try {
     const bytes = new Uint8Array(readFileSync(log.file));
-    if (log.file.endsWith('.wpilog')) {
+    if (logKindOf(log.file) === 'wpilog') {
       const summary = summarizeWpilog(readWpilog(bytes), log.mtimeMs);
       return { log, summary, console: [], problem: summary.problem };
     }

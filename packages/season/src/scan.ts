@@ -1,54 +1,44 @@
-// Every log under a folder, recursively (per event, per year, `DSLogs` under `Log Files`, copies
-// from other laptops): a .dslog with the .dsevents of the same name is one log, a .dsevents alone
-// is none (it has no entries), a .wpilog is one. Symlinked folders are not followed (a loop, or
-// a USB stick's whole tree twice); a folder that cannot be read is skipped and said.
-import { readdirSync, statSync } from 'node:fs';
-import { join, relative, sep } from 'node:path';
+// Every log under a folder, as proto's walker finds them (subfolders to a bounded depth and
+// count, any case, folder symlinks not followed: the same list frc-dashboard --logs serves): a
+// .dslog with the .dsevents of the same name is one log, a .dsevents alone is none (it has no
+// entries), a .wpilog is one.
+import { stat } from 'node:fs/promises';
+import { join } from 'node:path';
+import { eventsOf, logKindOf, walkLogFolder } from '@frc-sim/proto/node';
 import type { LogFile } from './read-log.js';
 
 export interface Scan {
   logs: LogFile[];
-  /** Folders that could not be read, with why. */
+  /** Folders or files that could not be read, with why; and a note when a limit cut the walk. */
   skipped: string[];
 }
 
-export function scanFolder(root: string): Scan {
+export async function scanFolder(root: string): Promise<Scan> {
+  const walk = await walkLogFolder(root);
   const logs: LogFile[] = [];
-  const skipped: string[] = [];
-  const walk = (dir: string) => {
-    let names: import('node:fs').Dirent[];
+  const skipped = [...walk.skipped];
+  if (walk.cut)
+    skipped.push('more logs or deeper folders than the walk takes (10,000 files, 8 deep)');
+  for (const path of walk.files) {
+    const kind = logKindOf(path);
+    if (kind === 'dsevents') continue;
+    const file = join(root, ...path.split('/'));
+    const pair = kind === 'dslog' ? eventsOf(path, walk.files) : null;
+    const events = pair ? join(root, ...pair.split('/')) : null;
     try {
-      names = readdirSync(dir, { withFileTypes: true });
+      const a = await stat(file);
+      const b = events ? await stat(events) : null;
+      if (!a.isFile()) continue;
+      logs.push({
+        path,
+        file,
+        events,
+        sizeBytes: a.size + (b?.size ?? 0),
+        mtimeMs: Math.max(a.mtimeMs, b?.mtimeMs ?? 0),
+      });
     } catch (error) {
-      skipped.push(`${dir}: ${(error as Error).message}`);
-      return;
+      skipped.push(`${path}: ${(error as NodeJS.ErrnoException).code ?? 'unreadable'}`);
     }
-    const files = new Set(names.filter((d) => d.isFile()).map((d) => d.name));
-    for (const d of names) {
-      const abs = join(dir, d.name);
-      if (d.isDirectory()) walk(abs);
-      else if (d.isFile() && (d.name.endsWith('.dslog') || d.name.endsWith('.wpilog'))) {
-        const eventsName = d.name.endsWith('.dslog')
-          ? d.name.replace(/\.dslog$/, '.dsevents')
-          : null;
-        const events = eventsName && files.has(eventsName) ? join(dir, eventsName) : null;
-        try {
-          const a = statSync(abs);
-          const b = events ? statSync(events) : null;
-          logs.push({
-            path: relative(root, abs).split(sep).join('/'),
-            file: abs,
-            events,
-            sizeBytes: a.size + (b?.size ?? 0),
-            mtimeMs: Math.max(a.mtimeMs, b?.mtimeMs ?? 0),
-          });
-        } catch (error) {
-          skipped.push(`${abs}: ${(error as Error).message}`);
-        }
-      }
-    }
-  };
-  walk(root);
-  logs.sort((a, b) => (a.path < b.path ? -1 : a.path > b.path ? 1 : 0));
+  }
   return { logs, skipped };
 }

@@ -1,7 +1,8 @@
 // frc-proto as users run it: the built bin, with arguments and with stdin (run `npm run build` first;
 // `npm test` does).
 import { spawnSync } from 'node:child_process';
-import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { realLogs, repoRoot } from '../test-support/fixtures.js';
@@ -161,6 +162,29 @@ describe('frc-proto log commands', () => {
       ['2022_02_28 21_49_43 Mon', '2022-03-01T03:49:43.640378Z', 4.4, false],
       ['2022_03_19 12_55_56 Sat', '2022-03-19T16:55:56.783346Z', 268.6, true],
     ]);
+  });
+
+  it('lists the subfolders too, by path, a pair in any case with its match (issue 24)', () => {
+    const root = mkdtempSync(join(tmpdir(), 'frc-proto-logs-'));
+    try {
+      mkdirSync(join(root, '2022', 'week 1'), { recursive: true });
+      const fri = '2022_02_25 21_25_39 Fri';
+      copyFileSync(join(logs, `${fri}.dslog`), join(root, '2022', 'week 1', 'FRI.DSLOG'));
+      copyFileSync(join(logs, `${fri}.dsevents`), join(root, '2022', 'week 1', 'FRI.dsevents'));
+      copyFileSync(join(logs, '2022_02_28 21_49_43 Mon.dslog'), join(root, 'Mon.dslog'));
+      const r = run(['logs', root, '--json']);
+      expect(r.code).toBe(0);
+      const rows = r.out
+        .trim()
+        .split('\n')
+        .map((l) => JSON.parse(l));
+      expect(rows.map((x) => [x.name, x.seconds])).toEqual([
+        ['2022/week 1/FRI', 254.76],
+        ['Mon', 4.4],
+      ]);
+    } finally {
+      rmSync(root, { recursive: true, force: true });
+    }
   });
 
   it('prints a .dslog as CSV and JSON lines with exact values', () => {

@@ -5,5 +5,6 @@ export * from './files.js';
 export * from './flags.js';
 export * from './log-folders.js';
 export * from './log-limiter.js';
+export * from './log-walk.js';
 export * from './metronome.js';
 export * from './sockets.js';

@@ -1,5 +1,3 @@
-// `frc-proto dslog|dsevents|logs`: the log readers on the command line (issue: DS logs).
-import { readdirSync, statSync } from 'node:fs';
 import { basename, extname, join } from 'node:path';
 import { readDsevents } from '../logs/dsevents.js';
 import { type Dslog, dslogStatusBits, pdTypeNames, readDslog } from '../logs/dslog.js';
@@ -17,6 +15,7 @@ import { toHex } from '../wire/hex.js';
 import { CliError } from './cli-runner.js';
 import { readRegularFile } from './files.js';
 import type { FlagValues } from './flags.js';
+import { eventsOf, logBase, logKindOf, walkLogFolder } from './log-walk.js';
 
 export const logCommands = ['dslog', 'dsevents', 'logs', 'wpilog'] as const;
 
@@ -213,23 +212,25 @@ function printWpilog(path: string, flags: FlagValues, out: Out): number {
   return problems.count > 0 ? 1 : 0;
 }
 
-/** One line per .dslog in a folder: start, duration, match (from its .dsevents), robot. */
-function listLogs(folder: string, json: boolean, out: Out): number {
-  let names: string[];
+/**
+ * One line per .dslog in a folder and its subfolders (log-walk.ts): start, duration, match (from
+ * its .dsevents), robot; each named by its path in the folder.
+ */
+async function listLogs(folder: string, json: boolean, out: Out): Promise<number> {
+  let files: string[];
   try {
-    names = readdirSync(folder)
-      .filter((n) => n.endsWith('.dslog'))
-      .sort();
+    files = (await walkLogFolder(folder)).files;
   } catch (error) {
     const code = (error as NodeJS.ErrnoException).code;
     throw new CliError(
       code === 'ENOTDIR' ? `${folder} is a file, not a folder` : `no such folder: ${folder}`,
     );
   }
+  const names = files.filter((n) => logKindOf(n) === 'dslog');
   const rows = names.map((name, i) => {
     if (process.stderr.isTTY && names.length > 20)
       process.stderr.write(`\rreading ${i + 1}/${names.length}`);
-    const base = basename(name, '.dslog');
+    const base = logBase(name);
     const row: Record<string, string | number | boolean | null> = {
       name: base,
       start: null,
@@ -240,16 +241,21 @@ function listLogs(folder: string, json: boolean, out: Out): number {
     };
     try {
       const log = readDslog(
-        readRegularFile(join(folder, name), name, undefined, logHeadCheck('dslog')),
+        readRegularFile(join(folder, ...name.split('/')), name, undefined, logHeadCheck('dslog')),
       );
       row.start = log.startIso;
       row.seconds = +(log.count * 0.02).toFixed(2);
       row.robot = log.battery.some((v) => !Number.isNaN(v));
       row.problems = log.problems.length;
-      const events = join(folder, `${base}.dsevents`);
-      if (statSync(events, { throwIfNoEntry: false })) {
+      const pair = eventsOf(name, files);
+      if (pair) {
         const match = readDsevents(
-          readRegularFile(events, `${base}.dsevents`, undefined, logHeadCheck('dsevents')),
+          readRegularFile(
+            join(folder, ...pair.split('/')),
+            pair,
+            undefined,
+            logHeadCheck('dsevents'),
+          ),
         ).match;
         if (match)
           row.match = `${match.matchType} ${match.matchNumber}${match.replay > 1 ? ` (replay ${match.replay})` : ''}${match.eventName ? ` @ ${match.eventName}` : ''}`;

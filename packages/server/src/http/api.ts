@@ -1,5 +1,6 @@
 // GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
 import { ProblemList, readDsevents, readDslog, readWpilogAsync } from '@frc-sim/proto';
+import { logBase, logKindOf } from '@frc-sim/proto/node';
 import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
 import type { SeasonService } from '../season/season-service.js';
@@ -148,24 +149,30 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     }
   };
 
-  // The same events the live stream carries, for a log pair of the folder (by its base name),
-  // or for a .wpilog of the folder (by its whole name).
-  app.get<{ Params: { base: string } }>('/api/replay/:base', async (request, reply) => {
+  /** A log the folder lists, by its base (a .dslog pair) or its whole path (a .wpilog). */
+  const sendListed = async (reply: FastifyReply, base: string) => {
     if (!folder) return reply.code(404).send(noFolder);
-    const base = request.params.base;
     try {
-      if (base.endsWith('.wpilog')) {
+      if (logKindOf(base) === 'wpilog') {
         const file = await folder.readWithTime(base);
         if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
         return sendWpilog(reply, file.bytes, file.mtimeMs);
       }
-      const dslog = await folder.read(`${base}.dslog`);
+      const name = await folder.find(base, 'dslog');
+      const dslog = name ? await folder.read(name) : null;
       if (!dslog) return reply.code(404).send({ error: 'no such log in the folder' });
-      return sendReplay(reply, dslog, await folder.read(`${base}.dsevents`).catch(() => null));
+      const pair = await folder.find(base, 'dsevents');
+      return sendReplay(reply, dslog, pair ? await folder.read(pair).catch(() => null) : null);
     } catch (error) {
       return reply.code(400).send({ error: publicError(error) });
     }
-  });
+  };
+
+  // The same events the live stream carries, for a log pair of the folder (by its base: its path
+  // in the folder without the extension), or for a .wpilog of the folder (by its whole path).
+  app.get<{ Params: { base: string } }>('/api/replay/:base', async (request, reply) =>
+    sendListed(reply, request.params.base),
+  );
 
   // A log of the season index (issue 21), by the path it was indexed under: the same events.
   app.get<{ Querystring: { path?: string } }>('/api/season/replay', async (request, reply) => {
@@ -173,17 +180,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     if (!folder || !options.season) return reply.code(404).send(noFolder);
     if (!(await options.season.has(path)))
       return reply.code(404).send({ error: 'no such log in the season index' });
-    try {
-      const file = await folder.readNested(path);
-      if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
-      if (path.endsWith('.wpilog')) return sendWpilog(reply, file.bytes, file.mtimeMs);
-      const events = await folder
-        .readNested(path.replace(/\.dslog$/, '.dsevents'))
-        .catch(() => null);
-      return sendReplay(reply, file.bytes, events?.bytes ?? null);
-    } catch (error) {
-      return reply.code(400).send({ error: publicError(error) });
-    }
+    return sendListed(reply, logKindOf(path) === 'wpilog' ? path : logBase(path));
   });
 
   // An uploaded pair, as base64 in JSON ({ dslog, dsevents? }), or a FIRST DS log ({ wpilog }):

@@ -1,10 +1,11 @@
-// The --logs folder, read safely for the API (docs/security.md): only names that readdir returned
-// (no paths, no device names such as CON or NUL), only regular files (a FIFO or a device never
-// hangs a request), symlinks followed only while they stay inside the folder, never the absolute
-// path and never a file's bytes in an answer. Summaries are cached by name, size and mtime, so a
+// The --logs folder, read safely for the API (docs/security.md): only the paths proto's walker
+// listed (its subfolders too, bounded; never a path a request made up, nor a device name such as
+// CON or NUL), only regular files (a FIFO or a device never hangs a request), symlinks followed
+// only while they stay inside the folder (a drive root or `/` too), never the absolute path and
+// never a file's bytes in an answer. Summaries are cached by name, size and mtime, so a
 // listing reads each log once.
-import { readdir, realpath, stat } from 'node:fs/promises';
-import { basename, join, sep } from 'node:path';
+import { realpath, stat } from 'node:fs/promises';
+import { basename, join } from 'node:path';
 import {
   checkWpilogHead,
   isDecodeError,
@@ -14,7 +15,16 @@ import {
   readWpilogAsync,
   WPILOG_HEAD_BYTES,
 } from '@frc-sim/proto';
-import { CliError, readRegularFileAsync } from '@frc-sim/proto/node';
+import {
+  CliError,
+  eventsOf,
+  isInside,
+  type LogKind,
+  logBase,
+  logKindOf,
+  readRegularFileAsync,
+  walkLogFolder,
+} from '@frc-sim/proto/node';
 import { wpilogSummary } from '../sources/replay.js';
 
 /**
@@ -38,6 +48,10 @@ export interface LogSummary {
 /** An error as an API may show it: our own words, or where a log stops being readable. */
 export function publicError(error: unknown): string {
   if (error instanceof CliError) return error.message;
+  // Windows refuses a file another program holds open for writing (the DS's current log).
+  const code = (error as NodeJS.ErrnoException)?.code;
+  if (code === 'EBUSY' || code === 'EPERM')
+    return 'the Driver Station is writing it (the file is locked); it is listed again when it closes';
   if (isDecodeError(error)) return `not a log this reader can read (at byte ${error.offset})`;
   return 'cannot read this file';
 }
@@ -56,57 +70,51 @@ export class LogFolder {
     return basename(this.dir);
   }
 
-  /** Log file names in the folder, as readdir gives them. */
+  /**
+   * Log files in the folder and its subfolders (proto's walker: bounded, any case, no folder
+   * symlinks followed), as paths relative to it with `/`.
+   */
   async names(): Promise<string[]> {
-    const entries = await readdir(this.dir).catch(() => {
+    const walk = await walkLogFolder(this.dir).catch(() => {
       throw new CliError('the log folder cannot be read (was it moved or deleted?)');
     });
-    return entries.filter((n) => /\.(dslog|dsevents|wpilog)$/.test(n)).sort();
+    return walk.files;
   }
 
   /** The path of a file the folder listed, if it (or its symlink's target) is inside the folder. */
   async resolve(name: string): Promise<string | null> {
     if (!(await this.names()).includes(name)) return null;
     this.real ??= await realpath(this.dir);
-    const target = await realpath(join(this.dir, name)).catch(() => null);
-    if (target === null || !target.startsWith(this.real + sep)) return null;
+    const target = await realpath(join(this.dir, ...name.split('/'))).catch(() => null);
+    if (target === null || !isInside(this.real, target)) return null;
     return target;
+  }
+
+  /**
+   * The listed file of a log by its base (its path without the extension) and kind, whatever the
+   * extension's case (`X.DSLOG`); null when the folder has none.
+   */
+  async find(base: string, kind: LogKind): Promise<string | null> {
+    const names = await this.names();
+    return names.find((n) => logKindOf(n) === kind && logBase(n) === base) ?? null;
   }
 
   /** A listed log's bytes, or null when the folder has no such file. */
   async read(name: string): Promise<Uint8Array | null> {
     const path = await this.resolve(name);
     if (path === null) return null;
-    if (name.endsWith('.wpilog'))
+    const kind = logKindOf(name);
+    if (kind === 'wpilog')
       return readRegularFileAsync(path, name, this.maxBytes, {
         bytes: WPILOG_HEAD_BYTES,
         check: checkWpilogHead,
       });
-    const kind = name.endsWith('.dslog') ? 'dslog' : 'dsevents';
-    return readRegularFileAsync(path, name, this.maxBytes, logHeadCheck(kind));
-  }
-
-  /**
-   * A log in a subfolder, by the relative path the season index found it under (forward
-   * slashes; the caller checks the index holds it): inside the folder or nothing, a regular file
-   * of its kind within the size limit. Null when there is no such file.
-   */
-  async readNested(path: string): Promise<{ bytes: Uint8Array; mtimeMs: number } | null> {
-    const parts = path.split('/');
-    if (parts.some((p) => p === '' || p === '.' || p === '..' || p.includes('\\'))) return null;
-    if (!/\.(dslog|dsevents|wpilog)$/.test(path)) return null;
-    this.real ??= await realpath(this.dir);
-    const target = await realpath(join(this.dir, ...parts)).catch(() => null);
-    if (target === null || !target.startsWith(this.real + sep)) return null;
-    const name = parts[parts.length - 1];
-    const check = name.endsWith('.wpilog')
-      ? { bytes: WPILOG_HEAD_BYTES, check: checkWpilogHead }
-      : logHeadCheck(name.endsWith('.dslog') ? 'dslog' : 'dsevents');
-    const info = await stat(target);
-    return {
-      bytes: await readRegularFileAsync(target, name, this.maxBytes, check),
-      mtimeMs: info.mtimeMs,
-    };
+    return readRegularFileAsync(
+      path,
+      name,
+      this.maxBytes,
+      logHeadCheck(kind === 'dslog' ? 'dslog' : 'dsevents'),
+    );
   }
 
   /** A listed log's bytes and modification time (a .wpilog without systemTime is placed by it). */
@@ -122,9 +130,9 @@ export class LogFolder {
   async list(): Promise<LogSummary[]> {
     const names = await this.names();
     const out: LogSummary[] = [];
-    for (const name of names.filter((n) => /\.(dslog|wpilog)$/.test(n))) {
-      // A .wpilog is listed by its whole name (it has no pair); a .dslog by its base.
-      const base = name.endsWith('.dslog') ? basename(name, '.dslog') : name;
+    for (const name of names.filter((n) => logKindOf(n) === 'dslog' || logKindOf(n) === 'wpilog')) {
+      // A .wpilog is listed by its whole path (it has no pair); a .dslog by its base.
+      const base = logKindOf(name) === 'dslog' ? logBase(name) : name;
       const path = await this.resolve(name);
       if (path === null) {
         out.push({ name: base, error: 'outside the log folder (a symlink), not served' });
@@ -146,7 +154,7 @@ export class LogFolder {
 
   private async summarize(name: string, base: string, names: string[]): Promise<LogSummary> {
     try {
-      if (name.endsWith('.wpilog')) {
+      if (logKindOf(name) === 'wpilog') {
         const file = await this.readWithTime(name);
         const log = await readWpilogAsync(file?.bytes as Uint8Array);
         const s = wpilogSummary(log, file?.mtimeMs ?? 0);
@@ -161,9 +169,8 @@ export class LogFolder {
         };
       }
       const log = readDslog((await this.read(name)) as Uint8Array);
-      const events = names.includes(`${base}.dsevents`)
-        ? await this.read(`${base}.dsevents`)
-        : null;
+      const pair = eventsOf(name, names);
+      const events = pair ? await this.read(pair) : null;
       return {
         name: base,
         start: log.startIso,

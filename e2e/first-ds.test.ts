@@ -33,12 +33,13 @@ interface Ports {
   info: number;
 }
 
-async function startPeer(ports: Ports): Promise<KeptProcess> {
+async function startPeer(ports: Ports, layout = 'july'): Promise<KeptProcess> {
   const peer = spawnKept(external.firstDsPeer.path, [
     peerScript,
     String(ports.nt),
     String(ports.nt3),
     String(ports.info),
+    layout,
   ]);
   running.push(peer);
   await waitFor(
@@ -190,6 +191,56 @@ describeWith([external.firstDsPeer])('FIRST DS live (pyntcore NT4 server)', () =
     },
     60_000,
   );
+
+  for (const layout of ['june', 'newest'] as const)
+    withPeer(
+      `the ${layout} key layout: the same battery, link and sag${layout === 'newest' ? ', the brownout from RobotState, Rtt -1 as not measured' : ' under the flat names'}`,
+      async () => {
+        const ports = {
+          nt: await freeTcpPort(),
+          nt3: await freeTcpPort(),
+          info: await freeTcpPort(),
+        };
+        await startPeer(ports, layout);
+        const { http, ws } = await startDashboard(ports, 'first-ds');
+        const client = await wsClient(ws);
+        const seen = () => [...Object.values(snapshotOf(client).latest), ...client.events];
+        const has = (what: string, test: (e: HubEvent) => boolean) =>
+          waitFor(what, () => seen().find(test), 20_000);
+        const enabled = await has(
+          'enabled teleop on 11.6 V',
+          (e) => e.kind === 'sample' && e.enabled,
+        );
+        expect(enabled).toMatchObject({
+          comms: true,
+          robotCode: true,
+          mode: 'teleop',
+          battery: 11.6,
+        });
+        if (enabled.kind === 'sample') expect(enabled.tripMs).toBeGreaterThanOrEqual(1.8);
+        await has('the 6.3 V sag', (e) => e.kind === 'sample' && e.battery === 6.3);
+        await has(
+          'docked (Control/DockedHeight in June)',
+          (e) => e.kind === 'dsStatus' && e.dockedHeight === 250,
+        );
+        const samples = () => client.events.filter((e) => e.kind === 'sample');
+        if (layout === 'newest') {
+          // RobotState 22 while the battery sags: a brownout, though StatusWord's bit 4 is clear.
+          const brownout = await has('the brownout', (e) => e.kind === 'sample' && e.brownout);
+          expect(brownout).toMatchObject({ battery: 6.3 });
+          // Rtt -1 until measured: no round trip, never -0.001 ms.
+          for (const e of samples())
+            if (e.kind === 'sample' && e.tripMs !== null) expect(e.tripMs).toBeGreaterThan(0);
+        } else expect(samples().some((e) => e.kind === 'sample' && e.brownout)).toBe(false);
+        const metrics = (await (await fetch(`${http}/api/metrics`)).json()) as {
+          sources: Record<string, { unknown?: Record<string, number> }>;
+        };
+        // Every key of the layout is read: none is unknown.
+        expect(metrics.sources['first-ds'].unknown ?? {}).toEqual({});
+        client.close();
+      },
+      60_000,
+    );
 
   withPeer(
     'auto reads both DSes; the FIRST DS leaving and coming back is down, then up again',

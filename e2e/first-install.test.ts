@@ -23,6 +23,7 @@ const published = [
   { dir: 'fpga-sim', bin: 'frc-fpga' },
   { dir: 'rio-sim', bin: 'frc-sim' },
   { dir: 'ds-sim', bin: 'frc-ds' },
+  { dir: 'season', bin: 'frc-season' },
   { dir: 'server', bin: 'frc-dashboard' },
 ];
 

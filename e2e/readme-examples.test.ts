@@ -1,6 +1,6 @@
 // Every `npx ...` line of README.md and of each package's README, executed as written, so none
-// can drift. Two substitutions only: the NI DS's Windows log folder is the real logs in
-// fixtures/, and `./recordings` is a temp folder. Programs that run until Ctrl-C (frc-sim,
+// can drift. Substitutions only for where files go: the NI DS's Windows log folder is the real
+// logs in fixtures/, and `./recordings`, `season.duckdb` and `season-parquet` are in a temp folder. Programs that run until Ctrl-C (frc-sim,
 // frc-ds, frc-dashboard) get free local ports from their env vars, must print their first line,
 // then stop on SIGINT with exit 0 and nothing on stderr. A line that would reach a real robot
 // (`--robot team`) or needs a terminal (`--joystick keyboard`) is run with --help appended: the
@@ -75,6 +75,9 @@ function shellWords(line: string): { words: string[]; stdin?: string } {
 const substitutions: Record<string, string> = {
   'C:/Users/Public/Documents/FRC/Log Files': realLogs,
   './recordings': recordings,
+  // frc-season's database and export: in this run's folder, never the checkout.
+  'season.duckdb': join(recordings, 'season.duckdb'),
+  'season-parquet': join(recordings, 'season-parquet'),
 };
 
 /** Free local ports for the programs that listen, through their env vars. */

@@ -6,7 +6,7 @@ import { existsSync } from 'node:fs';
 import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import type { SeasonDb } from './database.js';
-import { type LogFile, type ReadLog, readLog } from './read-log.js';
+import { type LogFile, MAX_LOG_BYTES, type ReadLog, readLog } from './read-log.js';
 import { scanFolder } from './scan.js';
 
 export interface IndexProgress {
@@ -34,6 +34,10 @@ export interface IndexOptions {
   workers?: number;
   /** Logs written per transaction. */
   batch?: number;
+  /** The largest file read (default MAX_LOG_BYTES); larger ones are a row with their problem. */
+  maxBytes?: number;
+  /** A worker's heap cap, MiB (default: Node's): a file that needs more is a row, not a crash. */
+  workerHeapMb?: number;
   onProgress?: (p: IndexProgress) => void;
   now?: () => number;
 }
@@ -50,42 +54,73 @@ function workerFile(): URL | null {
   return null;
 }
 
-/** Reads `logs` on `count` workers (or this thread), handing each result to `take` as it comes. */
+/** What a worker is given: a log, and the largest file it reads. */
+export interface WorkItem {
+  log: LogFile;
+  maxBytes: number;
+}
+
+/**
+ * Reads `logs` on `count` workers (or this thread), handing each result to `take` as it comes. A
+ * worker that dies on a file (its heap cap, a crash) makes that file a row with its problem, and
+ * another worker takes its place: a hostile file costs one row, never the index.
+ */
 async function readAll(
   logs: readonly LogFile[],
   count: number,
+  maxBytes: number,
+  heapMb: number | undefined,
   take: (r: ReadLog) => Promise<void>,
 ): Promise<void> {
   const file = count > 0 ? workerFile() : null;
   if (!file || logs.length === 0) {
-    for (const log of logs) await take(readLog(log));
+    for (const log of logs) await take(readLog(log, maxBytes));
     return;
   }
   let next = 0;
   let pending = Promise.resolve();
-  const one = (worker: Worker) =>
+  const workers = new Set<Worker>();
+  const lane = () =>
     new Promise<void>((resolve, reject) => {
+      const worker = new Worker(
+        file,
+        heapMb ? { resourceLimits: { maxOldGenerationSizeMb: heapMb } } : {},
+      );
+      workers.add(worker);
+      let current: LogFile | null = null;
       const send = () => {
         if (next >= logs.length) {
+          current = null;
           resolve();
           return;
         }
-        worker.postMessage(logs[next++]);
+        current = logs[next++];
+        worker.postMessage({ log: current, maxBytes } satisfies WorkItem);
       };
       worker.on('message', (r: ReadLog) => {
         // Results are taken in order of arrival, one write at a time.
         pending = pending.then(() => take(r));
         pending.then(send, reject);
       });
-      worker.on('error', reject);
+      worker.on('error', (error) => {
+        const log = current;
+        current = null;
+        workers.delete(worker);
+        if (!log) return resolve();
+        const problem = /memory/i.test(error.message)
+          ? `the reader ran out of its memory (${heapMb} MiB) on this file`
+          : `the reader failed: ${error.message}`;
+        pending = pending.then(() => take({ log, summary: null, console: [], problem }));
+        // Another worker goes on with the rest.
+        pending.then(() => lane().then(resolve, reject), reject);
+      });
       send();
     });
-  const workers = Array.from({ length: Math.min(count, logs.length) }, () => new Worker(file));
   try {
-    await Promise.all(workers.map(one));
+    await Promise.all(Array.from({ length: Math.min(count, logs.length) }, lane));
     await pending;
   } finally {
-    await Promise.all(workers.map((w) => w.terminate()));
+    await Promise.all([...workers].map((w) => w.terminate()));
   }
 }
 
@@ -133,15 +168,22 @@ export async function indexFolder(
     batch = [];
   };
   options.onProgress?.({ ...progress });
-  await readAll(todo, options.workers ?? availableParallelism(), async (r) => {
-    if (r.problem) damaged++;
-    batch.push(r);
-    if (batch.length >= batchSize) await flush();
-    progress.filesDone++;
-    progress.bytesDone += r.log.sizeBytes;
-    progress.elapsedMs = now() - started;
-    options.onProgress?.({ ...progress });
-  });
+  const maxBytes = options.maxBytes ?? MAX_LOG_BYTES;
+  await readAll(
+    todo,
+    options.workers ?? availableParallelism(),
+    maxBytes,
+    options.workerHeapMb,
+    async (r) => {
+      if (r.problem) damaged++;
+      batch.push(r);
+      if (batch.length >= batchSize) await flush();
+      progress.filesDone++;
+      progress.bytesDone += r.log.sizeBytes;
+      progress.elapsedMs = now() - started;
+      options.onProgress?.({ ...progress });
+    },
+  );
   await flush();
   return {
     new: fresh,

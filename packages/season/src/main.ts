@@ -47,6 +47,7 @@ const flags = withEnv('FRC_SEASON', [
 
 const usage = `frc-season: every match of every event in one table (DuckDB)
 
+Usage:
   frc-season index <folder> [--db FILE]       read every .dslog (+ .dsevents) and .wpilog under the
                                               folder, recursively; again later: only what changed
   frc-season query "<SQL>" [--db FILE] [--json|--csv]
@@ -175,6 +176,7 @@ async function main(argv: string[]): Promise<number> {
     } finally {
       season.close();
     }
+    console.log(`frc-season: ${args[0]}: ${args[1] === '' ? 'no battery' : `battery ${args[1]}`}`);
     return 0;
   }
   throw new FlagError(`unknown command '${command}' (index, query, report, export, label)`);

@@ -344,3 +344,41 @@ describe('frc-season index', () => {
     db.close();
   });
 });
+
+describe('a file that kills its reader', () => {
+  it('is a row with its problem (the worker out of its heap), and the rest are read', async () => {
+    const root = temp();
+    season(root);
+    // 60,000 topics: their objects need far more than the 16 MiB heap the worker gets here.
+    const { encodeWpilogControl, encodeWpilogHeader, encodeWpilogRecord } = await import(
+      '@frc-sim/proto'
+    );
+    const parts = [encodeWpilogHeader()];
+    for (let id = 1; id <= 60_000; id++)
+      parts.push(
+        encodeWpilogRecord(
+          0,
+          id,
+          encodeWpilogControl({
+            control: 'start',
+            entry: id,
+            name: `/t/${id}`,
+            type: 'double',
+            metadata: '',
+          }),
+        ),
+      );
+    writeFileSync(join(root, 'topics.wpilog'), Buffer.concat(parts));
+    const db = await SeasonDb.open(join(temp(), 's.duckdb'));
+    const result = await indexFolder(root, db, { workers: 1, workerHeapMb: 16 });
+    expect(result).toMatchObject({ new: 4, damaged: 1 });
+    const got = await rows(db, 'SELECT path, entries, problem FROM logs ORDER BY path');
+    const big = got.find((r) => r.path === 'topics.wpilog');
+    expect(big).toMatchObject({
+      entries: null,
+      problem: 'the reader ran out of its memory (16 MiB) on this file',
+    });
+    expect(got.filter((r) => r.problem === null)).toHaveLength(3);
+    db.close();
+  });
+});

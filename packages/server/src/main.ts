@@ -189,6 +189,8 @@ export async function main(argv: string[]): Promise<number | undefined> {
           v.logs as string,
           (v['season-db'] as string | undefined) ?? defaultSeasonDb(v.logs as string),
           v['season-interval'] as number,
+          undefined,
+          v['max-log-bytes'] as number,
         )
       : null;
   await season?.start();

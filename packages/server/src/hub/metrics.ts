@@ -21,7 +21,12 @@ export interface SourceCounters {
   anomalies: number;
   clients: number;
   failures: Record<FailureKind, number>;
+  /** Names a peer sent that this source does not know (a FIRST DS key renamed), with counts. */
+  unknown?: Record<string, number>;
 }
+
+/** Unknown names kept per source; the rest are counted under "(others)". */
+export const MAX_UNKNOWN_NAMES = 64;
 
 export class Metrics {
   readonly sources = new Map<string, SourceCounters>();
@@ -72,6 +77,15 @@ export class Metrics {
   dropped(source: string, limit: string, detail: string, count = 1): void {
     this.limitDrops[limit] = (this.limitDrops[limit] ?? 0) + count;
     this.limiter.line(`${source} ${limit}`, `frc-dashboard: ${source}: over --${limit}: ${detail}`);
+  }
+
+  /** Counts a name the source does not know (the first MAX_UNKNOWN_NAMES by name). */
+  unknown(source: string, name: string): void {
+    const c = this.source(source);
+    c.unknown ??= {};
+    const key =
+      name in c.unknown || Object.keys(c.unknown).length < MAX_UNKNOWN_NAMES ? name : '(others)';
+    c.unknown[key] = (c.unknown[key] ?? 0) + 1;
   }
 
   toJSON(): Record<string, SourceCounters> {

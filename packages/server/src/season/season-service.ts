@@ -78,6 +78,7 @@ export class SeasonService {
     readonly dbFile: string,
     private readonly intervalMs = 10_000,
     private readonly say: (line: string) => void = (l) => console.warn(l),
+    private readonly maxLogBytes = 64 << 20,
   ) {}
 
   async start(): Promise<void> {
@@ -115,6 +116,11 @@ export class SeasonService {
         this.status.state = 'indexing';
         try {
           this.status.last = await indexFolder(this.folder, db, {
+            // One worker (a core stays the server's), each file within --max-log-bytes and its
+            // heap capped: a hostile log in the folder is a row with its problem, nothing more.
+            workers: 1,
+            maxBytes: this.maxLogBytes,
+            workerHeapMb: Math.max(128, Math.ceil((3 * this.maxLogBytes) / 2 ** 20)),
             onProgress: (p) => {
               this.status.progress = p;
             },

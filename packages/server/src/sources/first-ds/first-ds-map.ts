@@ -52,6 +52,8 @@ interface DsState {
   code: boolean;
   codeReady: boolean | null;
   statusWord: number;
+  /** The newest layout's RobotState enum (null: not sent by this DS). */
+  robotState: number | null;
   controlWord: number;
   battery: number | null;
   tripMs: number | null;
@@ -99,7 +101,10 @@ function consoleLine(
   };
 }
 
-/** Topic (after /Dscomm/) -> what its value changes. */
+/** The RobotState values known so far (the newest layout; the rest are not yet published). */
+const ROBOT_STATE = { brownedOut: 22, watchdogNotFed: 23 } as const;
+
+/** Topic (after /Dscomm/) -> what its value changes (the July 2026 layout's names). */
 const handlers: Record<string, Handler> = {
   'Status/Connection/UdpConnAddr': (s, v) => {
     s.robotIp = num(v) ?? 0;
@@ -115,6 +120,9 @@ const handlers: Record<string, Handler> = {
   },
   'Status/Robot/StatusWord': (s, v) => {
     s.statusWord = num(v) ?? 0;
+  },
+  'Status/DriverStation/RobotState': (s, v) => {
+    s.robotState = num(v);
   },
   'Status/Power/Battery': (s, v) => {
     s.battery = num(v);
@@ -251,7 +259,10 @@ function sample(s: DsState, out: EventBody[]): void {
     enabled: comms && (status & 0x04) !== 0,
     mode: modes[(comms ? status : s.controlWord >> 1) & 0x3],
     estop: (comms && (status & 0x80) !== 0) || (s.controlWord & 0x08) !== 0,
-    brownout: comms && (status & 0x10) !== 0,
+    // RobotState says it outright when this DS sends it (22: BrownedOut); else StatusWord bit 4.
+    brownout:
+      comms &&
+      (s.robotState !== null ? s.robotState === ROBOT_STATE.brownedOut : (status & 0x10) !== 0),
     codeInitializing: comms && s.code && s.codeReady === false,
     battery: comms ? s.battery : null,
     tripMs: comms ? s.tripMs : null,
@@ -352,6 +363,27 @@ function alert(s: DsState, path: string, v: DsValue, out: EventBody[]): void {
   }
 }
 
+/**
+ * The other layouts' names for the same values (issue 24): June 2026's flat `Status/...` and
+ * `Control/...` (seen live on DS alpha-6), each the last part of a July name under its first
+ * (`Status/Power/Battery` was `Status/Battery`), and the renames that are not that.
+ */
+const renamed: Record<string, string> = { 'Status/StatusByte': 'Status/Robot/StatusWord' };
+export const keyAliases: Record<string, string> = (() => {
+  const out: Record<string, string> = { ...renamed };
+  const leaves = new Map<string, string[]>();
+  for (const key of Object.keys(handlers)) {
+    const parts = key.split('/');
+    if (parts.length < 3) continue;
+    const flat = `${parts[0]}/${parts[parts.length - 1]}`;
+    leaves.set(flat, [...(leaves.get(flat) ?? []), key]);
+  }
+  // Only a flat name that means one value (two July keys ending alike would be a guess).
+  for (const [flat, keys] of leaves)
+    if (keys.length === 1 && !(flat in handlers)) out[flat] ??= keys[0];
+  return out;
+})();
+
 /** The state of one FIRST DS, fed one value at a time (live or from a log). */
 export class FirstDsMap {
   private readonly s: DsState = {
@@ -361,6 +393,7 @@ export class FirstDsMap {
     code: false,
     codeReady: null,
     statusWord: 0,
+    robotState: null,
     controlWord: 0,
     battery: null,
     tripMs: null,
@@ -378,8 +411,11 @@ export class FirstDsMap {
     alertsDropped: 0,
   };
 
-  constructor(options: { alertBytes?: number } = {}) {
+  private readonly onUnknown: ((path: string) => void) | null;
+
+  constructor(options: { alertBytes?: number; onUnknown?: (path: string) => void } = {}) {
     this.s.maxAlertBytes = options.alertBytes ?? ALERT_BYTES;
+    this.onUnknown = options.onUnknown ?? null;
   }
 
   /** Alerts (or alert texts) not kept for the byte cap. */
@@ -397,9 +433,10 @@ export class FirstDsMap {
     const out: EventBody[] = [];
     if (!topic.startsWith(DSCOMM)) return out;
     const path = topic.slice(DSCOMM.length);
-    const handler = handlers[path];
+    const handler = handlers[path] ?? handlers[keyAliases[path]];
     if (handler) handler(this.s, value, out);
     else if (path.startsWith('Alerts/')) alert(this.s, path, value, out);
+    else this.onUnknown?.(path); // a key renamed again is seen at once (/api/metrics)
     return out;
   }
 

@@ -3,7 +3,7 @@
 // sends a JSON line {robotIP, fmsControlled, dockedHeight} on every change (FIRST DS docs,
 // LoggingKeys.md and DashboardInterface.md). Read-only: nothing is ever published to the DS.
 import { ReconnectingTcpClient } from '@frc-sim/ds-sim';
-import { ports } from '@frc-sim/proto';
+import { ports, u32ToIp } from '@frc-sim/proto';
 import type { Hub } from '../../hub/hub.js';
 import type { Source } from '../source.js';
 import { DSCOMM, FIRST_DS, FirstDsMap } from './first-ds-map.js';
@@ -69,6 +69,7 @@ export class FirstDsSource implements Source {
   private info: ReconnectingTcpClient | null = null;
   private readonly limits: Partial<FirstDsLimits>;
   private map: FirstDsMap;
+  private hubOf: Hub | null = null;
   private schemas: ProtoSchemas;
   /** The latest value of each protobuf topic whose schema has not arrived (one per topic). */
   private readonly waiting: WaitingValues;
@@ -93,6 +94,7 @@ export class FirstDsSource implements Source {
   }
 
   async start(hub: Hub): Promise<void> {
+    this.hubOf = hub;
     hub.metrics.source(FIRST_DS);
     const nt = new Nt4Client({
       host: this.host,
@@ -176,7 +178,11 @@ export class FirstDsSource implements Source {
   }
 
   private newMap(): FirstDsMap {
-    return new FirstDsMap({ alertBytes: this.limits.alertBytes });
+    return new FirstDsMap({
+      alertBytes: this.limits.alertBytes,
+      // A key this map does not read, by name in /api/metrics: the next rename shows at once.
+      onUnknown: (path) => this.hubOf?.metrics.unknown(FIRST_DS, path),
+    });
   }
 
   /** A schema or a value its schema's limits turned away: counted under the limit's flag. */
@@ -317,7 +323,10 @@ export class WaitingValues {
   }
 }
 
-/** The 6770 line: {robotIP, fmsControlled, dockedHeight} (the live DS spells it robotIp). */
+/**
+ * The 6770 line: {robotIP, fmsControlled, dockedHeight}. Documented as `robotIP`; real clients and
+ * captures read `robotIp`, as a dotted string or a 32-bit integer: any of them is the address.
+ */
 export function parseDashboardInfo(
   line: string,
 ): { dockedHeight?: number; robotIp?: string; fmsControlled?: boolean } | string {
@@ -335,7 +344,11 @@ export function parseDashboardInfo(
     ...(typeof o.dockedHeight === 'number' && o.dockedHeight >= 0
       ? { dockedHeight: o.dockedHeight }
       : {}),
-    ...(typeof ip === 'string' ? { robotIp: ip } : {}),
+    ...(typeof ip === 'string'
+      ? { robotIp: ip }
+      : typeof ip === 'number' && Number.isInteger(ip) && ip >= 0 && ip <= 0xffffffff
+        ? { robotIp: u32ToIp(ip) }
+        : {}),
     ...(typeof o.fmsControlled === 'boolean' ? { fmsControlled: o.fmsControlled } : {}),
   };
 }

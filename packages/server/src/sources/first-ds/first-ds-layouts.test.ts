@@ -1,0 +1,98 @@
+// One map, every key layout (issue 24): the same values under June's flat names, July's
+// hierarchical ones and the newest (RobotState) make the same samples; RobotState 22 is a
+// brownout though StatusWord's bit 4 is clear; Rtt -1 is no value; an unknown key is reported by
+// name; the 6770 line's robotIP or robotIp, a string or an integer.
+import { describe, expect, it } from 'vitest';
+import { parseDashboardInfo } from './first-ds.js';
+import { FirstDsMap, keyAliases } from './first-ds-map.js';
+
+const july = {
+  addr: 'Status/Connection/UdpConnAddr',
+  code: 'Status/Robot/HasUserCode',
+  status: 'Status/Robot/StatusWord',
+  battery: 'Status/Power/Battery',
+  rtt: 'Status/Timing/Rtt',
+  control: 'Control/Robot/ControlData',
+  docked: 'Control/Settings/DockedHeight',
+};
+const june = {
+  addr: 'Status/UdpConnAddr',
+  code: 'Status/HasUserCode',
+  status: 'Status/StatusByte',
+  battery: 'Status/Battery',
+  rtt: 'Status/Rtt',
+  control: 'Control/ControlData',
+  docked: 'Control/DockedHeight',
+};
+
+/** The samples a DS of these names makes for a little session: enabled teleop, then a sag. */
+function session(names: typeof july, extra: (map: FirstDsMap, sag: boolean) => void = () => {}) {
+  const unknown: string[] = [];
+  const map = new FirstDsMap({ onUnknown: (p) => unknown.push(p) });
+  const put = (key: string, v: unknown) => map.apply(`/Dscomm/${key}`, v);
+  put(names.addr, 0x7f000002);
+  put(names.code, true);
+  put(names.docked, 250);
+  const samples = [];
+  for (const [volts, rtt, sag] of [
+    [12.3, -1, false],
+    [12.2, 2100, false],
+    [6.3, 2200, true],
+  ] as const) {
+    put(names.battery, volts);
+    put(names.rtt, rtt);
+    put(names.status, 2 | 4);
+    extra(map, sag);
+    samples.push(
+      ...put(names.control, { controlword: 1 | (2 << 1) }).filter((e) => e.kind === 'sample'),
+    );
+  }
+  return { samples, unknown };
+}
+
+describe('the FIRST DS key layouts', () => {
+  it("June's flat names read as July's: the same samples, nothing unknown", () => {
+    const a = session(july);
+    const b = session(june);
+    expect(b.samples).toEqual(a.samples);
+    expect(
+      a.samples.map((s) => s.kind === 'sample' && [s.battery, s.tripMs, s.enabled, s.mode]),
+    ).toEqual([
+      [12.3, null, true, 'teleop'], // Rtt -1: not measured
+      [12.2, 2.1, true, 'teleop'],
+      [6.3, 2.2, true, 'teleop'],
+    ]);
+    expect([a.unknown, b.unknown]).toEqual([[], []]);
+    expect(keyAliases['Status/Battery']).toBe('Status/Power/Battery');
+    expect(keyAliases['Control/DockedHeight']).toBe('Control/Settings/DockedHeight');
+  });
+
+  it('the newest: RobotState 22 is a brownout (StatusWord bit 4 clear), preferred when sent', () => {
+    const newest = session(july, (map, sag) =>
+      map.apply('/Dscomm/Status/DriverStation/RobotState', sag ? 22 : 0),
+    );
+    expect(newest.samples.map((s) => s.kind === 'sample' && s.brownout)).toEqual([
+      false,
+      false,
+      true,
+    ]);
+    expect(session(july).samples.some((s) => s.kind === 'sample' && s.brownout)).toBe(false);
+  });
+
+  it('a key this map does not read is told by name (the next rename shows at once)', () => {
+    const { unknown } = session(july, (map) => {
+      map.apply('/Dscomm/Status/Fms/FmsTimes', 123n);
+      map.apply('/Dscomm/Alerts/Alerts/0/x/text', 'not unknown: an alert');
+    });
+    expect([...new Set(unknown)]).toEqual(['Status/Fms/FmsTimes']);
+  });
+});
+
+describe('the 6770 line', () => {
+  it('robotIP or robotIp, a dotted string or a 32-bit integer', () => {
+    expect(parseDashboardInfo('{"robotIP":"10.2.54.2"}')).toEqual({ robotIp: '10.2.54.2' });
+    expect(parseDashboardInfo('{"robotIp":"10.2.54.2"}')).toEqual({ robotIp: '10.2.54.2' });
+    expect(parseDashboardInfo(`{"robotIp":${0x0a023602}}`)).toEqual({ robotIp: '10.2.54.2' });
+    expect(parseDashboardInfo('{"robotIp":-5}')).toEqual({});
+  });
+});

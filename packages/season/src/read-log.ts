@@ -1,9 +1,9 @@
 // Reads one log (a .dslog with its .dsevents, or a .wpilog) into its summary and console rows.
 // A file that cannot be read (damaged, truncated, foreign, locked, too big) is a summary-less
 // result with the reader's own words: the index keeps it as a row with its problem.
-import { readFileSync } from 'node:fs';
+import { basename } from 'node:path';
 import { readDsevents, readDslog, readWpilog } from '@frc-sim/proto';
-import { describeError, logKindOf } from '@frc-sim/proto/node';
+import { describeError, logKindOf, readRegularFile } from '@frc-sim/proto/node';
 import {
   type ConsoleRow,
   dseventsConsole,
@@ -38,7 +38,8 @@ export function readLog(log: LogFile, maxBytes = MAX_LOG_BYTES): ReadLog {
   if (log.sizeBytes > maxBytes)
     return { log, summary: null, console: [], problem: `over ${maxBytes >> 20} MiB: not read` };
   try {
-    const bytes = new Uint8Array(readFileSync(log.file));
+    // Regular files only (a FIFO would block the reader for ever: it is a row in words).
+    const bytes = readRegularFile(log.file, log.path, maxBytes);
     if (logKindOf(log.file) === 'wpilog') {
       const summary = summarizeWpilog(readWpilog(bytes), log.mtimeMs);
       return { log, summary, console: [], problem: summary.problem };
@@ -48,7 +49,7 @@ export function readLog(log: LogFile, maxBytes = MAX_LOG_BYTES): ReadLog {
     let eventsProblem: string | null = null;
     if (log.events) {
       try {
-        events = readDsevents(new Uint8Array(readFileSync(log.events)));
+        events = readDsevents(readRegularFile(log.events, basename(log.events), maxBytes));
       } catch (error) {
         eventsProblem = `.dsevents: ${describeError(error)}`;
       }

@@ -28,7 +28,6 @@ export async function scanFolder(root: string): Promise<Scan> {
     try {
       const a = await stat(file);
       const b = events ? await stat(events) : null;
-      if (!a.isFile()) continue;
       logs.push({
         path,
         file,

@@ -1,8 +1,9 @@
 // The logs under a folder as teams keep them (issue 24): subfolders per event or year, `DSLogs`
 // under `Log Files`, copies from other laptops, a USB stick's root. Walked to a bounded depth and
 // count, extensions matched whatever their case (`X.DSLOG`), folders reached through a symlink
-// not followed (a loop, or the same tree twice); a path is named relative to the folder, with
-// forward slashes. One walker for `frc-proto logs`, `frc-dashboard --logs` and `frc-season`.
+// not followed (a loop, or the same tree twice), anything else named like a log listed (a FIFO is
+// then refused in words by its reader); a path is named relative to the folder, with forward
+// slashes. One walker for `frc-proto logs`, `frc-dashboard --logs` and `frc-season`.
 import type { Dirent } from 'node:fs';
 import { readdir } from 'node:fs/promises';
 import path from 'node:path';
@@ -57,7 +58,9 @@ export async function walkLogFolder(root: string, limits: WalkLimits = {}): Prom
       if (e.isDirectory()) {
         if (depth < maxDepth) await walk(path.join(dir, e.name), child, depth + 1);
         else cut = true;
-      } else if ((e.isFile() || e.isSymbolicLink()) && logKindOf(e.name)) {
+      } else if (logKindOf(e.name)) {
+        // Not only regular files: a FIFO or a device named like a log is listed too, so its
+        // reader can say in words what it is (it is never opened for reading).
         if (files.length >= maxFiles) {
           cut = true;
           return;

@@ -165,7 +165,12 @@ export class Hub {
         if (event[flag as SampleFlag]) flags |= bit;
       h.flags.push(flags);
     }
-    this.story.apply(event);
+    try {
+      this.story.apply(event);
+    } catch (error) {
+      // A value the story cannot take is one lost moment, never the stream (every source).
+      this.metrics.failure('hub', 'decode-error', `the story: ${(error as Error).message}`);
+    }
     for (const fn of this.subscribers) fn(event);
     return event;
   }

@@ -15,8 +15,11 @@ afterEach(async () => {
   for (const c of cleanups.splice(0).reverse()) await c();
 });
 
-/** A DS that names its team and keeps what the field answers, as hex. */
-async function join(port: number, team: number, localAddress = '127.0.0.1') {
+/**
+ * A DS that names its team (the classic 0x18, or `hello` for the new handshake's 0x1e) and keeps
+ * what the field answers, as hex; `say` sends a frame again on the same connection.
+ */
+async function join(port: number, team: number, localAddress = '127.0.0.1', hello = false) {
   const socket: Socket = connect({ port, host: '127.0.0.1', localAddress });
   socket.on('error', () => {});
   let heard = '';
@@ -28,11 +31,16 @@ async function join(port: number, team: number, localAddress = '127.0.0.1') {
     closed = true;
   });
   await new Promise<void>((r) => socket.once('connect', () => r()));
-  socket.write(encodeDsToFmsFrame({ type: 'teamNumber', teamNumber: team }));
+  const frame = encodeDsToFmsFrame(
+    hello
+      ? { type: 'dsHello', udpPort: 1121, flags: 0, teamNumber: team }
+      : { type: 'teamNumber', teamNumber: team },
+  );
+  socket.write(frame);
   cleanups.push(() => {
     socket.destroy();
   });
-  return { heard: () => heard, closed: () => closed };
+  return { heard: () => heard, closed: () => closed, say: () => socket.write(frame) };
 }
 
 describe('the field roster', () => {
@@ -121,34 +129,14 @@ describe('the field roster', () => {
     const fms = new FmsSource({ tcpPort: 0, udpPort: 0, eventCode: 'CC', teams: { 254: 'blue2' } });
     await fms.start(new Hub());
     cleanups.push(() => fms.stop());
-    const socket: Socket = connect({ port: fms.bound.tcp as number, host: '127.0.0.1' });
-    socket.on('error', () => {});
-    cleanups.push(() => {
-      socket.destroy();
-    });
-    let heard = '';
-    let closed = false;
-    socket.on('data', (d) => {
-      heard += toHex(new Uint8Array(d));
-    });
-    socket.on('close', () => {
-      closed = true;
-    });
-    await new Promise<void>((r) => socket.once('connect', () => r()));
-    const hello = encodeDsToFmsFrame({
-      type: 'dsHello',
-      udpPort: 1121,
-      flags: 0,
-      teamNumber: 1678,
-    });
-    socket.write(hello);
-    await waitFor('waiting', () => heard === '00061f0002000000');
+    const ds = await join(fms.bound.tcp as number, 1678, '127.0.0.1', true);
+    await waitFor('waiting', () => ds.heard() === '00061f0002000000');
     // Now on the roster: this connection still is not upgraded, however often it says hello;
     // the field keeps reading it (past the 2 s a silent connection gets) until the DS leaves.
     expect(fms.assignTeam(1678, 'red3')).toBeNull();
-    socket.write(hello);
+    ds.say();
     await new Promise((r) => setTimeout(r, 2500));
-    expect([heard, closed]).toEqual(['00061f0002000000', false]);
+    expect([ds.heard(), ds.closed()]).toEqual(['00061f0002000000', false]);
     expect(fms.state().stations.find((x) => x.station === 'red3')?.teamNumber ?? null).not.toBe(
       1678,
     );

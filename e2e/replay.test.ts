@@ -1,11 +1,17 @@
 // The replay story: real logs and the real capture through the server give the live path's events.
 
 import { createSocket } from 'node:dgram';
-import { copyFileSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { connect } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { readDsevents, readDslog } from '@frc-sim/proto';
+import {
+  nextWpilogRecord,
+  parseWpilogControl,
+  readDsevents,
+  readDslog,
+  readWpilogHeader,
+} from '@frc-sim/proto';
 import { buildApp, eventSchema, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith, readCapture } from '../packages/proto/src/test-support/external.js';
@@ -110,6 +116,73 @@ describe('replay', () => {
     ).toBe(
       'the Driver Station is writing it (the file is locked); it is listed again when it closes',
     );
+  });
+
+  it('rotated FIRST DS files of one run are one session: one row, one replay in time order (issue 24)', async () => {
+    // The real writer's session, cut at 3.2 s into two files as the DS rotates them: each with
+    // the header, every start record and systemTime (the DS's clock), the values of its part.
+    const whole = readFileSync(join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog'));
+    const bytes = new Uint8Array(whole);
+    const header = readWpilogHeader(bytes);
+    const names = new Map<number, string>();
+    const common: Uint8Array[] = [];
+    const parts: Uint8Array[][] = [[], []];
+    let at = header.length;
+    let firstUs = -1;
+    for (;;) {
+      const step = nextWpilogRecord(bytes, at, at);
+      if (!('record' in step)) break;
+      const r = step.record;
+      const raw = bytes.subarray(at, step.next);
+      at = step.next;
+      if (r.entry === 0) {
+        const c = parseWpilogControl(r.payload);
+        if (typeof c !== 'string' && c.control === 'start') names.set(c.entry, c.name);
+        common.push(raw);
+      } else if (names.get(r.entry) === 'systemTime' || names.get(r.entry)?.startsWith('/.schema/'))
+        common.push(raw);
+      else {
+        if (firstUs < 0) firstUs = r.timestampUs;
+        parts[r.timestampUs - firstUs < 3_200_000 ? 0 : 1].push(raw);
+      }
+    }
+    const root = mkdtempSync(join(tmpdir(), 'frc-sessions-'));
+    cleanups.push(() => rmSync(root, { recursive: true, force: true }));
+    const head = bytes.subarray(0, header.length);
+    writeFileSync(join(root, 'FIRST_DS_a.wpilog'), Buffer.concat([head, ...common, ...parts[0]]));
+    writeFileSync(join(root, 'FIRST_DS_b.wpilog'), Buffer.concat([head, ...common, ...parts[1]]));
+    // A copy of the whole run beside them.
+    writeFileSync(join(root, 'other.wpilog'), whole);
+    const app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: root });
+    cleanups.push(() => app.close());
+    const list = (await app.inject({ method: 'GET', url: '/api/logs' })).json().logs;
+    const session = list.find((l: { name: string }) => l.name === 'FIRST_DS_a.wpilog');
+    expect(session).toMatchObject({
+      kind: 'wpilog',
+      files: ['FIRST_DS_a.wpilog', 'FIRST_DS_b.wpilog'],
+    });
+    expect(session.seconds).toBeGreaterThan(5.5);
+    expect(list.some((l: { name: string }) => l.name === 'FIRST_DS_b.wpilog')).toBe(false);
+    // A copy of the whole run overlaps the first file (it does not start after it ends): its
+    // own row.
+    expect(list.find((l: { name: string }) => l.name === 'other.wpilog')?.files).toBeUndefined();
+    const replay = (
+      await app.inject({
+        method: 'GET',
+        url: `/api/replay/${encodeURIComponent('FIRST_DS_a.wpilog')}`,
+      })
+    ).json();
+    expect(replay.files).toBe(2);
+    const samples = replay.events.filter((e: { kind: string }) => e.kind === 'sample');
+    // Both halves, in time order, numbered on: the sag at 3.0-3.4 s spans the cut.
+    const times = samples.map((e: { t: number }) => e.t);
+    expect(times).toEqual([...times].sort((x, y) => x - y));
+    expect(samples.filter((e: { battery: number }) => e.battery === 6.3).length).toBeGreaterThan(
+      10,
+    );
+    expect(times.at(-1) - times[0]).toBeGreaterThan(5500);
+    const ns = replay.events.map((e: { n: number }) => e.n);
+    expect(new Set(ns).size).toBe(ns.length);
   });
 
   it("serves a FIRST DS .wpilog of the --logs folder (WPILib's real writer's file) as the same events", async () => {

@@ -1,10 +1,16 @@
 // GET /api/health, /api/metrics, /api/logs, /api/logs/:name: one plugin, no sibling access.
-import { ProblemList, readDsevents, readDslog, readWpilogAsync } from '@frc-sim/proto';
+import { ProblemList, readDsevents, readDslog, readWpilogAsync, type Wpilog } from '@frc-sim/proto';
 import { logBase, logKindOf } from '@frc-sim/proto/node';
 import type { FastifyInstance, FastifyReply } from 'fastify';
 import type { Hub } from '../hub/hub.js';
 import type { SeasonService } from '../season/season-service.js';
-import { replayEvents, wpilogReplayInfo, wpilogReplaySteps } from '../sources/replay.js';
+import { FirstDsMap } from '../sources/first-ds/first-ds-map.js';
+import {
+  REPLAY_PAUSE,
+  replayEvents,
+  wpilogReplayInfo,
+  wpilogReplaySteps,
+} from '../sources/replay.js';
 import { LogFolder, publicError } from './log-folder.js';
 import { MAX_ACTIVE_REPLAYS, replaySlot, replayStream } from './replay-stream.js';
 
@@ -111,34 +117,62 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     }
   };
 
-  /** A FIRST DS .wpilog, replayed the same way (its clock from systemTime, else its file time). */
-  const sendWpilog = async (reply: FastifyReply, bytes: Uint8Array, fileUnixMs: number) => {
-    const big = tooLarge(bytes);
+  /**
+   * A FIRST DS .wpilog, replayed the same way (its clock from systemTime, else its file time); a
+   * session of rotated files, one after the other on one DS state (all of them within the one
+   * log limit, --max-log-bytes).
+   */
+  const sendWpilog = async (
+    reply: FastifyReply,
+    files: { bytes: Uint8Array; mtimeMs: number }[],
+  ) => {
+    const total = files.reduce((n, f) => n + f.bytes.length, 0);
+    const big =
+      total > options.maxLogBytes
+        ? `the ${files.length > 1 ? `session of ${files.length} files` : 'log'} is ${total} bytes, over the ${options.maxLogBytes}-byte limit (--max-log-bytes)`
+        : null;
     if (big) return reply.code(413).send({ error: big });
     const slot = replaySlot();
     if (!slot)
       return reply.code(503).send({ error: `busy: ${MAX_ACTIVE_REPLAYS} replays are being sent` });
     try {
-      const log = await readWpilogAsync(bytes, options.logProblems);
-      const info = wpilogReplayInfo(log, fileUnixMs);
+      const logs: { log: Wpilog; mtimeMs: number; info: ReturnType<typeof wpilogReplayInfo> }[] =
+        [];
+      for (const f of files) {
+        const log = await readWpilogAsync(f.bytes, options.logProblems);
+        logs.push({ log, mtimeMs: f.mtimeMs, info: wpilogReplayInfo(log, f.mtimeMs) });
+      }
+      const kept = new ProblemList(options.logProblems);
+      for (const { log } of logs) for (const p of log.problems) kept.add(p.offset, p.reason);
+      const problemCount = logs.reduce((n, l) => n + l.log.problemCount, 0);
       const head = {
-        start: new Date(info.startUnixMs).toISOString(),
-        problems: log.problems,
-        problemCount: log.problemCount,
-        clock: info.clock,
-        missingSchemas: info.missingSchemas,
+        start: new Date(logs[0].info.startUnixMs).toISOString(),
+        problems: kept.kept,
+        problemCount,
+        clock: logs[0].info.clock,
+        missingSchemas: [...new Set(logs.flatMap((l) => l.info.missingSchemas))],
+        ...(files.length > 1 ? { files: files.length } : {}),
       };
-      if (log.problemCount > log.problems.length)
+      if (problemCount > kept.kept.length)
         hub.metrics.dropped(
           'api',
           'log-problems',
           'problems of a replayed .wpilog',
-          log.problemCount - log.problems.length,
+          problemCount - kept.kept.length,
         );
       // Values the replay could not take come after the events, as `skipped`.
       const skipped = new ProblemList(options.logProblems);
+      const map = new FirstDsMap();
+      function* steps() {
+        let n = 0;
+        for (const { log, mtimeMs, info } of logs)
+          for (const step of wpilogReplaySteps(log, mtimeMs, skipped, info, map, n)) {
+            if (step !== REPLAY_PAUSE) n = step.n;
+            yield step;
+          }
+      }
       return reply.type('application/json').send(
-        replayStream(head, wpilogReplaySteps(log, fileUnixMs, skipped, info), slot.release, () => ({
+        replayStream(head, steps(), slot.release, () => ({
           skipped: problemsOf(skipped),
           skippedCount: skipped.count,
         })),
@@ -154,9 +188,14 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
     if (!folder) return reply.code(404).send(noFolder);
     try {
       if (logKindOf(base) === 'wpilog') {
-        const file = await folder.readWithTime(base);
-        if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
-        return sendWpilog(reply, file.bytes, file.mtimeMs);
+        // A session of rotated files is listed (and opened) by its first file.
+        const files = [];
+        for (const name of await folder.filesOf(base)) {
+          const file = await folder.readWithTime(name);
+          if (!file) return reply.code(404).send({ error: 'no such log in the folder' });
+          files.push(file);
+        }
+        return sendWpilog(reply, files);
       }
       const name = await folder.find(base, 'dslog');
       const dslog = name ? await folder.read(name) : null;
@@ -192,7 +231,7 @@ export async function apiRoutes(app: FastifyInstance, options: ApiOptions): Prom
       const { dslog, dsevents, wpilog } = request.body ?? {};
       const bytes = (text: string) => new Uint8Array(Buffer.from(text, 'base64'));
       if (typeof wpilog === 'string' && dslog === undefined && dsevents === undefined)
-        return sendWpilog(reply, bytes(wpilog), Date.now());
+        return sendWpilog(reply, [{ bytes: bytes(wpilog), mtimeMs: Date.now() }]);
       if (typeof dslog !== 'string' || (dsevents !== undefined && typeof dsevents !== 'string')) {
         return reply.code(400).send({
           error: 'send { "dslog": base64, "dsevents": base64 (optional) } or { "wpilog": base64 }',

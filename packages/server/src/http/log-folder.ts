@@ -25,6 +25,7 @@ import {
   readRegularFileAsync,
   walkLogFolder,
 } from '@frc-sim/proto/node';
+import { type SessionPart, wpilogSessions } from '../sources/first-ds/sessions.js';
 import { wpilogSummary } from '../sources/replay.js';
 
 /**
@@ -43,7 +44,12 @@ export interface LogSummary {
   match?: unknown;
   problems?: number;
   error?: string;
+  /** A FIRST DS session of rotated files: each file's path, in time order (its name is the first). */
+  files?: string[];
 }
+
+/** A .wpilog's clock as the listing found it (for sessions; never in an answer). */
+type Clocked = SessionPart & { summary: LogSummary };
 
 /** An error as an API may show it: our own words, or where a log stops being readable. */
 export function publicError(error: unknown): string {
@@ -58,7 +64,10 @@ export function publicError(error: unknown): string {
 
 export class LogFolder {
   private real: string | null = null;
-  private readonly summaries = new Map<string, { key: string; summary: LogSummary }>();
+  private readonly summaries = new Map<
+    string,
+    { key: string; summary: LogSummary; clock?: Omit<SessionPart, 'name' | 'folder'> }
+  >();
 
   constructor(
     readonly dir: string,
@@ -140,47 +149,102 @@ export class LogFolder {
       }
       const info = await stat(path).catch(() => null);
       const key = `${info?.size}:${info?.mtimeMs}`;
-      const cached = this.summaries.get(name);
-      if (cached?.key === key) {
-        out.push(cached.summary);
-        continue;
+      let cached = this.summaries.get(name);
+      if (cached?.key !== key) {
+        cached = { key, ...(await this.summarize(name, base, names)) };
+        this.summaries.set(name, cached);
       }
-      const summary = await this.summarize(name, base, names);
-      this.summaries.set(name, { key, summary });
-      out.push(summary);
+      out.push(cached.summary);
     }
-    return out;
+    return joinSessions(out, (name) => this.summaries.get(name)?.clock);
   }
 
-  private async summarize(name: string, base: string, names: string[]): Promise<LogSummary> {
+  /** The files of the listed log `name`: a FIRST DS session's in time order, else just it. */
+  async filesOf(name: string): Promise<string[]> {
+    const listed = (await this.list()).find((l) => l.name === name);
+    return listed?.files ?? [name];
+  }
+
+  private async summarize(
+    name: string,
+    base: string,
+    names: string[],
+  ): Promise<{ summary: LogSummary; clock?: Omit<SessionPart, 'name' | 'folder'> }> {
     try {
       if (logKindOf(name) === 'wpilog') {
         const file = await this.readWithTime(name);
         const log = await readWpilogAsync(file?.bytes as Uint8Array);
         const s = wpilogSummary(log, file?.mtimeMs ?? 0);
         return {
-          name: base,
-          kind: 'wpilog',
-          start: s.start,
-          seconds: s.seconds,
-          robot: s.robot,
-          match: s.match,
-          problems: log.problemCount,
+          summary: {
+            name: base,
+            kind: 'wpilog',
+            start: s.start,
+            seconds: s.seconds,
+            robot: s.robot,
+            match: s.match,
+            problems: log.problemCount,
+          },
+          clock: {
+            clock: s.clock,
+            zeroUnixMs: s.zeroUnixMs,
+            startUnixMs: s.startUnixMs,
+            endUnixMs: s.endUnixMs,
+          },
         };
       }
       const log = readDslog((await this.read(name)) as Uint8Array);
       const pair = eventsOf(name, names);
       const events = pair ? await this.read(pair) : null;
       return {
-        name: base,
-        start: log.startIso,
-        seconds: +(log.count * 0.02).toFixed(2),
-        robot: log.battery.some((v) => !Number.isNaN(v)),
-        match: events ? (readDsevents(events).match ?? null) : null,
-        problems: log.problems.length,
+        summary: {
+          name: base,
+          start: log.startIso,
+          seconds: +(log.count * 0.02).toFixed(2),
+          robot: log.battery.some((v) => !Number.isNaN(v)),
+          match: events ? (readDsevents(events).match ?? null) : null,
+          problems: log.problems.length,
+        },
       };
     } catch (error) {
-      return { name: base, error: publicError(error) };
+      return { summary: { name: base, error: publicError(error) } };
     }
   }
+}
+
+/** The listing with each FIRST DS session of rotated files as one row, at its first file's place. */
+function joinSessions(
+  rows: LogSummary[],
+  clockOf: (name: string) => Omit<SessionPart, 'name' | 'folder'> | undefined,
+): LogSummary[] {
+  const parts: Clocked[] = [];
+  for (const summary of rows) {
+    const clock = summary.kind === 'wpilog' && !summary.error ? clockOf(summary.name) : undefined;
+    if (clock)
+      parts.push({
+        ...clock,
+        name: summary.name,
+        folder: summary.name.replace(/[^/]*$/, ''),
+        summary,
+      });
+  }
+  const replaced = new Map<string, LogSummary | null>();
+  for (const session of wpilogSessions(parts)) {
+    if (session.length < 2) continue;
+    const [first] = session;
+    const last = session[session.length - 1];
+    replaced.set(first.name, {
+      ...first.summary,
+      seconds: +((last.endUnixMs - first.startUnixMs) / 1000).toFixed(2),
+      robot: session.some((p) => p.summary.robot),
+      match: session.find((p) => p.summary.match)?.summary.match ?? null,
+      problems: session.reduce((n, p) => n + (p.summary.problems ?? 0), 0),
+      files: session.map((p) => p.name),
+    });
+    for (const p of session.slice(1)) replaced.set(p.name, null);
+  }
+  return rows.flatMap((r) => {
+    const row = replaced.has(r.name) ? replaced.get(r.name) : r;
+    return row ? [row] : [];
+  });
 }

@@ -14,6 +14,8 @@ interface ListedLog {
   robot?: boolean;
   match?: { matchType: string; matchNumber: number } | null;
   error?: string;
+  /** A FIRST DS session of rotated files: each file, in time order. */
+  files?: string[];
 }
 
 /** 'Qualification 12', 'Practice 3': a match as a drive team says it; '-' for none. */
@@ -139,7 +141,11 @@ export function Logs({ onOpened }: { onOpened: () => void }) {
                     <td>{duration(l.seconds)}</td>
                     <td>{matchName(l.match)}</td>
                     <td>{l.robot ? 'robot' : 'no robot'}</td>
-                    <td>{l.kind === 'wpilog' ? 'FIRST DS' : 'NI DS'}</td>
+                    <td>
+                      {l.kind === 'wpilog'
+                        ? `FIRST DS${l.files ? ` (${l.files.length} files: one session)` : ''}`
+                        : 'NI DS'}
+                    </td>
                     <td>
                       <button type="button" onClick={() => void openListed(l)}>
                         open {l.name}

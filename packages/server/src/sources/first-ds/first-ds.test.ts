@@ -383,12 +383,14 @@ describe('FIRST DS: .wpilog replay (the real writer’s session, fixtures/first-
   });
 
   it('a summary for the log list', () => {
-    expect(wpilogSummary(session)).toEqual({
+    expect(wpilogSummary(session)).toMatchObject({
       start: new Date(startMs).toISOString(),
       seconds: 6,
       robot: true,
       match: { matchType: 'qualification', matchNumber: 12 },
       missingSchemas: [],
+      clock: 'systemTime',
+      startUnixMs: startMs,
     });
   });
 

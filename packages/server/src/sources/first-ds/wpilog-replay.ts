@@ -166,15 +166,17 @@ const PAUSE_MS = 4;
  * The hub events of a FIRST DS log in time order (a heap merge over its topics, so a 2-hour log
  * is never sorted or held whole, and 100,000 topics cost log2 of that per value), numbered from 1
  * and stamped with Unix ms, with a REPLAY_PAUSE after every 4 ms of work. A value the map cannot take
- * is a problem on its record (in `problems`), never the end of the replay.
+ * is a problem on its record (in `problems`), never the end of the replay. The rotated files of
+ * one session share one `map` (the DS's state runs on across them) and go on from `firstN`.
  */
 export function* wpilogReplaySteps(
   log: Wpilog,
   fallbackEndUnixMs = 0,
   problems = new ProblemList(),
   info = wpilogReplayInfo(log, fallbackEndUnixMs),
+  map = new FirstDsMap(),
+  firstN = 0,
 ): Generator<ReplayStep> {
-  const map = new FirstDsMap();
   const heap = new CursorHeap();
   let since = performance.now();
   /** Whether 4 ms of work have passed since the last pause (then it is time for one). */
@@ -208,7 +210,7 @@ export function* wpilogReplaySteps(
       continue;
     }
     const t = info.zeroUnixMs + us / 1000;
-    for (const body of bodies) yield { ...body, n: ++n, t } as HubEvent;
+    for (const body of bodies) yield { ...body, n: firstN + ++n, t } as HubEvent;
   }
 }
 
@@ -249,5 +251,10 @@ export function wpilogSummary(log: Wpilog, fallbackEndUnixMs = 0) {
     robot,
     match,
     missingSchemas: info.missingSchemas,
+    // The DS's clock, for joining rotated files into one session (sessions.ts).
+    clock: info.clock,
+    zeroUnixMs: info.zeroUnixMs,
+    startUnixMs: info.startUnixMs,
+    endUnixMs: info.endUnixMs,
   };
 }

@@ -5,17 +5,12 @@ import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSy
 import { connect } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import {
-  nextWpilogRecord,
-  parseWpilogControl,
-  readDsevents,
-  readDslog,
-  readWpilogHeader,
-} from '@frc-sim/proto';
+import { readDsevents, readDslog } from '@frc-sim/proto';
 import { buildApp, eventSchema, Hub } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { external, itWith, readCapture } from '../packages/proto/src/test-support/external.js';
 import { readFixture, realLogs, repoRoot } from '../packages/proto/src/test-support/fixtures.js';
+import { rotatedParts } from '../packages/proto/src/test-support/rotated-wpilog.js';
 import { publicError } from '../packages/server/src/http/log-folder.js';
 import { startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
@@ -119,38 +114,13 @@ describe('replay', () => {
   });
 
   it('rotated FIRST DS files of one run are one session: one row, one replay in time order (issue 24)', async () => {
-    // The real writer's session, cut at 3.2 s into two files as the DS rotates them: each with
-    // the header, every start record and systemTime (the DS's clock), the values of its part.
+    // The real writer's session, cut at 3.2 s into two files as the DS rotates them.
     const whole = readFileSync(join(repoRoot, 'fixtures/first-ds/first-ds-session.wpilog'));
-    const bytes = new Uint8Array(whole);
-    const header = readWpilogHeader(bytes);
-    const names = new Map<number, string>();
-    const common: Uint8Array[] = [];
-    const parts: Uint8Array[][] = [[], []];
-    let at = header.length;
-    let firstUs = -1;
-    for (;;) {
-      const step = nextWpilogRecord(bytes, at, at);
-      if (!('record' in step)) break;
-      const r = step.record;
-      const raw = bytes.subarray(at, step.next);
-      at = step.next;
-      if (r.entry === 0) {
-        const c = parseWpilogControl(r.payload);
-        if (typeof c !== 'string' && c.control === 'start') names.set(c.entry, c.name);
-        common.push(raw);
-      } else if (names.get(r.entry) === 'systemTime' || names.get(r.entry)?.startsWith('/.schema/'))
-        common.push(raw);
-      else {
-        if (firstUs < 0) firstUs = r.timestampUs;
-        parts[r.timestampUs - firstUs < 3_200_000 ? 0 : 1].push(raw);
-      }
-    }
+    const [partA, partB] = rotatedParts(new Uint8Array(whole), 3_200_000);
     const root = mkdtempSync(join(tmpdir(), 'frc-sessions-'));
     cleanups.push(() => rmSync(root, { recursive: true, force: true }));
-    const head = bytes.subarray(0, header.length);
-    writeFileSync(join(root, 'FIRST_DS_a.wpilog'), Buffer.concat([head, ...common, ...parts[0]]));
-    writeFileSync(join(root, 'FIRST_DS_b.wpilog'), Buffer.concat([head, ...common, ...parts[1]]));
+    writeFileSync(join(root, 'FIRST_DS_a.wpilog'), partA);
+    writeFileSync(join(root, 'FIRST_DS_b.wpilog'), partB);
     // A copy of the whole run beside them.
     writeFileSync(join(root, 'other.wpilog'), whole);
     const app = await buildApp({ hub: new Hub(), sources: () => [], logsDir: root });

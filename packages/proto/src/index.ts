@@ -111,6 +111,7 @@ export {
   type WpilogRecord,
   WpilogRecordStream,
 } from './logs/wpilog-records.js';
+export { SAME_CLOCK_MS, type SessionPart, wpilogSessions } from './logs/wpilog-sessions.js';
 export {
   decodeWpilogValue,
   encodeWpilogValue,

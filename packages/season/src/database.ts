@@ -10,6 +10,7 @@ import {
   LIST,
   listValue,
 } from '@duckdb/node-api';
+import { wpilogSessions } from '@frc-sim/proto';
 import { CliError, logKindOf } from '@frc-sim/proto/node';
 import type { ReadLog } from './read-log.js';
 
@@ -43,6 +44,8 @@ export const logColumns = [
   ['size_bytes', 'BIGINT'],
   ['mtime', 'TIMESTAMP'],
   ['battery_trace', 'DOUBLE[]'],
+  ['ds_clock_zero', 'TIMESTAMP'],
+  ['session', 'VARCHAR'],
 ] as const;
 export const consoleColumns = [
   ['path', 'VARCHAR'],
@@ -106,6 +109,15 @@ export class SeasonDb {
     await this.checkVersion();
     await c.run(ddl('logs', logColumns));
     await c.run(ddl('console', consoleColumns));
+    // One row per FIRST DS session of rotated files (and per other log): what most questions want.
+    await c.run(`CREATE OR REPLACE VIEW sessions AS
+      SELECT session AS path, any_value(kind) AS kind, count(*) AS files,
+        min(start_utc) AS start_utc,
+        epoch_ms(max(start_utc + to_milliseconds(CAST(duration_s * 1000 AS BIGINT)))) / 1000.0
+          - epoch_ms(min(start_utc)) / 1000.0 AS duration_s,
+        sum(entries) AS entries, min(min_battery_v) AS min_battery_v, sum(brownouts) AS brownouts,
+        string_agg(problem, '; ') AS problem
+      FROM logs GROUP BY session`);
     await c.run(
       `INSERT INTO meta VALUES ('schema_version', '${SCHEMA_VERSION}') ON CONFLICT DO NOTHING`,
     );
@@ -179,6 +191,34 @@ export class SeasonDb {
     }
   }
 
+  /**
+   * Joins rotated FIRST DS files of one run into sessions (proto's rule: the same clock zero, one
+   * after the other in a folder): each log's `session` is its session's first path.
+   */
+  async assignSessions(): Promise<void> {
+    const r = await this.connection.runAndReadAll(
+      `SELECT path, epoch_us(ds_clock_zero), epoch_us(start_utc), duration_s FROM logs
+        WHERE ds_clock_zero IS NOT NULL AND start_utc IS NOT NULL AND duration_s IS NOT NULL`,
+    );
+    const parts = r.getRows().map(([path, zero, start, seconds]) => ({
+      name: String(path),
+      folder: String(path).replace(/[^/]*$/, ''),
+      clock: 'systemTime' as const,
+      zeroUnixMs: Number(zero) / 1000,
+      startUnixMs: Number(start) / 1000,
+      endUnixMs: Number(start) / 1000 + Number(seconds) * 1000,
+    }));
+    await this.connection.run('UPDATE logs SET session = path');
+    for (const session of wpilogSessions(parts)) {
+      if (session.length < 2) continue;
+      const list = session.map((_, k) => `$${k + 2}`).join(', ');
+      await this.connection.run(`UPDATE logs SET session = $1 WHERE path IN (${list})`, [
+        session[0].name,
+        ...session.map((p) => p.name),
+      ]);
+    }
+  }
+
   /** Sets (or clears, with null) the label of the battery a log was run on. */
   async setBattery(path: string, label: string | null): Promise<boolean> {
     const r = await this.connection.runAndReadAll(
@@ -237,5 +277,9 @@ function appendLog(a: DuckDBAppender, l: ReadLog, battery: string | null): void 
   const trace = s?.batteryTrace;
   if (trace) a.appendValue(listValue(trace.map((v) => (v === null ? null : v))), LIST(DOUBLE));
   else a.appendNull();
+  if (s?.clockZeroMs != null && Number.isFinite(s.clockZeroMs))
+    a.appendTimestamp(timestamp(s.clockZeroMs));
+  else a.appendNull();
+  a.appendVarchar(l.log.path); // its own session until sessions() joins it to others
   a.endRow();
 }

@@ -185,6 +185,7 @@ export async function indexFolder(
     },
   );
   await flush();
+  await db.assignSessions();
   return {
     new: fresh,
     changed,

@@ -382,3 +382,38 @@ describe('a file that kills its reader', () => {
     db.close();
   });
 });
+
+describe('FIRST DS sessions', () => {
+  it('rotated files of one run are one session (the same clock, one after the other)', async () => {
+    const { rotatedParts } = await import('../../proto/src/test-support/rotated-wpilog.js');
+    const { readFileSync } = await import('node:fs');
+    const whole = readFileSync(
+      join(import.meta.dirname, '../../../fixtures/first-ds/first-ds-session.wpilog'),
+    );
+    const [a, b] = rotatedParts(new Uint8Array(whole), 3_200_000);
+    const root = temp();
+    mkdirSync(join(root, 'Logs'), { recursive: true });
+    writeFileSync(join(root, 'Logs', 'FIRST_DS_1.wpilog'), a);
+    writeFileSync(join(root, 'Logs', 'FIRST_DS_2.wpilog'), b);
+    makeLog(join(root, 'ni'), 'q12', plans.q12.plan);
+    const db = await SeasonDb.open(join(temp(), 's.duckdb'));
+    await indexFolder(root, db, { workers: 0 });
+    expect(await rows(db, 'SELECT path, session FROM logs ORDER BY path')).toEqual([
+      { path: 'Logs/FIRST_DS_1.wpilog', session: 'Logs/FIRST_DS_1.wpilog' },
+      { path: 'Logs/FIRST_DS_2.wpilog', session: 'Logs/FIRST_DS_1.wpilog' },
+      { path: 'ni/q12.dslog', session: 'ni/q12.dslog' },
+    ]);
+    const sessions = await rows(
+      db,
+      'SELECT path, files, duration_s, min_battery_v FROM sessions ORDER BY path',
+    );
+    expect(sessions[0]).toMatchObject({
+      path: 'Logs/FIRST_DS_1.wpilog',
+      files: 2,
+      min_battery_v: 6.3,
+    });
+    expect(sessions[0].duration_s as number).toBeGreaterThan(5.5);
+    expect(sessions[1]).toMatchObject({ path: 'ni/q12.dslog', files: 1 });
+    db.close();
+  });
+});

@@ -41,6 +41,8 @@ export interface LogSummary {
   problem: string | null;
   /** The lowest battery in each of TRACE_POINTS slices of the log (null: no data there). */
   batteryTrace: (number | null)[] | null;
+  /** A FIRST DS log's clock zero (Unix ms, from its systemTime): rotated files share it. */
+  clockZeroMs: number | null;
 }
 
 /** Points of a log's battery trace (the Season view's sparkline). */
@@ -184,6 +186,7 @@ export function summarizeDslog(log: Dslog, events: Dsevents | null): LogSummary 
     warnings: events ? messages.filter((m) => m.kind === 'warning').length : null,
     problem: problems.length > 0 ? problems.join('; ') : null,
     batteryTrace: lowestBySlice(log.battery),
+    clockZeroMs: null,
   };
 }
 
@@ -263,11 +266,21 @@ export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
       ? Math.min(100, Math.max(0, ((lost[lost.length - 1] - lost[0]) / (words.length - 1)) * 100))
       : null;
   const rtt = topicOf(log, keys.rtt)?.numbers();
-  const hasRecords = log.records > 0 && log.lastUs >= log.firstUs;
+  // The DS's values span the log (systemTime and the schemas sit at its start in every rotated
+  // file: they are not its stretch of time).
+  let firstUs = Number.POSITIVE_INFINITY;
+  let lastUs = Number.NEGATIVE_INFINITY;
+  for (const t of log.topics)
+    if (t.count > 0 && t.name !== 'systemTime' && !t.name.startsWith('/.schema/')) {
+      firstUs = Math.min(firstUs, t.timeAt(0));
+      lastUs = Math.max(lastUs, t.timeAt(t.count - 1));
+    }
+  if (!Number.isFinite(firstUs)) [firstUs, lastUs] = [log.firstUs, log.lastUs];
+  const hasRecords = log.records > 0 && lastUs >= firstUs;
   return {
     kind: 'first-ds',
-    startMs: hasRecords ? zeroMs + log.firstUs / 1000 : null,
-    durationS: hasRecords ? (log.lastUs - log.firstUs) / 1e6 : null,
+    startMs: hasRecords ? zeroMs + firstUs / 1000 : null,
+    durationS: hasRecords ? (lastUs - firstUs) / 1e6 : null,
     entries: log.records,
     event: null,
     matchType: null,
@@ -287,5 +300,6 @@ export function summarizeWpilog(log: Wpilog, fileMs: number): LogSummary {
     warnings: null,
     problem: log.problems.length > 0 ? log.problems.map((p) => p.reason).join('; ') : null,
     batteryTrace: battery ? lowestBySlice(battery) : null,
+    clockZeroMs: sys ? zeroMs : null,
   };
 }

@@ -13,7 +13,9 @@ import {
   readDsevents,
   readDslog,
   readWpilogAsync,
+  type SessionPart,
   WPILOG_HEAD_BYTES,
+  wpilogSessions,
 } from '@frc-sim/proto';
 import {
   CliError,
@@ -25,7 +27,6 @@ import {
   readRegularFileAsync,
   walkLogFolder,
 } from '@frc-sim/proto/node';
-import { type SessionPart, wpilogSessions } from '../sources/first-ds/sessions.js';
 import { wpilogSummary } from '../sources/replay.js';
 
 /**

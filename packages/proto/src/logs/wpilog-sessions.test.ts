@@ -2,7 +2,7 @@
 // zero and one after the other in one folder is one session; another zero, another folder, a
 // file placed by its file time, or one that overlaps, is not.
 import { describe, expect, it } from 'vitest';
-import { type SessionPart, wpilogSessions } from './sessions.js';
+import { type SessionPart, wpilogSessions } from './wpilog-sessions.js';
 
 const part = (name: string, over: Partial<SessionPart> = {}): SessionPart => ({
   name,

@@ -1,4 +1,4 @@
-// FIRST DS sessions, not files (issue 24): the FIRST DS rotates its .wpilog mid-session, each
+// FIRST DS sessions, not files (issue 24; the log list, the replay and frc-season): the FIRST DS rotates its .wpilog mid-session, each
 // file's times relative to the DS's start, so one drive session is several files. Files of one
 // folder are one session when they share the DS's clock (the same `systemTime` zero, within a
 // second) and each starts after the one before ends: found from the logs themselves, whatever

@@ -61,7 +61,11 @@ describeWith([external.chromium])('the keyboard', () => {
     await until('no match', `${textOf('[data-testid=key-status]')} === 'no match yet'`);
     await press(cdp, 'e', 'KeyE');
     await until('no error', `${textOf('[data-testid=key-status]')} === 'no error yet'`);
-    // Arrows: the cursor appears at the window's end, then moves a sample, and a second.
+    // Arrows: the cursor appears at the window's end, then moves a sample, and a second. The cursor
+    // stays inside the data, so the page first holds more than that second (the demo started with
+    // this test): 3 s of samples at least, counted from the first one the page drew.
+    await until('data', `(${textOf('[data-testid=battery]')}).endsWith(' V')`);
+    await new Promise((r) => setTimeout(r, 3000));
     const cursor = `Number(document.querySelector('[data-cursor]')?.dataset.cursor ?? NaN)`;
     await press(cdp, 'ArrowLeft', 'ArrowLeft');
     await until('a cursor', `Number.isFinite(${cursor})`);

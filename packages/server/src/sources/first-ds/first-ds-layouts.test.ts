@@ -90,9 +90,10 @@ describe('the FIRST DS key layouts', () => {
 
 describe('the 6770 line', () => {
   it('robotIP or robotIp, a dotted string or a 32-bit integer', () => {
-    expect(parseDashboardInfo('{"robotIP":"10.2.54.2"}')).toEqual({ robotIp: '10.2.54.2' });
-    expect(parseDashboardInfo('{"robotIp":"10.2.54.2"}')).toEqual({ robotIp: '10.2.54.2' });
-    expect(parseDashboardInfo(`{"robotIp":${0x0a023602}}`)).toEqual({ robotIp: '10.2.54.2' });
+    // Loopback addresses only, in tests (a robot's 10.TE.AM.2 parses the same way).
+    expect(parseDashboardInfo('{"robotIP":"127.0.0.2"}')).toEqual({ robotIp: '127.0.0.2' });
+    expect(parseDashboardInfo('{"robotIp":"127.0.0.2"}')).toEqual({ robotIp: '127.0.0.2' });
+    expect(parseDashboardInfo(`{"robotIp":${0x7f000002}}`)).toEqual({ robotIp: '127.0.0.2' });
     expect(parseDashboardInfo('{"robotIp":-5}')).toEqual({});
   });
 });

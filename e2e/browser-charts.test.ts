@@ -6,16 +6,10 @@
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import {
-  type DslogEntry,
-  dslogStatusByte,
-  encodeDslogEntry,
-  encodeDslogHeader,
-  unixMsToLabview,
-} from '@frc-sim/proto';
 import { afterAll, expect, it } from 'vitest';
 import { describeWith, external } from '../packages/proto/src/test-support/external.js';
 import { realLogs } from '../packages/proto/src/test-support/fixtures.js';
+import { recording } from '../packages/server/src/test-support/recording.js';
 import {
   type Cdp,
   clickView,
@@ -37,25 +31,8 @@ afterAll(async () => {
 /** The log's start: 15:04:05 UTC, a Saturday in Chicago and already Sunday in Tokyo. */
 const START = Date.UTC(2026, 2, 7, 15, 4, 5);
 /** 60 s of teleop: a 1 s sag to 4.7 V at 20 s, comms out from 35 s to 41 s. */
-function sagLog(): Uint8Array {
-  const entry = (s: number): DslogEntry =>
-    ({
-      tripMs: 2,
-      lostRaw: 0,
-      battery: s >= 35 && s < 41 ? Number.NaN : s >= 20 && s < 21 ? 4.7 : 12.3,
-      cpuPercent: 40,
-      status: dslogStatusByte({ robotTeleop: true, dsTeleop: true, brownout: s >= 20 && s < 21 }),
-      canPercent: 30,
-      wifiDb: 40,
-      bandwidthMbps: 1,
-      pd: { type: 'none' },
-    }) as DslogEntry;
-  const entries = Array.from({ length: 3000 }, (_, i) => encodeDslogEntry(entry(i / 50)));
-  const out = new Uint8Array(20 + entries.length * entries[0].length);
-  out.set(encodeDslogHeader(unixMsToLabview(START)));
-  for (const [i, e] of entries.entries()) out.set(e, 20 + i * e.length);
-  return out;
-}
+const sagLog = () =>
+  recording(START, 60, 20, { brownoutSeconds: 1, sagVolts: 4.7, outage: [35, 41] });
 const NAME = '2026_03_07 09_04_05 Sat';
 writeFileSync(join(folder, `${NAME}.dslog`), sagLog());
 

@@ -8,13 +8,28 @@ import {
   unixMsToLabview,
 } from '@frc-sim/proto';
 
+/** What a recording holds besides 12.3 V of enabled teleop. */
+export interface RecordingShape {
+  /** The brownout's length, seconds (0.3 unless given), and the battery in it, volts (6.2). */
+  brownoutSeconds?: number;
+  sagVolts?: number;
+  /** [from, to) seconds without comms (battery 0xFFFF: no data). */
+  outage?: [number, number];
+}
+
 /** A recording of `seconds` from `startMs`, enabled teleop, a brownout at `brownoutS`. */
-export function recording(startMs: number, seconds: number, brownoutS: number): Uint8Array {
-  const entry = (brownout: boolean): DslogEntry =>
+export function recording(
+  startMs: number,
+  seconds: number,
+  brownoutS: number,
+  shape: RecordingShape = {},
+): Uint8Array {
+  const { brownoutSeconds = 0.3, sagVolts = 6.2, outage } = shape;
+  const entry = (brownout: boolean, out: boolean): DslogEntry =>
     ({
       tripMs: 2,
       lostRaw: 0,
-      battery: brownout ? 6.2 : 12.3,
+      battery: out ? Number.NaN : brownout ? sagVolts : 12.3,
       cpuPercent: 40,
       status: dslogStatusByte({ robotTeleop: true, dsTeleop: true, brownout }),
       canPercent: 30,
@@ -22,14 +37,18 @@ export function recording(startMs: number, seconds: number, brownoutS: number): 
       bandwidthMbps: 1,
       pd: { type: 'none' },
     }) as DslogEntry;
-  const good = encodeDslogEntry(entry(false));
-  const bad = encodeDslogEntry(entry(true));
+  const kinds = [false, true].flatMap((b) =>
+    [false, true].map((o) => encodeDslogEntry(entry(b, o))),
+  );
+  const size = kinds[0].length;
   const count = seconds * 50;
-  const out = new Uint8Array(20 + count * good.length);
+  const out = new Uint8Array(20 + count * size);
   out.set(encodeDslogHeader(unixMsToLabview(startMs)));
   for (let i = 0; i < count; i++) {
     const s = i / 50;
-    out.set(s >= brownoutS && s < brownoutS + 0.3 ? bad : good, 20 + i * good.length);
+    const brownout = s >= brownoutS && s < brownoutS + brownoutSeconds;
+    const cut = outage !== undefined && s >= outage[0] && s < outage[1];
+    out.set(kinds[(brownout ? 2 : 0) + (cut ? 1 : 0)], 20 + i * size);
   }
   return out;
 }

@@ -65,6 +65,9 @@ export const seasonColumns = [
 ] as const;
 export type SeasonColumn = (typeof seasonColumns)[number];
 
+/** A console search hit's text is cut past this (the row opens the log for the rest). */
+export const SEARCH_LINE_CHARS = 500;
+
 export class SeasonService {
   private db: SeasonDb | null = null;
   private watcher: FSWatcher | null = null;
@@ -165,11 +168,14 @@ export class SeasonService {
     return this.rows(sql, values);
   }
 
-  /** Console lines of every log that match `q` (case-insensitive), oldest first, at most 500. */
+  /**
+   * Console lines of every log that match `q` (case-insensitive), oldest first, at most 500, each
+   * cut to SEARCH_LINE_CHARS: an answer is bounded in bytes (a .dsevents record may be 1 MiB).
+   */
   async console(q: string) {
     if (!this.db || q.trim() === '') return [];
     return this.rows(
-      `SELECT path, epoch_ms(time_utc) AS time_ms, level, code, message FROM console
+      `SELECT path, epoch_ms(time_utc) AS time_ms, level, code, left(message, ${SEARCH_LINE_CHARS}) AS message FROM console
         WHERE message ILIKE $1 ORDER BY time_utc, path LIMIT 500`,
       [`%${q}%`],
     );

@@ -178,25 +178,33 @@ export function runCodecBench(): void {
     if (ours !== theirs.reply)
       throw new Error(`the replies differ: ours ${ours}, DSCommPacket's ${theirs.reply}`);
     // Timed as the C++ harness times its own: a plain loop, a new sequence each call, the best
-    // of five rounds (no closure per call on either side).
+    // of five rounds (no closure per call on either side), in turns with the peer's.
     const values = new JoystickValues();
-    const decode =
-      1e9 / bestOfFive(calls, () => decodeLoop(dsView, dsBytes.slice(), values, calls));
-    const encode = 1e9 / bestOfFive(calls, () => encodeLoop(out, reply, calls));
+    const [decodeNs, encodeNs, theirDecodeNs, theirEncodeNs] = inTurns(() => {
+      const them = peer(toHex(dsBytes), calls);
+      return [
+        bestOfFive(calls, () => decodeLoop(dsView, dsBytes.slice(), values, calls)),
+        bestOfFive(calls, () => encodeLoop(out, reply, calls)),
+        them.decodeNs,
+        them.encodeNs,
+      ];
+    });
+    const decode = 1e9 / decodeNs;
+    const encode = 1e9 / encodeNs;
     printTable(
       "codec beside WPILib's C++ DSCommPacket (same bytes; ratio: ours / theirs in speed)",
       [
         {
           work: `decode ds-to-rio, 6 joysticks (${dsBytes.length} B), every value (DecodeUDP)`,
           'frc-sim /s': fmt(decode),
-          'WPILib /s': fmt(1e9 / theirs.decodeNs),
-          ratio: +(decode / (1e9 / theirs.decodeNs)).toFixed(2),
+          'WPILib /s': fmt(1e9 / theirDecodeNs),
+          ratio: +(decode / (1e9 / theirDecodeNs)).toFixed(2),
         },
         {
           work: `encode the reply, 6 joystick outputs (${ours.length / 2} B) (SetupSendBuffer)`,
           'frc-sim /s': fmt(encode),
-          'WPILib /s': fmt(1e9 / theirs.encodeNs),
-          ratio: +(encode / (1e9 / theirs.encodeNs)).toFixed(2),
+          'WPILib /s': fmt(1e9 / theirEncodeNs),
+          ratio: +(encode / (1e9 / theirEncodeNs)).toFixed(2),
         },
       ],
     );
@@ -239,20 +247,29 @@ export function runCodecBench(): void {
     const written = toHex(out.subarray(0, encodeDsToRioInto(out, 0, control)));
     if (written !== theirs.encoded)
       throw new Error(`the encodes differ: ours ${written}, ds's ${theirs.encoded}`);
-    const decode = 1e9 / bestOfFive(calls, () => headerLoop(rioView, smallRio, calls));
-    const encode = 1e9 / bestOfFive(calls, () => encodeControlLoop(out, control, calls));
+    const [decodeNs, encodeNs, theirDecodeNs, theirEncodeNs] = inTurns(() => {
+      const them = rust(toHex(smallRio), calls);
+      return [
+        bestOfFive(calls, () => headerLoop(rioView, smallRio, calls)),
+        bestOfFive(calls, () => encodeControlLoop(out, control, calls)),
+        them.decodeNs,
+        them.encodeNs,
+      ];
+    });
+    const decode = 1e9 / decodeNs;
+    const encode = 1e9 / encodeNs;
     printTable('codec beside the Rust ds crate (same bytes; ratio: ours / theirs in speed)', [
       {
         work: 'decode rio-to-ds header (8 B) (UdpResponsePacket::decode)',
         'frc-sim /s': fmt(decode),
-        'ds crate /s': fmt(1e9 / theirs.decodeNs),
-        ratio: +(decode / (1e9 / theirs.decodeNs)).toFixed(2),
+        'ds crate /s': fmt(1e9 / theirDecodeNs),
+        ratio: +(decode / (1e9 / theirDecodeNs)).toFixed(2),
       },
       {
         work: `encode ds-to-rio, 6 joysticks (${written.length / 2} B) (UdpControlPacket::encode)`,
         'frc-sim /s': fmt(encode),
-        'ds crate /s': fmt(1e9 / theirs.encodeNs),
-        ratio: +(encode / (1e9 / theirs.encodeNs)).toFixed(2),
+        'ds crate /s': fmt(1e9 / theirEncodeNs),
+        ratio: +(encode / (1e9 / theirEncodeNs)).toFixed(2),
       },
     ]);
   }
@@ -319,6 +336,17 @@ export function runCodecBench(): void {
   printTable('codec: TCP stream', streamRows);
   const mem = peakMemory();
   console.log(`\npeak RSS ${mem.rssMiB} MiB, peak heap ${mem.heapMiB} MiB`);
+}
+
+/**
+ * Each figure's best over three turns of `turn` (the peer's run and ours, one after the other):
+ * on a shared machine a slow stretch then lands on either side, not on whichever ran alone in it
+ * (issue 25: interleaved rounds). `turn` returns ns per call, one entry per figure.
+ */
+function inTurns(turn: () => number[]): number[] {
+  let best = turn();
+  for (let t = 1; t < 3; t++) best = turn().map((ns, i) => Math.min(ns, best[i]));
+  return best;
 }
 
 /** ns per call, the best of five rounds of `calls` (as bench/peers/*.cpp time theirs). */

@@ -4,7 +4,7 @@
 // peer's venv, .venv-peer), built with the machine's g++; the Rust `ds` crate (crates.io) built
 // with cargo. A peer that cannot be had is said in one line and its rows are left out; nothing
 // fails on it.
-import { execFileSync } from 'node:child_process';
+import { execFile, execFileSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 
@@ -44,17 +44,40 @@ function native(): Native {
 }
 
 /** Builds bench/peers/<source> into bench/.peers/<name>; its path, or null (said why). */
-function build(name: string, source: string, args: (n: Native) => string[]): string | null {
+function build(name: string, source: string, args?: (n: Native) => string[]): string | null {
   try {
-    const n = native();
     const exe = join(built, name);
+    const flags = args ? args(native()) : []; // only a harness of WPILib's needs the wheels
     mkdirSync(built, { recursive: true });
-    run('g++', ['-O2', '-std=c++20', join(root, 'bench', 'peers', source), ...args(n), '-o', exe]);
+    run('g++', ['-O2', '-std=c++20', join(root, 'bench', 'peers', source), ...flags, '-o', exe]);
     return exe;
   } catch (error) {
     console.log(`(no ${name} peer: ${(error as Error).message.split('\n')[0]})`);
     return null;
   }
+}
+
+/**
+ * The native DS stand-in (bench/peers/udp-rtt.cpp): `count` packets to 127.0.0.1:`port` every
+ * `intervalMs`, replies taken on `listen`; resolves to the latencies in ms. Null if not built.
+ */
+export function udpRttPeer():
+  | ((
+      port: number,
+      listen: number,
+      count: number,
+      intervalMs: number,
+      hex: string,
+    ) => Promise<number[]>)
+  | null {
+  const exe = build('udp-rtt', 'udp-rtt.cpp');
+  if (!exe) return null;
+  return (port, listen, count, intervalMs, hex) =>
+    new Promise((resolve, reject) =>
+      execFile(exe, [port, listen, count, intervalMs, hex].map(String), (error, stdout) =>
+        error ? reject(error) : resolve((JSON.parse(stdout) as { latencies: number[] }).latencies),
+      ),
+    );
 }
 
 /** The C++ DataLogReader harness (bench/peers/wpilog-reader.cpp); null if it cannot be built. */

@@ -1,12 +1,14 @@
 // bench/rio-sim: reply latency of a frc-sim process (median, p99) at 50 Hz, beside a bare Node
-// UDP echo in its own process (the floor for any Node robot: issue 25), rounds interleaved; and
-// the packet rate it sustains before replies lag, at 1x/10x/100x the DS rate and beyond. Every
-// packet carries 6 joysticks, as a DS with every slot full sends.
+// UDP echo in its own process (the floor for any Node robot: issue 25), rounds interleaved, both
+// warmed first and timed by a native DS stand-in (bench/peers/udp-rtt.cpp); and the packet rate
+// it sustains before replies lag, at 1x/10x/100x the DS rate and beyond. Every packet carries 6
+// joysticks, as a DS with every slot full sends.
 import { spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { join } from 'node:path';
 import { encodeDsToRio, makeDsToRio } from '@frc-sim/proto';
 import { printTable, type Row } from './harness.js';
+import { udpRttPeer } from './peers.js';
 
 const bin = join(import.meta.dirname, '..', 'packages', 'rio-sim', 'dist', 'node', 'cli.js');
 
@@ -41,9 +43,21 @@ const quantile = (sorted: number[], q: number) =>
   sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;
 
 export async function runRioSimBench(): Promise<void> {
-  const socket = createSocket('udp4');
-  await new Promise<void>((r) => socket.bind(0, '127.0.0.1', () => r()));
+  const sentAt = new Float64Array(65536);
+  const latencies: number[] = [];
+  /** The bench's socket on `port` (0: any free one), timing the replies it takes. */
+  const open = async (port: number) => {
+    const s = createSocket('udp4');
+    s.on('message', (msg) => {
+      const seq = (msg[0] << 8) | msg[1];
+      latencies.push(performance.now() - sentAt[seq]);
+    });
+    await new Promise<void>((r) => s.bind(port, '127.0.0.1', () => r()));
+    return s;
+  };
+  let socket = await open(0);
   const replyPort = socket.address().port;
+  const native = udpRttPeer();
   const child = spawn(
     process.execPath,
     [
@@ -67,12 +81,6 @@ export async function runRioSimBench(): Promise<void> {
     stdio: ['ignore', 'pipe', 'inherit'],
   });
   const echoPort = await portOf(echo);
-  const sentAt = new Float64Array(65536);
-  const latencies: number[] = [];
-  socket.on('message', (msg) => {
-    const seq = (msg[0] << 8) | msg[1];
-    latencies.push(performance.now() - sentAt[seq]);
-  });
   let seq = 0;
   /** Sends at `rate` for `seconds` to `port`; the latencies of the replies, sorted. */
   const run = async (port: number, rate: number, seconds: number) => {
@@ -103,15 +111,27 @@ export async function runRioSimBench(): Promise<void> {
     'max ms': +(r.sorted.at(-1) ?? Number.NaN).toFixed(3),
   });
 
-  // 50 Hz, frc-sim and the echo in turn, three rounds each: the same machine state for both.
+  // Both warmed first (20,000 packets): a robot runs for minutes, and its first few hundred
+  // packets run before the JIT has compiled its path (a reply took 41 us then, 10 us after).
+  for (const port of [udpPort, echoPort]) await run(port, 5000, 4);
+  // 50 Hz, frc-sim and the echo in turn, three rounds each: the same machine state for both. The
+  // native stand-in takes the reply port while it runs (the bench's own socket lets go of it).
+  const hex = Buffer.from(packet(1)).toString('hex');
+  if (native) await new Promise<void>((r) => socket.close(() => r()));
+  const at50Hz = async (port: number) =>
+    native ? native(port, replyPort, 200, 20, hex) : (await run(port, 50, 4)).sorted;
   const sim: number[] = [];
   const bare: number[] = [];
   for (let round = 0; round < 3; round++) {
-    sim.push(...(await run(udpPort, 50, 4)).sorted);
-    bare.push(...(await run(echoPort, 50, 4)).sorted);
+    sim.push(...(await at50Hz(udpPort)));
+    bare.push(...(await at50Hz(echoPort)));
   }
-  const simRow = row('frc-sim, 50 Hz, 3 x 4 s', { total: 600, sorted: sim.sort((a, b) => a - b) });
-  const bareRow = row('bare Node UDP echo, 50 Hz, 3 x 4 s', {
+  const client = native ? 'native client' : 'Node client';
+  const simRow = row(`frc-sim, 50 Hz, 3 x 4 s, ${client}`, {
+    total: 600,
+    sorted: sim.sort((a, b) => a - b),
+  });
+  const bareRow = row(`bare Node UDP echo, 50 Hz, 3 x 4 s, ${client}`, {
     total: 600,
     sorted: bare.sort((a, b) => a - b),
   });
@@ -120,6 +140,7 @@ export async function runRioSimBench(): Promise<void> {
     simRow,
     bareRow,
   ]);
+  if (native) socket = await open(replyPort);
   echo.kill();
 
   const rows: Row[] = [];

@@ -1,26 +1,18 @@
 // npm run bench [filter]: runs every benchmark whose name contains the filter; prints figures.
-import { runAttackBench } from './attack.js';
-import { runCodecBench } from './codec.js';
-import { runDashboardBench } from './dashboard.js';
-import { runDsSimBench } from './ds-sim.js';
-import { runDslogBench } from './dslog.js';
-import { runFpgaBench } from './fpga.js';
-import { runRioSimBench } from './rio-sim.js';
-import { runSeasonBench } from './season.js';
-import { runServerBench } from './server.js';
-import { runWpilogBench } from './wpilog.js';
-
-const benches: Record<string, () => void | Promise<void>> = {
-  codec: runCodecBench,
-  dslog: runDslogBench,
-  wpilog: runWpilogBench,
-  fpga: runFpgaBench,
-  'rio-sim': runRioSimBench,
-  'ds-sim': runDsSimBench,
-  server: runServerBench,
-  dashboard: runDashboardBench,
-  attack: runAttackBench,
-  season: runSeasonBench,
+// Each bench's module is loaded when it runs, not all at start: a figure is taken in a process
+// holding what its own bench needs (with ws and DuckDB loaded too, the codec's loops measured
+// about a quarter slower, though they call neither).
+const benches: Record<string, () => Promise<void>> = {
+  codec: async () => (await import('./codec.js')).runCodecBench(),
+  dslog: async () => (await import('./dslog.js')).runDslogBench(),
+  wpilog: async () => (await import('./wpilog.js')).runWpilogBench(),
+  fpga: async () => (await import('./fpga.js')).runFpgaBench(),
+  'rio-sim': async () => (await import('./rio-sim.js')).runRioSimBench(),
+  'ds-sim': async () => (await import('./ds-sim.js')).runDsSimBench(),
+  server: async () => (await import('./server.js')).runServerBench(),
+  dashboard: async () => (await import('./dashboard.js')).runDashboardBench(),
+  attack: async () => (await import('./attack.js')).runAttackBench(),
+  season: async () => (await import('./season.js')).runSeasonBench(),
 };
 
 const filter = process.argv[2] ?? '';

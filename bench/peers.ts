@@ -2,8 +2,9 @@
 // registries, never by hand: WPILib's C++ DataLogReader from robotpy-native-wpiutil, and WPILib's
 // DS packet code (halsim::DSCommPacket) from robotpy-halsim-ds-socket (PyPI, into the Python
 // peer's venv, .venv-peer), built with the machine's g++; the Rust `ds` crate (crates.io) built
-// with cargo. A peer that cannot be had is said in one line and its rows are left out; nothing
-// fails on it.
+// with cargo; and a native DS stand-in (udp-rtt.cpp) that times frc-sim's replies without a Node
+// client's own jitter. A peer that cannot be had is said in one line and its rows are left out (the
+// stand-in's, to the Node client); nothing fails on it.
 import { execFile, execFileSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';

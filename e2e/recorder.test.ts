@@ -11,6 +11,9 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { freeDsPortFlags, robotSourceWithRobot, startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
+/** The header a .dslog begins with (WIRE-NOTES ".dslog / .dsevents"), written before any entry. */
+const LOG_HEADER_BYTES = 20;
+
 const cleanups: (() => Promise<void> | void)[] = [];
 afterEach(async () => {
   for (const c of cleanups.splice(0).reverse()) await c();
@@ -87,9 +90,10 @@ describe('recorder', () => {
       'a recording with entries',
       () => {
         const f = readdirSync(dir).find((n) => n.endsWith('.dslog'));
-        return f && readDslog(new Uint8Array(readFileSync(join(dir, f)))).count > 100
-          ? f
-          : undefined;
+        if (!f) return undefined;
+        // Between the file's creation and its header's write it is shorter than a header: not yet.
+        const bytes = new Uint8Array(readFileSync(join(dir, f)));
+        return bytes.length >= LOG_HEADER_BYTES && readDslog(bytes).count > 100 ? f : undefined;
       },
       15_000,
     );

@@ -189,23 +189,21 @@ export function runCodecBench(): void {
         them.encodeNs,
       ];
     });
-    const decode = 1e9 / decodeNs;
-    const encode = 1e9 / encodeNs;
     printTable(
       "codec beside WPILib's C++ DSCommPacket (same bytes; ratio: ours / theirs in speed)",
       [
-        {
-          work: `decode ds-to-rio, 6 joysticks (${dsBytes.length} B), every value (DecodeUDP)`,
-          'frc-sim /s': fmt(decode),
-          'WPILib /s': fmt(1e9 / theirDecodeNs),
-          ratio: +(decode / (1e9 / theirDecodeNs)).toFixed(2),
-        },
-        {
-          work: `encode the reply, 6 joystick outputs (${ours.length / 2} B) (SetupSendBuffer)`,
-          'frc-sim /s': fmt(encode),
-          'WPILib /s': fmt(1e9 / theirEncodeNs),
-          ratio: +(encode / (1e9 / theirEncodeNs)).toFixed(2),
-        },
+        peerRow(
+          `decode ds-to-rio, 6 joysticks (${dsBytes.length} B), every value (DecodeUDP)`,
+          'WPILib',
+          decodeNs,
+          theirDecodeNs,
+        ),
+        peerRow(
+          `encode the reply, 6 joystick outputs (${ours.length / 2} B) (SetupSendBuffer)`,
+          'WPILib',
+          encodeNs,
+          theirEncodeNs,
+        ),
       ],
     );
   }
@@ -256,21 +254,19 @@ export function runCodecBench(): void {
         them.encodeNs,
       ];
     });
-    const decode = 1e9 / decodeNs;
-    const encode = 1e9 / encodeNs;
     printTable('codec beside the Rust ds crate (same bytes; ratio: ours / theirs in speed)', [
-      {
-        work: 'decode rio-to-ds header (8 B) (UdpResponsePacket::decode)',
-        'frc-sim /s': fmt(decode),
-        'ds crate /s': fmt(1e9 / theirDecodeNs),
-        ratio: +(decode / (1e9 / theirDecodeNs)).toFixed(2),
-      },
-      {
-        work: `encode ds-to-rio, 6 joysticks (${written.length / 2} B) (UdpControlPacket::encode)`,
-        'frc-sim /s': fmt(encode),
-        'ds crate /s': fmt(1e9 / theirEncodeNs),
-        ratio: +(encode / (1e9 / theirEncodeNs)).toFixed(2),
-      },
+      peerRow(
+        'decode rio-to-ds header (8 B) (UdpResponsePacket::decode)',
+        'ds crate',
+        decodeNs,
+        theirDecodeNs,
+      ),
+      peerRow(
+        `encode ds-to-rio, 6 joysticks (${written.length / 2} B) (UdpControlPacket::encode)`,
+        'ds crate',
+        encodeNs,
+        theirEncodeNs,
+      ),
     ]);
   }
   if (sink === 0.5) console.log(sink); // keeps the loops' reads live
@@ -336,6 +332,16 @@ export function runCodecBench(): void {
   printTable('codec: TCP stream', streamRows);
   const mem = peakMemory();
   console.log(`\npeak RSS ${mem.rssMiB} MiB, peak heap ${mem.heapMiB} MiB`);
+}
+
+/** A row beside a peer: both rates from ns per call, and ours over theirs. */
+function peerRow(work: string, peer: string, oursNs: number, theirsNs: number): Row {
+  return {
+    work,
+    'frc-sim /s': fmt(1e9 / oursNs),
+    [`${peer} /s`]: fmt(1e9 / theirsNs),
+    ratio: +(theirsNs / oursNs).toFixed(2),
+  };
 }
 
 /**

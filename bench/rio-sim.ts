@@ -39,6 +39,11 @@ function portOf(child: ReturnType<typeof spawn>): Promise<number> {
   });
 }
 
+/** The latency rounds: the DS's rate, each round's length, rounds per side. */
+const DS_HZ = 50;
+const ROUND_SECONDS = 4;
+const ROUNDS = 3;
+
 const quantile = (sorted: number[], q: number) =>
   sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;
 
@@ -119,22 +124,29 @@ export async function runRioSimBench(): Promise<void> {
   const hex = Buffer.from(packet(1)).toString('hex');
   if (native) await new Promise<void>((r) => socket.close(() => r()));
   const at50Hz = async (port: number) =>
-    native ? native(port, replyPort, 200, 20, hex) : (await run(port, 50, 4)).sorted;
+    native
+      ? native(port, replyPort, DS_HZ * ROUND_SECONDS, 1000 / DS_HZ, hex)
+      : (await run(port, DS_HZ, ROUND_SECONDS)).sorted;
   const sim: number[] = [];
   const bare: number[] = [];
-  for (let round = 0; round < 3; round++) {
+  for (let round = 0; round < ROUNDS; round++) {
     sim.push(...(await at50Hz(udpPort)));
     bare.push(...(await at50Hz(echoPort)));
   }
   const client = native ? 'native client' : 'Node client';
-  const simRow = row(`frc-sim, 50 Hz, 3 x 4 s, ${client}`, {
-    total: 600,
-    sorted: sim.sort((a, b) => a - b),
-  });
-  const bareRow = row(`bare Node UDP echo, 50 Hz, 3 x 4 s, ${client}`, {
-    total: 600,
-    sorted: bare.sort((a, b) => a - b),
-  });
+  const at50HzRow = (who: string, sorted: number[]) =>
+    row(`${who}, ${DS_HZ} Hz, ${ROUNDS} x ${ROUND_SECONDS} s, ${client}`, {
+      total: ROUNDS * DS_HZ * ROUND_SECONDS,
+      sorted,
+    });
+  const simRow = at50HzRow(
+    'frc-sim',
+    sim.sort((a, b) => a - b),
+  );
+  const bareRow = at50HzRow(
+    'bare Node UDP echo',
+    bare.sort((a, b) => a - b),
+  );
   const ratio = (simRow['median ms'] as number) / (bareRow['median ms'] as number);
   printTable(`rio-sim beside a bare echo: frc-sim's p50 is ${ratio.toFixed(2)}x the echo's`, [
     simRow,

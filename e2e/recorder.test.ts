@@ -5,14 +5,14 @@ import { mkdtempSync, readdirSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { logToEvents, recordedKinds } from '@frc-sim/events';
-import { readDsevents, readDslog } from '@frc-sim/proto';
+import { logHeadCheck, readDsevents, readDslog } from '@frc-sim/proto';
 import { Recorder } from '@frc-sim/server';
 import { afterEach, describe, expect, it } from 'vitest';
 import { freeDsPortFlags, robotSourceWithRobot, startServer } from './server-support.js';
 import { sleep, waitFor } from './support.js';
 
 /** The header a .dslog begins with (WIRE-NOTES ".dslog / .dsevents"), written before any entry. */
-const LOG_HEADER_BYTES = 20;
+const LOG_HEADER_BYTES = logHeadCheck('dslog').bytes;
 
 const cleanups: (() => Promise<void> | void)[] = [];
 afterEach(async () => {

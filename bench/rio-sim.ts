@@ -1,8 +1,8 @@
 // bench/rio-sim: reply latency of a frc-sim process (median, p99) at 50 Hz, beside a bare Node
-// UDP echo in its own process (the floor for any Node robot: issue 25), rounds interleaved, both
-// warmed first and timed by a native DS stand-in (bench/peers/udp-rtt.cpp); and the packet rate
-// it sustains before replies lag, at 1x/10x/100x the DS rate and beyond. Every packet carries 6
-// joysticks, as a DS with every slot full sends.
+// UDP echo in its own process (the floor for any Node robot: issue 25) and the same echo on
+// frc-sim's socket lookup, rounds interleaved, all warmed first and timed by a native DS stand-in
+// (bench/peers/udp-rtt.cpp); and the packet rate it sustains before replies lag, at 1x/10x/100x
+// the DS rate and beyond. Every packet carries 6 joysticks, as a DS with every slot full sends.
 import { spawn } from 'node:child_process';
 import { createSocket } from 'node:dgram';
 import { join } from 'node:path';
@@ -22,9 +22,16 @@ function packet(sequence: number): Uint8Array {
   return encodeDsToRio(makeDsToRio({ sequence, tags: new Array(6).fill(joystick) }));
 }
 
-/** A bare Node UDP echo: each datagram back to the bench's port, nothing else. */
-const echoCode = (replyPort: number) => `
-const d = require('node:dgram').createSocket('udp4');
+/**
+ * A bare Node UDP echo: each datagram back to the bench's port, nothing else. With `literal`,
+ * its socket answers an address literal at once as frc-sim's do (@frc-sim/node's
+ * literalFirstLookup): the echo of the issue's goal is Node's default, and this one shows what
+ * frc-sim's handler costs beside the same socket.
+ */
+const echoCode = (replyPort: number, literal: boolean) => `
+import { createSocket } from 'node:dgram';
+import { literalFirstLookup } from '@frc-sim/node';
+const d = createSocket(${literal ? "{ type: 'udp4', lookup: literalFirstLookup }" : "'udp4'"});
 d.on('message', (m) => d.send(m, ${replyPort}, '127.0.0.1'));
 d.bind(0, '127.0.0.1', () => console.log('UDP ' + d.address().port));`;
 
@@ -82,10 +89,12 @@ export async function runRioSimBench(): Promise<void> {
     { stdio: ['ignore', 'pipe', 'inherit'] },
   );
   const udpPort = await portOf(child);
-  const echo = spawn(process.execPath, ['-e', echoCode(replyPort)], {
-    stdio: ['ignore', 'pipe', 'inherit'],
-  });
-  const echoPort = await portOf(echo);
+  const echoes = [false, true].map((literal) =>
+    spawn(process.execPath, ['--input-type=module', '-e', echoCode(replyPort, literal)], {
+      stdio: ['ignore', 'pipe', 'inherit'],
+    }),
+  );
+  const [echoPort, literalEchoPort] = await Promise.all(echoes.map(portOf));
   let seq = 0;
   /** Sends at `rate` for `seconds` to `port`; the latencies of the replies, sorted. */
   const run = async (port: number, rate: number, seconds: number) => {
@@ -118,7 +127,7 @@ export async function runRioSimBench(): Promise<void> {
 
   // Both warmed first (20,000 packets): a robot runs for minutes, and its first few hundred
   // packets run before the JIT has compiled its path (a reply took 41 us then, 10 us after).
-  for (const port of [udpPort, echoPort]) await run(port, 5000, 4);
+  for (const port of [udpPort, echoPort, literalEchoPort]) await run(port, 5000, 4);
   // 50 Hz, frc-sim and the echo in turn, three rounds each: the same machine state for both. The
   // native stand-in takes the reply port while it runs (the bench's own socket lets go of it).
   const hex = Buffer.from(packet(1)).toString('hex');
@@ -129,9 +138,11 @@ export async function runRioSimBench(): Promise<void> {
       : (await run(port, DS_HZ, ROUND_SECONDS)).sorted;
   const sim: number[] = [];
   const bare: number[] = [];
+  const literal: number[] = [];
   for (let round = 0; round < ROUNDS; round++) {
     sim.push(...(await at50Hz(udpPort)));
     bare.push(...(await at50Hz(echoPort)));
+    literal.push(...(await at50Hz(literalEchoPort)));
   }
   const client = native ? 'native client' : 'Node client';
   const at50HzRow = (who: string, sorted: number[]) =>
@@ -147,13 +158,18 @@ export async function runRioSimBench(): Promise<void> {
     'bare Node UDP echo',
     bare.sort((a, b) => a - b),
   );
-  const ratio = (simRow['median ms'] as number) / (bareRow['median ms'] as number);
-  printTable(`rio-sim beside a bare echo: frc-sim's p50 is ${ratio.toFixed(2)}x the echo's`, [
-    simRow,
-    bareRow,
-  ]);
+  const literalRow = at50HzRow(
+    "the echo on frc-sim's socket lookup",
+    literal.sort((a, b) => a - b),
+  );
+  const p50 = (r: Row) => r['median ms'] as number;
+  printTable(
+    `rio-sim beside a bare echo: frc-sim's p50 is ${(p50(simRow) / p50(bareRow)).toFixed(2)}x ` +
+      `the echo's, ${(p50(simRow) / p50(literalRow)).toFixed(2)}x the echo's on its own lookup`,
+    [simRow, bareRow, literalRow],
+  );
   if (native) socket = await open(replyPort);
-  echo.kill();
+  for (const echo of echoes) echo.kill();
 
   const rows: Row[] = [];
   for (const [label, rate, seconds] of [

@@ -3,7 +3,13 @@
 import { createServer } from 'node:net';
 import { describe, expect, it } from 'vitest';
 import { PortInUseError, portInUse } from './port-in-use.js';
-import { bindUdp, isAddressInUse, listen, withWildcardHeld } from './sockets.js';
+import {
+  bindUdp,
+  isAddressInUse,
+  listen,
+  literalFirstLookup,
+  withWildcardHeld,
+} from './sockets.js';
 
 describe('sockets', () => {
   it('binds UDP on a free port, and a taken one rejects as address-in-use', async () => {
@@ -13,6 +19,32 @@ describe('sockets', () => {
     const error = await bindUdp(port, '127.0.0.1').catch((e) => e);
     expect(isAddressInUse(error)).toBe(true);
     first.close();
+  });
+
+  it('answers an address literal at once and a name through dns (issue 25)', async () => {
+    let answer = '';
+    literalFirstLookup('127.0.0.1', { family: 4 }, (error, address) => {
+      answer = error ? String(error) : String(address);
+    });
+    expect(answer).toBe('127.0.0.1'); // before the call returned: no tick in between
+    const named = await new Promise((resolve) =>
+      literalFirstLookup('localhost', { family: 4 }, (error, address) => resolve(error ?? address)),
+    );
+    expect(named).toBe('127.0.0.1');
+  });
+
+  it('sends to an address literal inside the call: a datagram sent just before close is not lost', async () => {
+    // With Node's own lookup the send waits for the next tick, and a close before it drops it.
+    const rx = await bindUdp(0, '127.0.0.1');
+    const got: string[] = [];
+    rx.on('message', (m) => got.push(String(m)));
+    const ours = await bindUdp(0, '127.0.0.1');
+    ours.send('last words', rx.address().port, '127.0.0.1');
+    ours.close();
+    const deadline = Date.now() + 5000;
+    while (got.length === 0 && Date.now() < deadline) await new Promise((r) => setTimeout(r, 10));
+    expect(got).toEqual(['last words']);
+    rx.close();
   });
 
   it('listens TCP, and a taken port rejects as address-in-use', async () => {

@@ -1,7 +1,8 @@
 // Opening sockets as promises: bind a UDP socket or start a TCP server, rejecting with the OS
 // error (EADDRINUSE, ...); port-in-use.ts turns that into the one line a user reads.
-import { createSocket, type Socket } from 'node:dgram';
-import { createServer, type Server } from 'node:net';
+import { createSocket, type Socket, type SocketOptions } from 'node:dgram';
+import { lookup } from 'node:dns';
+import { createServer, isIPv4, type Server } from 'node:net';
 import { networkInterfaces } from 'node:os';
 import { FlagError } from './flags.js';
 
@@ -14,8 +15,19 @@ export function bindUdp(port: number, host: string, plan: BindPlan = {}): Promis
   return withWildcardHeld(port, host, 'udp', plan, () => bindUdpNow(port, host));
 }
 
+/**
+ * A socket's address lookup that answers an IPv4 literal at once (every reply goes to a
+ * datagram's sender, always one) and gives a name to dns.lookup. Node's own answers a literal on
+ * the next tick, and that tick, the first after 20 ms asleep, cost a 50 Hz reply 20-40 us
+ * before its datagram left (issue 25; the bare echo of bench/rio-sim pays it still).
+ */
+export const literalFirstLookup: NonNullable<SocketOptions['lookup']> = (host, options, done) => {
+  if (isIPv4(host)) done(null, host, 4);
+  else lookup(host, options, done);
+};
+
 function bindUdpNow(port: number, host: string): Promise<Socket> {
-  const socket = createSocket('udp4');
+  const socket = createSocket({ type: 'udp4', lookup: literalFirstLookup });
   return new Promise((resolve, reject) => {
     socket.once('error', (error) => {
       socket.close();

@@ -385,8 +385,8 @@ export abstract class RoboRio extends EventEmitter<RobotEvents> {
 
   // ---- what the DS sends ----
 
-  /** A control packet from `address`, read in place: the link is alive, and enable, mode, e-stop
-   * and the DS's tags are taken (the reply is built from the state after this). */
+  /** A control packet from `address`, read in place: the link is alive, and enable, mode,
+   * e-stop and a date are taken (its reply is built from the state after this). */
   protected takeControl(packet: DsToRioView, address: string): void {
     const s = this.state;
     s.counts.packets++;
@@ -398,7 +398,7 @@ export abstract class RoboRio extends EventEmitter<RobotEvents> {
       this.emit('link', true);
     }
     this.applyControl(packet);
-    this.applyTags(packet);
+    this.applyDate(packet);
   }
 
   /** The packet's requests, after its reply: reboot, restart code, versions (debounced). */
@@ -444,14 +444,10 @@ export abstract class RoboRio extends EventEmitter<RobotEvents> {
     }
   }
 
-  private applyTags(packet: DsToRioView): void {
+  /** A date and time zone (once a connection; the reply to their packet asks no more). */
+  private applyDate(packet: DsToRioView): void {
     const s = this.state;
-    // Joysticks change by their bytes (a copy of the last packet's, no objects until they differ).
-    if (this.joystickBytes.changed(packet)) {
-      s.joysticks = joysticksOf(packet);
-      this.emit('joysticks', s.joysticks);
-    }
-    // A date and time zone come once a connection: those packets are decoded whole.
+    // Those packets are decoded whole; the others are only walked for the two ids.
     let rare = false;
     for (let i = 0; i < packet.tagCount; i++)
       if (packet.tagId(i) === DATE_TAG || packet.tagId(i) === TIMEZONE_TAG) rare = true;
@@ -466,6 +462,14 @@ export abstract class RoboRio extends EventEmitter<RobotEvents> {
       s.requestDate = false;
       this.emit('date', fields, s.timezone);
     }
+  }
+
+  /** The packet's joysticks, after its reply (nothing in the reply waits on them). */
+  protected takeJoysticks(packet: DsToRioView): void {
+    // They change by their bytes (a copy of the last packet's, no objects until they differ).
+    if (!this.joystickBytes.changed(packet)) return;
+    this.state.joysticks = joysticksOf(packet);
+    this.emit('joysticks', this.state.joysticks);
   }
 
   /** The model's figures for the reply's diagnostic tags (reply-packet.ts says when each is due). */

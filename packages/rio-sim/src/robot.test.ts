@@ -260,6 +260,20 @@ describe('rio-sim over loopback', () => {
     expect(count).toBe(0);
   });
 
+  it('answers a packet before it takes its joysticks: the reply has left when they are told', async () => {
+    const { robot, ds } = await rig();
+    const seen: { packets: number; replies: number }[] = [];
+    robot.on('joysticks', () => {
+      const { packets, replies } = robot.state.counts;
+      seen.push({ packets, replies });
+    });
+    const stick = { type: 'joystick' as const, axes: [5, 0], buttons: [true], povs: [-1] };
+    ds.control({ tags: [stick] });
+    await waitFor('the joysticks taken', () => seen.length > 0);
+    expect(seen[0].replies).toBe(seen[0].packets); // the reply to this packet counted already
+    await waitFor('its reply', () => ds.replies.length > 0);
+  });
+
   it('moves outputs only while enabled and fed: joystick -> PWM pins -> PDP currents', async () => {
     const { robot, ds } = await rig();
     await waitFor('code', () => robot.state.phase === 'running');

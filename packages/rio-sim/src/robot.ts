@@ -133,8 +133,11 @@ export class Robot extends RoboRio {
       this.emit('garbage', { transport: 'udp', reason: error.message });
       return;
     }
+    // The reply before the joysticks are compared and the requests acted on: its datagram leaves
+    // first (issue 25: at 50 Hz each runs on a CPU just woken, microseconds apiece).
     this.takeControl(packet, address);
     this.reply(packet, address);
+    this.takeJoysticks(packet);
     this.takeRequests(packet);
   }
 

@@ -143,8 +143,8 @@ export function runCodecBench(): void {
   // reply's bytes checked equal to ours before a figure is printed.
   const peer = dscommPacketPeer();
   if (peer) {
-    const calls = 2_000_000;
-    const theirs = peer(toHex(dsBytes), calls);
+    const calls = PEER_CALLS;
+    const theirs = peer(toHex(dsBytes), calls, 1);
     // The reply DSCommPacket makes of that packet on a fresh simulated HAL: enabled teleop,
     // nothing else set, 12 V, six joystick output tags of zeros.
     const reply: RioToDs = {
@@ -178,13 +178,13 @@ export function runCodecBench(): void {
     if (ours !== theirs.reply)
       throw new Error(`the replies differ: ours ${ours}, DSCommPacket's ${theirs.reply}`);
     // Timed as the C++ harness times its own: a plain loop, a new sequence each call, the best
-    // of five rounds (no closure per call on either side), in turns with the peer's.
+    // of PEER_ROUNDS short rounds (no closure per call on either side), in turns with the peer's.
     const values = new JoystickValues();
     const [decodeNs, encodeNs, theirDecodeNs, theirEncodeNs] = inTurns(() => {
-      const them = peer(toHex(dsBytes), calls);
+      const them = peer(toHex(dsBytes), calls, PEER_ROUNDS);
       return [
-        bestOfFive(calls, () => decodeLoop(dsView, dsBytes.slice(), values, calls)),
-        bestOfFive(calls, () => encodeLoop(out, reply, calls)),
+        bestRound(calls, () => decodeLoop(dsView, dsBytes.slice(), values, calls)),
+        bestRound(calls, () => encodeLoop(out, reply, calls)),
         them.decodeNs,
         them.encodeNs,
       ];
@@ -212,8 +212,8 @@ export function runCodecBench(): void {
   // over a packet both write the same way (its encoder always says 10 buttons and no request).
   const rust = dsCratePeer();
   if (rust) {
-    const calls = 5_000_000;
-    const theirs = rust(toHex(smallRio), calls);
+    const calls = PEER_CALLS;
+    const theirs = rust(toHex(smallRio), calls, 1);
     const header = rioView.wrap(smallRio);
     const read = {
       sequence: header.sequence,
@@ -246,10 +246,10 @@ export function runCodecBench(): void {
     if (written !== theirs.encoded)
       throw new Error(`the encodes differ: ours ${written}, ds's ${theirs.encoded}`);
     const [decodeNs, encodeNs, theirDecodeNs, theirEncodeNs] = inTurns(() => {
-      const them = rust(toHex(smallRio), calls);
+      const them = rust(toHex(smallRio), calls, PEER_ROUNDS);
       return [
-        bestOfFive(calls, () => headerLoop(rioView, smallRio, calls)),
-        bestOfFive(calls, () => encodeControlLoop(out, control, calls)),
+        bestRound(calls, () => headerLoop(rioView, smallRio, calls)),
+        bestRound(calls, () => encodeControlLoop(out, control, calls)),
         them.decodeNs,
         them.encodeNs,
       ];
@@ -355,10 +355,19 @@ function inTurns(turn: () => number[]): number[] {
   return best;
 }
 
-/** ns per call, the best of five rounds of `calls` (as bench/peers/*.cpp time theirs). */
-function bestOfFive(calls: number, round: () => number): number {
+/**
+ * The rows beside a peer: PEER_ROUNDS rounds of PEER_CALLS calls on each side, each side's best
+ * round kept. Rounds of 2-50 ms: this machine's slow stretches last seconds and land on rounds
+ * of seconds whole (five rounds of millions of calls swung a figure by 2x from run to run); among
+ * sixty short ones some fall where nothing else ran.
+ */
+const PEER_CALLS = 50_000;
+const PEER_ROUNDS = 60;
+
+/** ns per call, the best of PEER_ROUNDS rounds of `calls` (as bench/peers/* time theirs). */
+function bestRound(calls: number, round: () => number): number {
   let best = Number.POSITIVE_INFINITY;
-  for (let r = 0; r < 5; r++) {
+  for (let r = 0; r < PEER_ROUNDS; r++) {
     const t = performance.now();
     if (round() === -1) console.log('never');
     best = Math.min(best, ((performance.now() - t) * 1e6) / calls);

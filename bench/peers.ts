@@ -92,10 +92,13 @@ export function wpilogReaderPeer(): string | null {
 }
 
 /**
- * WPILib's DSCommPacket over one control packet (hex), `calls` times: ns per DecodeUDP and per
- * SetupSendBuffer, and the reply's hex; null if the peer cannot be built.
+ * WPILib's DSCommPacket over one control packet (hex), `rounds` rounds of `calls` calls: ns per
+ * DecodeUDP and per SetupSendBuffer (each the best round), and the reply's hex; null if the peer
+ * cannot be built.
  */
-export function dscommPacketPeer(): ((packetHex: string, calls: number) => DsCommFigures) | null {
+export function dscommPacketPeer():
+  | ((packetHex: string, calls: number, rounds: number) => DsCommFigures)
+  | null {
   let libs: string[] = [];
   const exe = build('dscomm-packet', 'dscomm-packet.cpp', (n) => {
     libs = [n.halsim, n.lib('wpihal'), n.lib('wpinet'), n.lib('wpiutil')];
@@ -112,8 +115,8 @@ export function dscommPacketPeer(): ((packetHex: string, calls: number) => DsCom
   if (!exe) return null;
   // The wheel's library finds its own dependencies by its RUNPATH ($ORIGIN), not ours.
   const env = { ...process.env, LD_LIBRARY_PATH: libs.join(':') };
-  return (hex, calls) => {
-    const out = execFileSync(exe, [hex, String(calls)], {
+  return (hex, calls, rounds) => {
+    const out = execFileSync(exe, [hex, String(calls), String(rounds)], {
       env,
       stdio: ['ignore', 'pipe', 'ignore'],
     });
@@ -192,8 +195,13 @@ export interface DsCrateFigures {
   encoded: string;
 }
 
-/** The ds crate's decode of `replyHex` and its encode of 6 joysticks, `calls` times; or null. */
-export function dsCratePeer(): ((replyHex: string, calls: number) => DsCrateFigures) | null {
+/**
+ * The ds crate's decode of `replyHex` and its encode of 6 joysticks, `rounds` rounds of `calls`
+ * calls (ns per call of the best round); or null.
+ */
+export function dsCratePeer():
+  | ((replyHex: string, calls: number, rounds: number) => DsCrateFigures)
+  | null {
   try {
     dsCrateSource();
     const target = join(built, 'ds-target');
@@ -207,7 +215,8 @@ export function dsCratePeer(): ((replyHex: string, calls: number) => DsCrateFigu
       target,
     ]);
     const exe = join(target, 'release', 'ds-crate-peer');
-    return (hex, calls) => JSON.parse(run(exe, [hex, String(calls)])) as DsCrateFigures;
+    return (hex, calls, rounds) =>
+      JSON.parse(run(exe, [hex, String(calls), String(rounds)])) as DsCrateFigures;
   } catch (error) {
     console.log(`(no ds crate peer: ${(error as Error).message.split('\n')[0]})`);
     return null;

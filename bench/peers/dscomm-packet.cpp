@@ -3,7 +3,8 @@
 // issue 25: DecodeUDP over a DS -> roboRIO control packet, SetupSendBuffer for the reply. The
 // wheel ships the library, not the class's header: the class is declared here by the member
 // functions the library exports, over storage larger than the real object, and only those are
-// called. Prints one JSON line: per-call ns for each, best of the rounds, and the reply's bytes
+// called. Prints one JSON line: per-call ns for each, the best of ROUNDS rounds of CALLS calls,
+// and the reply's bytes
 // (hex), which bench/codec.ts checks against its own encoder's before it prints a figure.
 #include <chrono>
 #include <cstdio>
@@ -39,11 +40,12 @@ static std::vector<uint8_t> fromHex(const char* hex) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: dscomm-packet CONTROL_PACKET_HEX CALLS\n");
+    std::fprintf(stderr, "usage: dscomm-packet CONTROL_PACKET_HEX CALLS [ROUNDS]\n");
     return 2;
   }
   auto packet = fromHex(argv[1]);
   long calls = std::stol(argv[2]);
+  int rounds = argc > 3 ? std::stoi(argv[3]) : 5;
   HAL_Initialize(500, 0);
   auto* ds = new halsim::DSCommPacket();
   double decodeNs = 1e300, encodeNs = 1e300;
@@ -52,7 +54,7 @@ int main(int argc, char** argv) {
   // The reply's buffer is one reused block (as frc-sim reuses its own): no allocation timed.
   static char block[4096];
   wpi::raw_uv_ostream out{bufs, [] { return wpi::uv::Buffer{block, sizeof block}; }};
-  for (int round = 0; round < 5; round++) {
+  for (int round = 0; round < rounds; round++) {
     auto t0 = std::chrono::steady_clock::now();
     for (long i = 0; i < calls; i++) {
       packet[1] = static_cast<uint8_t>(i);  // a new sequence each call, as on the wire

@@ -1,7 +1,7 @@
 // The ds crate's UDP codec in a loop: UdpResponsePacket::decode over a robot reply's 8-byte
 // header and UdpControlPacket::encode of a control packet with 6 joysticks. Prints one JSON line:
-// ns per call (best of 5 rounds), what the decode read and the encode wrote, which bench/codec.ts
-// checks against its own before it prints a figure.
+// ns per call (the best of ROUNDS rounds of CALLS calls, 5 by default), what the decode read and
+// the encode wrote, which bench/codec.ts checks against its own before it prints a figure.
 use ds::proto::udp::inbound::UdpResponsePacket;
 use ds::proto::udp::outbound::types::tags::{Joysticks, Tag};
 use ds::proto::udp::outbound::types::{Alliance, Control};
@@ -16,6 +16,7 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let reply: Vec<u8> = (0..args[1].len()).step_by(2).map(|i| u8::from_str_radix(&args[1][i..i + 2], 16).unwrap()).collect();
     let calls: u64 = args[2].parse().unwrap();
+    let rounds: u32 = args.get(3).map_or(5, |r| r.parse().unwrap());
     let (mut decode_ns, mut encode_ns) = (f64::MAX, f64::MAX);
     let mut sink = 0u64;
     let packet = UdpControlPacket {
@@ -28,7 +29,7 @@ fn main() {
             .collect(),
     };
     let mut encoded = vec![];
-    for _ in 0..5 {
+    for _ in 0..rounds {
         let t = Instant::now();
         for i in 0..calls {
             let mut buf = &reply[..];

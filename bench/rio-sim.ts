@@ -46,10 +46,14 @@ function portOf(child: ReturnType<typeof spawn>): Promise<number> {
   });
 }
 
-/** The latency rounds: the DS's rate, each round's length, rounds per side. */
+/**
+ * The latency rounds: the DS's rate, each round's length, rounds per side. Short rounds taken in
+ * turn: this machine's slow stretches last seconds, and in rounds of 4 s one fell on one side (a
+ * ratio moved from 0.95 to 1.30 between runs); in rounds of 1 s they fall on every side.
+ */
 const DS_HZ = 50;
-const ROUND_SECONDS = 4;
-const ROUNDS = 3;
+const ROUND_SECONDS = 1;
+const ROUNDS = 12;
 
 const quantile = (sorted: number[], q: number) =>
   sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))] ?? Number.NaN;

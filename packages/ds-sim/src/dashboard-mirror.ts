@@ -5,7 +5,7 @@
 
 import { createSocket, type Socket } from 'node:dgram';
 import { createServer, type Server, type Socket as TcpSocket } from 'node:net';
-import { listen, ReconnectingTcpClient } from '@frc-sim/node';
+import { listen, literalFirstLookup, ReconnectingTcpClient } from '@frc-sim/node';
 import {
   type DsStatus,
   type DsToDashboardFrame,
@@ -68,7 +68,8 @@ export class DashboardMirror {
   }
 
   async start(): Promise<void> {
-    this.udp = createSocket('udp4');
+    // Sent to as soon as asked, as every socket of @frc-sim/node is (sockets.ts).
+    this.udp = createSocket({ type: 'udp4', lookup: literalFirstLookup });
     this.udp.on('error', () => {});
     const { dashboard, controlPort, statusPort } = this.options;
     this.on('sent', (bytes) => this.udp?.send(bytes, controlPort, dashboard));

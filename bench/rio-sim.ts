@@ -24,14 +24,13 @@ function packet(sequence: number): Uint8Array {
 
 /**
  * A bare Node UDP echo: each datagram back to the bench's port, nothing else. With `literal`,
- * its socket answers an address literal at once as frc-sim's do (@frc-sim/node's
- * literalFirstLookup): the echo of the issue's goal is Node's default, and this one shows what
- * frc-sim's handler costs beside the same socket.
+ * its socket is frc-sim's (@frc-sim/node's createUdpSocket, an address literal answered at once):
+ * the echo of the issue's goal is Node's default, and this one shows what frc-sim costs beside
+ * the same socket.
  */
 const echoCode = (replyPort: number, literal: boolean) => `
-import { createSocket } from 'node:dgram';
-import { literalFirstLookup } from '@frc-sim/node';
-const d = createSocket(${literal ? "{ type: 'udp4', lookup: literalFirstLookup }" : "'udp4'"});
+${literal ? "import { createUdpSocket } from '@frc-sim/node';" : "import { createSocket } from 'node:dgram';"}
+const d = ${literal ? 'createUdpSocket()' : "createSocket('udp4')"};
 d.on('message', (m) => d.send(m, ${replyPort}, '127.0.0.1'));
 d.bind(0, '127.0.0.1', () => console.log('UDP ' + d.address().port));`;
 
@@ -132,7 +131,7 @@ export async function runRioSimBench(): Promise<void> {
   // Both warmed first (20,000 packets): a robot runs for minutes, and its first few hundred
   // packets run before the JIT has compiled its path (a reply took 41 us then, 10 us after).
   for (const port of [udpPort, echoPort, literalEchoPort]) await run(port, 5000, 4);
-  // 50 Hz, frc-sim and the echo in turn, three rounds each: the same machine state for both. The
+  // 50 Hz, frc-sim and both echoes in turn, ROUNDS rounds each: the same machine state for all. The
   // native stand-in takes the reply port while it runs (the bench's own socket lets go of it).
   const hex = Buffer.from(packet(1)).toString('hex');
   if (native) await new Promise<void>((r) => socket.close(() => r()));

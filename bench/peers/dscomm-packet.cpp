@@ -4,8 +4,8 @@
 // wheel ships the library, not the class's header: the class is declared here by the member
 // functions the library exports, over storage larger than the real object, and only those are
 // called. Prints one JSON line: per-call ns for each, the best of ROUNDS rounds of CALLS calls,
-// and the reply's bytes
-// (hex), which bench/codec.ts checks against its own encoder's before it prints a figure.
+// and the reply's bytes (hex), which bench/codec.ts checks against its own encoder's before it
+// prints a figure.
 #include <chrono>
 #include <cstdio>
 #include <cstring>

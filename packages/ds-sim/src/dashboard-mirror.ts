@@ -3,9 +3,9 @@
 // dashboard host, byte for byte; a client to the dashboard's TCP 1741 with error messages, disable
 // counts, rail faults, match info, robot IP and DB mode; the JSON status line on TCP 1742.
 
-import { createSocket, type Socket } from 'node:dgram';
+import type { Socket } from 'node:dgram';
 import { createServer, type Server, type Socket as TcpSocket } from 'node:net';
-import { listen, literalFirstLookup, ReconnectingTcpClient } from '@frc-sim/node';
+import { createUdpSocket, listen, ReconnectingTcpClient } from '@frc-sim/node';
 import {
   type DsStatus,
   type DsToDashboardFrame,
@@ -68,8 +68,7 @@ export class DashboardMirror {
   }
 
   async start(): Promise<void> {
-    // Sent to as soon as asked, as every socket of @frc-sim/node is (sockets.ts).
-    this.udp = createSocket({ type: 'udp4', lookup: literalFirstLookup });
+    this.udp = createUdpSocket(); // sends as soon as asked (sockets.ts)
     this.udp.on('error', () => {});
     const { dashboard, controlPort, statusPort } = this.options;
     this.on('sent', (bytes) => this.udp?.send(bytes, controlPort, dashboard));

@@ -26,8 +26,12 @@ export const literalFirstLookup: NonNullable<SocketOptions['lookup']> = (host, o
   else lookup(host, options, done);
 };
 
+/** A udp4 socket on literalFirstLookup, as every UDP socket of the project is. */
+export const createUdpSocket = (): Socket =>
+  createSocket({ type: 'udp4', lookup: literalFirstLookup });
+
 function bindUdpNow(port: number, host: string): Promise<Socket> {
-  const socket = createSocket({ type: 'udp4', lookup: literalFirstLookup });
+  const socket = createUdpSocket();
   return new Promise((resolve, reject) => {
     socket.once('error', (error) => {
       socket.close();
